@@ -1,0 +1,57 @@
+# stc_tmdi build, test and benchmark entry points.  `make` builds the shared library for C and
+# Fortran callers and the Python extension (in place, through pip's editable install).
+PYTHON ?= python3
+CC ?= cc
+FC = gfortran
+CFLAGS ?= -O3 -std=c11 -Wall -Wextra -pedantic
+BUILD := build/c
+CSRC := $(wildcard csrc/*.c)
+LIB := $(BUILD)/libstc_tmdi.so
+
+.PHONY: all lib python regen check-regen test test-c test-asan fortran bench clean setup
+
+all: lib python
+
+setup:
+	$(PYTHON) -m pip install -e '.[test]'
+
+lib: $(LIB)
+
+$(LIB): $(CSRC) csrc/*.h | $(BUILD)
+	$(CC) $(CFLAGS) -fPIC -shared -Icsrc $(CSRC) -lm -o $@
+
+$(BUILD):
+	mkdir -p $(BUILD)
+
+python:
+	$(PYTHON) -m pip install -e . --no-deps --no-build-isolation -q
+
+regen:
+	$(PYTHON) tools/regen.py
+
+check-regen:
+	$(PYTHON) tools/regen.py --check
+
+# The C test program, plain and under AddressSanitizer + UBSan.
+test-c: lib
+	$(CC) $(CFLAGS) -Icsrc tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core && $(BUILD)/test_core
+
+test-asan: | $(BUILD)
+	$(CC) -O1 -g -std=c11 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all \
+	    -Icsrc tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_asan && $(BUILD)/test_core_asan
+
+fortran: lib
+	$(FC) -O2 -J $(BUILD) -c csrc/stc_types.f90 -o $(BUILD)/stc_types.o
+	$(FC) -O2 -J $(BUILD) -c csrc/stc_tmdi_shim.f90 -o $(BUILD)/stc_tmdi_shim.o
+	$(FC) -O2 -I$(BUILD) tests/c/test_fortran.f90 $(BUILD)/stc_tmdi_shim.o $(BUILD)/stc_types.o \
+	    -L$(BUILD) -lstc_tmdi -Wl,-rpath,$(CURDIR)/$(BUILD) -o $(BUILD)/test_fortran && $(BUILD)/test_fortran
+
+test:
+	$(PYTHON) -m pytest -q
+
+bench: lib
+	$(CC) -O2 -std=c11 -Icsrc tests/c/bench_core.c $(CSRC) -lm -o $(BUILD)/bench_core && $(BUILD)/bench_core
+	$(PYTHON) tests/bench_simulate.py
+
+clean:
+	rm -rf build stc_tmdi/_core*.so stc_tmdi/_core.c stc_tmdi/_core.o *.egg-info

@@ -1,0 +1,122 @@
+/* StC_Simulate: a whole prescribed-motion history in C, through the same per-step routines a glue
+ * code calls (StC_UpdateStates, StC_CalcOutput), writing only the kept records. */
+#include "stc_internal.h"
+
+static void copy3(double dst[3], const double *src, size_t at)
+{
+    if (src) memcpy(dst, src + 3 * at, 3 * sizeof(double));
+    else dst[0] = dst[1] = dst[2] = 0.0;
+}
+
+static void copy33(double dst[3][3], const double *src, size_t at)
+{
+    if (src) {
+        memcpy(dst, src + 9 * at, 9 * sizeof(double));
+        return;
+    }
+    for (int i = 0; i < 3; ++i) for (int j = 0; j < 3; ++j) dst[i][j] = i == j;
+}
+
+int StC_SeriesSample(const StC_InputSeriesType *u, int np, int k, StC_InputType *out)
+{
+    if (!u || !out || np < 1 || k < 0 || k >= u->n_times) return STC_ERROR;
+    for (int i = 0; i < np; ++i) {
+        const size_t at = (size_t)k * np + i;
+        StC_InputType *o = &out[i];
+        copy3(o->P.TranslationDisp, u->disp_p, at);
+        copy33(o->P.Orientation, u->orient_p, at);
+        copy3(o->P.TranslationVel, u->vel_p, at);
+        copy3(o->P.RotationVel, u->omega_p, at);
+        copy3(o->P.TranslationAcc, u->acc_p, at);
+        copy3(o->P.RotationAcc, u->alpha_p, at);
+        copy3(o->T.TranslationDisp, u->disp_t, at);
+        copy33(o->T.Orientation, u->orient_t, at);
+        copy3(o->T.TranslationVel, u->vel_t, at);
+        copy3(o->T.RotationVel, u->omega_t, at);
+        copy3(o->T.TranslationAcc, u->acc_t, at);
+        copy3(o->T.RotationAcc, u->alpha_t, at);
+        copy3(o->CmdStiff, u->cmd_stiff, at);
+        copy3(o->CmdDamp, u->cmd_damp, at);
+        copy3(o->CmdBrake, u->cmd_brake, at);
+        copy3(o->CmdForce, u->cmd_force, at);
+        copy3(o->CmdMoment, u->cmd_moment, at);
+    }
+    return STC_OK;
+}
+
+int StC_NumKept(int n_times, int samples_per_step, int every)
+{
+    if (n_times < 1 || every < 1 || (samples_per_step != 1 && samples_per_step != 2)) return 0;
+    if (samples_per_step == 2 && n_times % 2 == 0) return 0;
+    const int n_steps = (n_times - 1) / samples_per_step;
+    return n_steps / every + 1;
+}
+
+int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
+                 const StC_ContinuousStateType *x0, int method, int interp_order,
+                 int samples_per_step, int every, double *t_out, StC_ContinuousStateType *x_out,
+                 StC_OutputType *y_out, StC_OtherStateType *other, StC_MiscVarType *m, char *msg)
+{
+    stc_clear(msg);
+    if (!p || !u || !other || !m)
+        return stc_fail(msg, STC_FATAL, "StC_Simulate: parameters, input series, other states and "
+                        "misc are required");
+    const int np = p->NumMeshPts;
+    if (np < 1 || np > STC_MAX_POINTS)
+        return stc_fail(msg, STC_FATAL, "StC_Simulate: parameters not initialised");
+    if (u->n_times < 2)
+        return stc_fail(msg, STC_ERROR, "StC_Simulate: %d input samples; expected at least 2",
+                        u->n_times);
+    if (!(u->dt > 0.0) || !isfinite(u->dt) || !isfinite(u->t0))
+        return stc_fail(msg, STC_ERROR, "StC_Simulate: sample step dt = %g s, t0 = %g s; expected "
+                        "finite values and dt > 0", u->dt, u->t0);
+    if (every < 1) return stc_fail(msg, STC_ERROR, "StC_Simulate: every = %d; expected >= 1", every);
+    if (samples_per_step != 1 && samples_per_step != 2)
+        return stc_fail(msg, STC_ERROR, "StC_Simulate: samples_per_step %d; expected 1 or 2",
+                        samples_per_step);
+    if (samples_per_step == 2 && u->n_times % 2 == 0)
+        return stc_fail(msg, STC_ERROR, "StC_Simulate: with two samples per step the number of "
+                        "samples must be odd (2 n_steps + 1), got %d", u->n_times);
+    if (samples_per_step == 2) interp_order = 2;
+    if (interp_order != 1 && interp_order != 2)
+        return stc_fail(msg, STC_ERROR, "StC_Simulate: interp_order %d; expected 1 or 2", interp_order);
+    if (interp_order == 2 && u->n_times < 3) interp_order = 1;
+
+    StC_ContinuousStateType x[STC_MAX_POINTS];
+    for (int i = 0; i < np; ++i) {
+        if (x0) memcpy(x[i].StC_x, x0[i].StC_x, sizeof x[i].StC_x);
+        else memcpy(x[i].StC_x, p->X0, sizeof p->X0);
+        memset(&other[i], 0, sizeof other[i]);
+    }
+    StC_InputType lev[3 * STC_MAX_POINTS];
+    double lev_t[3];
+    const int n_steps = (u->n_times - 1) / samples_per_step;
+    const double dt = u->dt * samples_per_step;
+    int rec = 0;
+    for (int step = 0; step <= n_steps; ++step) {
+        const int k = step * samples_per_step;  /* the sample at this step's start */
+        const double t = u->t0 + k * u->dt;
+        if (step % every == 0) {
+            if (t_out) t_out[rec] = t;
+            if (x_out) memcpy(&x_out[(size_t)rec * np], x, np * sizeof x[0]);
+            if (y_out) {
+                StC_SeriesSample(u, np, k, lev);
+                int s = StC_CalcOutput(t, lev, p, x, m, &y_out[(size_t)rec * np], msg);
+                if (s >= STC_ERROR) return s;
+            }
+            ++rec;
+        }
+        if (step == n_steps) break;
+        int first;
+        if (samples_per_step == 2 || interp_order == 1) first = k;
+        else first = k == 0 ? 0 : k - 1;  /* quadratic through k-1, k, k+1 (k, k+1, k+2 at the start) */
+        const int n_lev = interp_order + 1;
+        for (int l = 0; l < n_lev; ++l) {
+            StC_SeriesSample(u, np, first + l, &lev[l * np]);
+            lev_t[l] = u->t0 + (first + l) * u->dt;
+        }
+        int s = StC_UpdateStates(t, dt, lev, lev_t, n_lev, interp_order, method, p, x, other, m, msg);
+        if (s >= STC_ERROR) return s;
+    }
+    return STC_OK;
+}

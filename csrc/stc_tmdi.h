@@ -1,0 +1,92 @@
+/*
+ * stc_tmdi: OpenFAST-compatible Structural Control (StC) with the tuned mass damper inerter (TMDI).
+ *
+ * The C ABI.  Plain structs (generated from the registry into stc_types.h), double precision,
+ * row-major matrices.  Every function returns a status (STC_OK, STC_WARNING, STC_ERROR, STC_FATAL)
+ * and, where it can fail, writes a NUL-terminated message of at most STC_MSG_LEN bytes into `msg`.
+ * Nothing here allocates, prints, aborts or keeps global state: one instance is its parameter
+ * struct plus caller-owned state arrays, so any number may run in any number of threads.
+ *
+ * Arrays "per mesh point" hold p->NumMeshPts entries.  Entry points follow OpenFAST's framework
+ * routines (StC_Init, StC_UpdateStates, StC_CalcOutput, StC_CalcContStateDeriv, StC_End).
+ *
+ * Everything between the STC_API markers is also the cffi cdef (stc_tmdi/_build_core.py reads it),
+ * so it must stay plain declarations.
+ */
+#ifndef STC_TMDI_H
+#define STC_TMDI_H
+
+#include "stc_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* STC_API_BEGIN */
+
+/* Checks a deck's data against every rule of OpenFAST's StC_ValidatePrimaryData (current codes) plus
+ * inertance >= 0 and finiteness.  On error `field` receives the offending deck field name (a buffer of
+ * STC_MSG_LEN bytes; "" when no single field is to blame) and `msg` the rule.  Warnings (status 1) are
+ * joined into `msg`, one per line, with `field` naming the first. */
+int StC_ValidateInputFile(const StC_InputFile *inp, int num_mesh_pts, char *field, char *msg);
+
+/* Validates the deck, sets the parameters, the initial continuous states (x: per mesh point) and
+ * the other states (per mesh point), and reports node positions (node T exists when an inertance
+ * is non-zero on an enabled axis).  p keeps a pointer to inp->F_TBL: that table must outlive p. */
+int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_ParameterType *p,
+             StC_ContinuousStateType *x, StC_OtherStateType *other, StC_InitOutputType *initout,
+             char *msg);
+
+/* dx/dt of Eqs. 19-22 at time t (u, x, m, dxdt: per mesh point). */
+int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_ParameterType *p,
+                           const StC_ContinuousStateType *x, StC_MiscVarType *m,
+                           StC_ContinuousStateType *dxdt, char *msg);
+
+/* Loads at P (Eq. 23) and T (Eq. 24), global and local, inerter force, measured motion. */
+int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
+                   const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
+                   char *msg);
+
+/* Advances x (and for ABM4 `other`) from t to t + dt.  u holds n_levels input levels of
+ * p->NumMeshPts entries each (u[k * NumMeshPts + i] is mesh point i at time u_times[k]); inputs
+ * inside the step are interpolated through the levels: interp_order 1 (linear, 2 levels) or
+ * 2 (quadratic, 3 levels), like OpenFAST's InterpOrder.  method: STC_METHOD_RK4 or STC_METHOD_ABM4
+ * (Adams-Bashforth predictor, Adams-Moulton corrector, RK4 for the first three steps). */
+int StC_UpdateStates(double t, double dt, const StC_InputType *u, const double *u_times, int n_levels,
+                     int interp_order, int method, const StC_ParameterType *p,
+                     StC_ContinuousStateType *x, StC_OtherStateType *other, StC_MiscVarType *m,
+                     char *msg);
+
+/* Number of output records StC_Simulate writes for n_times samples (samples_per_step per step)
+ * keeping every `every`-th step; 0 when the arguments do not fit. */
+int StC_NumKept(int n_times, int samples_per_step, int every);
+
+/* Runs a whole prescribed input history from x0 (per mesh point; NULL for the deck's initial
+ * states).  Samples are at u->t0 + k u->dt.  samples_per_step 1: a step per sample interval,
+ * inputs inside a step interpolated (interp_order 1: levels k, k+1; 2: k-1, k, k+1, or k, k+1,
+ * k+2 on the first step).  samples_per_step 2: a step per two sample intervals, each step through
+ * samples 2k, 2k+1, 2k+2 quadratically, so every RK4 stage time is a sample (interp_order is 2).
+ * Keeps steps 0, every, 2 every, ...: t_out[n_keep], x_out[n_keep][NumMeshPts],
+ * y_out[n_keep][NumMeshPts] (any may be NULL).  other and m are per-mesh-point work arrays.
+ * Memory grows with n_keep only.  On error the records before the failing step are valid. */
+int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
+                 const StC_ContinuousStateType *x0, int method, int interp_order,
+                 int samples_per_step, int every, double *t_out, StC_ContinuousStateType *x_out,
+                 StC_OutputType *y_out, StC_OtherStateType *other, StC_MiscVarType *m, char *msg);
+
+/* Fills one time level of per-mesh-point inputs (u[NumMeshPts]) from sample k of a series. */
+int StC_SeriesSample(const StC_InputSeriesType *u, int num_mesh_pts, int k, StC_InputType *out);
+
+/* Releases nothing (the module owns no memory) and marks p unusable. */
+int StC_End(StC_ParameterType *p, char *msg);
+
+/* Library version, "major.minor.patch". */
+const char *StC_Version(void);
+
+/* STC_API_END */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* STC_TMDI_H */

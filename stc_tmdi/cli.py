@@ -1,0 +1,57 @@
+"""The `stc-tmdi` command: one subcommand per module stc_tmdi/cli_<name>.py.
+
+Each subcommand module defines HELP (one line), ``add_arguments(parser)`` and ``run(args) -> int``
+(the exit status).  Errors of stc_tmdi (StcError, DeckError) print as one clear line, exit 2.
+"""
+import argparse
+import importlib
+import sys
+
+from .errors import StcError
+
+SUBCOMMANDS = ["validate", "run", "verify", "tune", "convert", "plot"]
+
+
+def _load(name):
+    try:
+        return importlib.import_module(f"stc_tmdi.cli_{name}")
+    except ModuleNotFoundError as exc:
+        if exc.name == f"stc_tmdi.cli_{name}":
+            return None
+        raise
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(
+        prog="stc-tmdi",
+        description="OpenFAST-compatible Structural Control (StC) with the tuned mass damper inerter.")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in SUBCOMMANDS:
+        mod = _load(name)
+        if mod is None:
+            continue
+        p = sub.add_parser(name, help=mod.HELP, description=(mod.__doc__ or mod.HELP).strip(),
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+        mod.add_arguments(p)
+        p.set_defaults(_run=mod.run)
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "_run", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args._run(args) or 0)
+    except StcError as exc:
+        print(f"stc-tmdi {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"stc-tmdi {args.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,130 @@
+"""Plot channels of an OpenFAST output file (.out or .outb): time histories, or with --psd their
+power spectral densities (Welch, mean removed), one panel per channel, into a PNG (headless).
+
+Channels are matched case-insensitively and may be wildcards (TStC1_X*).  Examples:
+  stc-tmdi plot run.outb TStC1_XQ TStC1_XFInr -o run.png
+  stc-tmdi plot run.out 'TStC1_*Inr' --psd --tmin 100
+"""
+import difflib
+import fnmatch
+import os
+
+import numpy as np
+
+from .errors import StcError
+from .outfile import read_out
+
+HELP = "plot channels of a .out/.outb file: time histories or (--psd) spectra, to a PNG"
+
+
+def add_arguments(parser):
+    parser.add_argument("out", metavar="OUT", help="OpenFAST output file (.out text or .outb binary)")
+    parser.add_argument("channels", metavar="CHANNEL", nargs="+",
+                        help="channel names (case-insensitive; wildcards * and ? allowed)")
+    parser.add_argument("-o", "--output", metavar="PNG",
+                        help="image to write (default: OUT with .png, or _psd.png with --psd)")
+    parser.add_argument("--psd", action="store_true",
+                        help="plot power spectral densities (Welch, mean removed) instead of time histories")
+    parser.add_argument("--tmin", type=float, metavar="S", help="start of the time window (s)")
+    parser.add_argument("--tmax", type=float, metavar="S", help="end of the time window (s)")
+    parser.add_argument("--nperseg", type=int, metavar="N",
+                        help="Welch segment length in samples (default: about a quarter of the window)")
+    parser.add_argument("--dpi", type=int, default=120, help="image resolution (default 120)")
+
+
+def select_channels(names, requested, path="OUT"):
+    """Column indices of the requested channels (exact, case-insensitive, or wildcard patterns)."""
+    lower = [n.lower() for n in names]
+    chosen = []
+    for req in requested:
+        r = req.lower()
+        if any(ch in r for ch in "*?["):
+            hits = [i for i, n in enumerate(lower) if fnmatch.fnmatchcase(n, r) and i != 0]
+        else:
+            hits = [lower.index(r)] if r in lower else []
+        if not hits:
+            close = difflib.get_close_matches(r, lower, n=5, cutoff=0.5)
+            if close:
+                hint = "close matches: " + ", ".join(names[lower.index(c)] for c in close)
+            else:
+                shown = ", ".join(names[1:31]) + (", ..." if len(names) > 31 else "")
+                hint = f"channels: {shown}"
+            raise StcError(f"{path}: no channel {req!r}; {hint}")
+        chosen += [i for i in hits if i not in chosen]
+    return chosen
+
+
+def psd(t, x, nperseg=None):
+    """One-sided PSD of x(t) (Welch, Hann window, mean removed): ``(f, p)`` in Hz and units^2/Hz.
+
+    Default segment: a quarter of the record (at least 64 samples), so four-plus averages.
+    """
+    from scipy.signal import welch
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    dt = float(np.median(np.diff(t)))
+    nper = int(nperseg) if nperseg else min(len(t), max(64, len(t) // 4))
+    if not 8 <= nper <= len(t):
+        raise StcError(f"--nperseg must be 8..{len(t)} (samples in the window), got {nper}")
+    f, p = welch(x - x.mean(), fs=1.0 / dt, nperseg=nper)
+    return f, p
+
+
+def _default_output(out, want_psd):
+    stem = os.path.splitext(out)[0]
+    return stem + ("_psd.png" if want_psd else ".png")
+
+
+def run(args):
+    names, units, data, info = read_out(args.out, info=True)
+    cols = select_channels(names, args.channels, args.out)
+    t = data[:, 0]
+    keep = np.ones(len(t), dtype=bool)
+    if args.tmin is not None:
+        keep &= t >= args.tmin
+    if args.tmax is not None:
+        keep &= t <= args.tmax
+    t, data = t[keep], data[keep]
+    need = 16 if args.psd else 2
+    if len(t) < need:
+        raise StcError(f"{args.out}: {len(t)} samples in the time window; need at least {need}"
+                       + (" for a spectrum" if args.psd else ""))
+
+    # headless: a Figure with the Agg canvas, no pyplot and no display
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    n = len(cols)
+    fig = Figure(figsize=(8.0, 1.3 + 2.0 * n))
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
+    if args.psd:
+        for ax, c in zip(axes, cols):
+            f, p = psd(t, data[:, c], args.nperseg)
+            pos = f > 0
+            ax.loglog(f[pos], np.maximum(p[pos], np.finfo(float).tiny), lw=1.0)
+            ax.set_ylabel(f"{names[c]}\n({units[c]})\u00b2/Hz")
+            ax.grid(True, which="both", alpha=0.3)
+        axes[-1].set_xlabel("frequency (Hz)")
+        what = f"PSD (Welch, df = {f[1] - f[0]:.3g} Hz)"
+    else:
+        for ax, c in zip(axes, cols):
+            ax.plot(t, data[:, c], lw=1.0)
+            ax.set_ylabel(f"{names[c]}\n({units[c]})")
+            ax.grid(True, alpha=0.3)
+        axes[-1].set_xlabel(f"{names[0]} ({units[0]})")
+        what = "time histories"
+    title = f"{os.path.basename(args.out)}: {what}"
+    if info.get("description"):
+        title += f"\n{info['description'][:90]}"
+    if info.get("status", "").startswith("Status: INCOMPLETE"):
+        title += "\n(incomplete run)"
+    axes[0].set_title(title, fontsize=9)
+    fig.tight_layout()
+    png = args.output or _default_output(args.out, args.psd)
+    try:
+        fig.savefig(png, dpi=args.dpi)
+    except OSError as exc:
+        raise StcError(f"cannot write {png}: {exc.strerror or exc}") from None
+    print(f"wrote {png} ({n} channel{'s' if n > 1 else ''}, {len(t)} samples)")
+    return 0

@@ -1,0 +1,114 @@
+"""The cffi binding: C structs from numpy arrays without copies, status codes to exceptions.
+
+Deck fields arrive as a mapping by deck name (a dict, or a Deck through its ``fields()``) and are
+packed into the C struct ``StC_InputFile``; every validation rule lives in the C core
+(``StC_ValidateInputFile``), so Python and C callers get the same answer.
+"""
+import warnings
+
+import numpy as np
+
+from ._core import ffi, lib
+from ._registry import TYPES
+from .errors import StcError, StcWarning
+from .structs import MAX_POINTS, dtype
+
+MSG_LEN = lib.STC_MSG_LEN
+
+# Older or deck spellings of registry fields (stc-notes.md: both must be accepted).
+ALIASES = {"StC_XY_M": "StC_Omni_M", "PrescribedForcesCoord": "PrescribedForcesCoordSys",
+           "StC_Z_PreLd": "StC_Z_PreLdC"}
+
+# Defaults of fields a hand-written parameter dict leaves out (a deck gives them all).
+DEFAULTS = {"StC_Z_PreLdC": "none", "PrescribedForcesCoordSys": 1, "StC_SA_MODE": 1}
+
+_INPUT_FILE = {f[0]: f for f in TYPES["InputFile"]}
+
+
+def _check_layout():
+    """The numpy dtypes must be the C structs byte for byte (they are views, not copies)."""
+    for tname in TYPES:
+        c_size = ffi.sizeof(f"StC_{tname}")
+        if dtype(tname).itemsize != c_size:
+            raise ImportError(f"stc_tmdi: numpy layout of StC_{tname} ({dtype(tname).itemsize} bytes) "
+                              f"differs from C ({c_size} bytes); rebuild with `make`")
+
+
+_check_layout()
+
+
+def ptr(ctype, array):
+    """A C pointer to a numpy array's data (no copy; the caller keeps the array alive)."""
+    return ffi.cast(ctype, ffi.from_buffer(array))
+
+
+def message(buf):
+    return ffi.string(buf).decode("utf-8", "replace")
+
+
+def check(status, buf, what=""):
+    """Raise StcError for status >= 2, warn for status 1; returns the status."""
+    if status >= lib.STC_ERROR:
+        raise StcError(f"{what}{message(buf)}" if what else message(buf), status=status)
+    if status == lib.STC_WARNING:
+        for line in message(buf).splitlines():
+            warnings.warn(line, StcWarning, stacklevel=3)
+    return status
+
+
+def _as_fields(params):
+    return params.fields() if hasattr(params, "fields") and callable(params.fields) else dict(params)
+
+
+def pack_input_file(params):
+    """StC_InputFile (a one-element numpy record) from deck fields; returns (record, keep-alive)."""
+    fields = _as_fields(params)
+    rec = np.zeros(1, dtype=dtype("InputFile"))
+    keep = []
+    values = dict(DEFAULTS)
+    for key, value in fields.items():
+        name = ALIASES.get(key, key)
+        if name not in _INPUT_FILE:
+            raise StcError(f"unknown StC field {key!r}; fields are: {', '.join(_INPUT_FILE)}",
+                           field=key)
+        values[name] = value
+    for name, value in values.items():
+        ftype, dims = _INPUT_FILE[name][1], _INPUT_FILE[name][2]
+        try:
+            if name == "F_TBL":
+                table = np.ascontiguousarray(np.asarray(value, dtype=np.float64).reshape(-1, 6))
+                keep.append(table)
+                rec[0]["F_TBL"] = int(ffi.cast("uintptr_t", ffi.from_buffer(table))) if table.size else 0
+            elif ftype.upper().startswith("CHARACTER("):
+                rec[0][name] = str(value).encode()[: int(ftype[10:-1]) - 1]
+            elif dims:
+                vals = np.atleast_1d(np.asarray(value, dtype=np.int64 if ftype in ("IntKi", "LOGICAL")
+                                                else np.float64))
+                if vals.size > dims[0]:
+                    raise ValueError(f"at most {dims[0]} values")
+                rec[0][name][: vals.size] = vals
+            elif ftype == "LOGICAL":
+                rec[0][name] = 1 if bool(value) else 0
+            elif ftype == "IntKi":
+                if isinstance(value, float) and not value.is_integer():
+                    raise ValueError("not an integer")
+                rec[0][name] = int(value)
+            else:
+                rec[0][name] = float(value)
+        except (TypeError, ValueError) as exc:
+            raise StcError(f"{name}: {value!r} is not a valid {ftype} ({exc})", field=name) from None
+    if "F_TBL" in values and "NKInpSt" not in fields:
+        rec[0]["NKInpSt"] = len(keep[0]) if keep else 0
+    return rec, keep
+
+
+def validate_fields(params, n_points=1):
+    """Check deck fields with the C core's rules; returns the warnings, raises StcError(.field)."""
+    rec, keep = pack_input_file(params)
+    field = ffi.new("char[]", MSG_LEN)
+    msg = ffi.new("char[]", MSG_LEN)
+    status = lib.StC_ValidateInputFile(ptr("StC_InputFile *", rec), int(n_points), field, msg)
+    del keep
+    if status >= lib.STC_ERROR:
+        raise StcError(message(msg), status=status, field=message(field))
+    return message(msg).splitlines() if status == lib.STC_WARNING else []

@@ -1,0 +1,33 @@
+"""Exceptions of stc_tmdi: every one says what was wrong and where."""
+
+
+class StcError(Exception):
+    """An error reported by the C core (status >= 2) or by the Python layer around it.
+
+    Attributes: ``status`` (the C status code, or None), ``field`` (the deck field to blame, or "").
+    """
+
+    def __init__(self, message, status=None, field=""):
+        super().__init__(message)
+        self.status = status
+        self.field = field
+
+
+class DeckError(StcError):
+    """A deck (StC input file) that cannot be read or fails validation.
+
+    Attributes: ``path``, ``line`` (1-based, or None), ``field`` and ``expected``.
+    The message reads ``path:line: field: what was found; expected ...``.
+    """
+
+    def __init__(self, path, line, field, message, expected=""):
+        where = f"{path}:{line}" if line else f"{path}"
+        text = f"{where}: {field}: {message}" if field else f"{where}: {message}"
+        if expected:
+            text += f"; expected {expected}"
+        super().__init__(text, field=field)
+        self.path, self.line, self.expected = path, line, expected
+
+
+class StcWarning(UserWarning):
+    """A warning from the C core or the deck reader (the run goes on)."""

@@ -1,0 +1,278 @@
+"""``Model``: one StC instance (a deck on ``n_points`` mesh points) running in the C core.
+
+Per-step calls mirror OpenFAST's framework routines; ``simulate`` runs a whole prescribed history
+in C.  All arrays are numpy float64 and go to C without copies when they already have the C
+layout (C-contiguous, float64).
+"""
+import warnings
+
+import numpy as np
+
+from . import core
+from ._core import ffi, lib
+from .errors import StcError, StcWarning
+from .inputs import FIELDS, Inputs
+from .structs import MAX_POINTS, dtype
+
+METHODS = {"rk4": lib.STC_METHOD_RK4, "abm4": lib.STC_METHOD_ABM4}
+
+# Python name -> C field of StC_OutputType
+OUTPUT_FIELDS = {
+    "force_p": "ForceP", "moment_p": "MomentP", "force_t": "ForceT", "moment_t": "MomentT",
+    "force_p_local": "ForcePLocal", "moment_p_local": "MomentPLocal", "force_t_local": "ForceTLocal",
+    "inerter_force": "InerterForce", "inerter_rel_acc": "InerterRelAcc",
+    "meas_disp": "MeasDisp", "meas_vel": "MeasVel",
+}
+
+
+class Outputs:
+    """Outputs of one evaluation or a history: numpy views into the C output records.
+
+    force_p, moment_p, force_t, moment_t: loads on the structure at P and T, global (N, N-m);
+    force_p_local, moment_p_local, force_t_local: the same in the local frame; inerter_force:
+    per axis, local (N); inerter_rel_acc: xdd + xdd_P - xdd_T per axis (m/s^2); meas_disp,
+    meas_vel: the mass motion relative to P (m, m/s).  Shapes (..., n_points, 3).
+    """
+
+    def __init__(self, records, t=None, x=None):
+        self.records = records
+        if t is not None:
+            self.t = t
+        if x is not None:
+            self.x = x
+        for name, cname in OUTPUT_FIELDS.items():
+            setattr(self, name, records[cname])
+
+    def __repr__(self):
+        return f"<Outputs shape={self.records.shape}>"
+
+
+class SimResult(Outputs):
+    """Result of ``Model.simulate``: ``t`` (n_keep,), ``x`` (n_keep, n_points, 6) and the outputs."""
+
+
+class Model:
+    """An StC instance in the C core.
+
+    Parameters
+    ----------
+    params : dict or Deck
+        Deck fields by name (``StC_X_M``, ``StC_X_b``, ...; current mode codes), or a Deck.
+    n_points : int
+        Mesh points (1, or one per blade), at most ``STC_MAX_POINTS``.
+    gravity : 3 floats
+        Gravitational acceleration in the global frame (m/s^2).
+    ref_pos, ref_orient : arrays (n_points, 3) and (n_points, 3, 3), optional
+        Reference position (m) and orientation of each mesh point's component origin, for the node
+        positions reported in ``ref_pos_p`` and ``ref_pos_t``.
+    """
+
+    def __init__(self, params, n_points=1, gravity=(0.0, 0.0, -9.80665), ref_pos=None,
+                 ref_orient=None):
+        n_points = int(n_points)
+        if not 1 <= n_points <= MAX_POINTS:
+            raise StcError(f"n_points = {n_points}; expected 1 to {MAX_POINTS}")
+        self.n_points = n_points
+        inp, self._keep = core.pack_input_file(params)
+        init = np.zeros(1, dtype=dtype("InitInputType"))
+        init[0]["NumMeshPts"] = n_points
+        init[0]["Gravity"] = _vector(gravity, "gravity")
+        init[0]["InitRefOrient"][:] = np.eye(3)
+        if ref_pos is not None:
+            init[0]["InitRefPos"][:n_points] = np.asarray(ref_pos, float).reshape(n_points, 3)
+        if ref_orient is not None:
+            init[0]["InitRefOrient"][:n_points] = np.asarray(ref_orient, float).reshape(n_points, 3, 3)
+        self._inp = inp
+        self.p = np.zeros(1, dtype=dtype("ParameterType"))
+        self.x0 = np.zeros((n_points, 6))
+        self.other = np.zeros(n_points, dtype=dtype("OtherStateType"))
+        self.misc = np.zeros(n_points, dtype=dtype("MiscVarType"))
+        initout = np.zeros(1, dtype=dtype("InitOutputType"))
+        msg = ffi.new("char[]", core.MSG_LEN)
+        status = lib.StC_Init(core.ptr("StC_InputFile *", inp), core.ptr("StC_InitInputType *", init),
+                              self._p, core.ptr("StC_ContinuousStateType *", self.x0),
+                              core.ptr("StC_OtherStateType *", self.other),
+                              core.ptr("StC_InitOutputType *", initout), msg)
+        self.warnings = core.message(msg).splitlines() if status == lib.STC_WARNING else []
+        core.check(status, msg)
+        self.num_nodes = int(initout[0]["NumNodes"])
+        self.ref_pos_p = initout[0]["RefPosP"][:n_points].copy()
+        self.ref_pos_t = initout[0]["RefPosT"][:n_points].copy() if self.num_nodes == 2 else None
+        self._msg = msg
+
+    @property
+    def _p(self):
+        return core.ptr("StC_ParameterType *", self.p)
+
+    # -- parameters ---------------------------------------------------------------------------
+    @property
+    def is_tmdi(self):
+        return self.num_nodes == 2
+
+    def _param(self, name):
+        return self.p[0][name].copy()
+
+    mass = property(lambda self: self._param("M"), doc="mass per axis (kg)")
+    inertance = property(lambda self: self._param("B"), doc="inertance per axis (kg)")
+    stiffness = property(lambda self: self._param("K"), doc="stiffness per axis (N/m)")
+    damping = property(lambda self: self._param("C"), doc="damping per axis (N s/m)")
+    dof = property(lambda self: self._param("DOF").astype(bool), doc="enabled axes")
+    t_offset = property(lambda self: self._param("T_offset"), doc="T relative to P, local (m)")
+
+    # -- per-step routines --------------------------------------------------------------------
+    def _states(self, x, name="x"):
+        x = np.ascontiguousarray(x, dtype=np.float64)
+        if x.shape == (6,) and self.n_points == 1:
+            x = x.reshape(1, 6)
+        if x.shape != (self.n_points, 6):
+            raise StcError(f"{name}: shape {x.shape}; expected ({self.n_points}, 6) "
+                           "(x, xd, y, yd, z, zd per mesh point)")
+        return x
+
+    def _inputs(self, u):
+        if not isinstance(u, Inputs) or u.n_times is not None:
+            raise StcError("u: expected stc_tmdi.Inputs of one time level, "
+                           f"got {type(u).__name__}" + ("" if not isinstance(u, Inputs) else " history"))
+        if u.n_points != self.n_points:
+            raise StcError(f"u: {u.n_points} mesh points; the model has {self.n_points}")
+        return core.ptr("StC_InputType *", u.struct)
+
+    def deriv(self, x, u, t=0.0):
+        """dx/dt (n_points, 6) of Eqs. 19-22 at states x (n_points, 6) and inputs u (Inputs)."""
+        x = self._states(x)
+        dxdt = np.empty_like(x)
+        status = lib.StC_CalcContStateDeriv(float(t), self._inputs(u), self._p,
+                                            core.ptr("StC_ContinuousStateType *", x),
+                                            core.ptr("StC_MiscVarType *", self.misc),
+                                            core.ptr("StC_ContinuousStateType *", dxdt), self._msg)
+        core.check(status, self._msg)
+        return dxdt
+
+    def output(self, x, u, t=0.0):
+        """Loads at P (Eq. 23) and T (Eq. 24) and the inerter force: an ``Outputs``."""
+        x = self._states(x)
+        y = np.zeros(self.n_points, dtype=dtype("OutputType"))
+        status = lib.StC_CalcOutput(float(t), self._inputs(u), self._p,
+                                    core.ptr("StC_ContinuousStateType *", x),
+                                    core.ptr("StC_MiscVarType *", self.misc),
+                                    core.ptr("StC_OutputType *", y), self._msg)
+        core.check(status, self._msg)
+        return Outputs(y)
+
+    def update_states(self, t, dt, x, u_levels, u_times, method="rk4", interp_order=1):
+        """Advance x (n_points, 6) in place from t to t + dt (s) with OpenFAST's input levels.
+
+        u_levels: list of one-level Inputs at u_times (s), interpolated at interp_order 1 or 2.
+        method "abm4" keeps its derivative history in ``self.other`` (reset by ``reset_history``).
+        """
+        x = np.asarray(x)
+        if x.dtype != np.float64 or not x.flags.c_contiguous or x.shape != (self.n_points, 6):
+            raise StcError(f"x: expected a C-contiguous float64 array ({self.n_points}, 6) to update "
+                           "in place")
+        levels = np.concatenate([self._level(u) for u in u_levels])
+        times = np.ascontiguousarray(u_times, dtype=np.float64)
+        if len(times) != len(u_levels):
+            raise StcError(f"u_times: {len(times)} times for {len(u_levels)} input levels")
+        status = lib.StC_UpdateStates(float(t), float(dt), core.ptr("StC_InputType *", levels),
+                                      core.ptr("double *", times), len(u_levels), int(interp_order),
+                                      _method(method), self._p,
+                                      core.ptr("StC_ContinuousStateType *", x),
+                                      core.ptr("StC_OtherStateType *", self.other),
+                                      core.ptr("StC_MiscVarType *", self.misc), self._msg)
+        core.check(status, self._msg)
+        return x
+
+    def _level(self, u):
+        self._inputs(u)
+        return u.struct
+
+    def reset_history(self):
+        """Forget the ABM4 derivative history (after a change of step)."""
+        self.other[:] = 0
+
+    # -- a whole history ----------------------------------------------------------------------
+    def simulate(self, t, u, x0=None, method="rk4", interp_order=1, every=1, samples_per_step=1):
+        """Run a prescribed input history in C.
+
+        Parameters
+        ----------
+        t : array (n_times,)
+            Uniform sample times (s).  With ``samples_per_step=2`` the step is 2 (t[1] - t[0]) and
+            every RK4 stage time is a sample (n_times odd).
+        u : Inputs with ``n_times`` samples
+            Fields not given are zeros (identity for orientations).
+        x0 : array (n_points, 6), optional
+            Initial states; default the deck's.
+        method : "rk4" or "abm4"
+        interp_order : 1 (linear) or 2 (quadratic) input interpolation inside a step.
+        every : int
+            Keep every ``every``-th step (memory grows with the records kept).
+
+        Returns a ``SimResult``: t, x and the outputs of ``output`` with a leading record axis.
+        """
+        t = np.ascontiguousarray(t, dtype=np.float64)
+        if t.ndim != 1 or len(t) < 2:
+            raise StcError(f"t: expected at least two sample times, got shape {t.shape}")
+        if not np.all(np.isfinite(t)):
+            raise StcError(f"t: sample {int(np.argmin(np.isfinite(t)))} is not finite")
+        dt = (t[-1] - t[0]) / (len(t) - 1)
+        steps = np.diff(t)
+        bad = np.nonzero(np.abs(steps - dt) > 1e-6 * max(abs(dt), 1e-300) + 1e-12 * np.abs(t[1:]))[0]
+        if not dt > 0 or len(bad):
+            k = int(bad[0]) + 1 if len(bad) else 1
+            raise StcError(f"t: samples must be uniform and increasing; t[{k}] - t[{k - 1}] = "
+                           f"{t[k] - t[k - 1]:.9g} s, expected {dt:.9g} s")
+        if not isinstance(u, Inputs) or u.n_times is None:
+            raise StcError("u: expected stc_tmdi.Inputs(n_points, n_times=len(t))")
+        if u.n_points != self.n_points or u.n_times != len(t):
+            raise StcError(f"u: {u.n_times} samples of {u.n_points} mesh points; expected {len(t)} "
+                           f"samples of {self.n_points}")
+        every = int(every)
+        n_keep = lib.StC_NumKept(len(t), int(samples_per_step), every)
+        if n_keep < 1:
+            raise StcError(f"every = {every}, samples_per_step = {samples_per_step} with {len(t)} "
+                           "samples: expected every >= 1 and, with 2 samples per step, an odd count")
+        arrays = u.series_arrays()
+        for name, arr in arrays.items():
+            if not np.all(np.isfinite(arr)):
+                k = int(np.nonzero((~np.isfinite(arr.reshape(len(t), -1))).any(axis=1))[0][0])
+                raise StcError(f"u.{name}: sample {k} (t = {t[k]:.9g} s) is not finite")
+        series = ffi.new("StC_InputSeriesType *")
+        series.n_times = len(t)
+        series.t0 = float(t[0])
+        series.dt = float(dt)
+        for name, arr in arrays.items():
+            setattr(series, name, core.ptr("double *", arr))
+        x0p = ffi.NULL
+        if x0 is not None:
+            x0 = self._states(x0, "x0")
+            x0p = core.ptr("StC_ContinuousStateType *", x0)
+        t_out = np.empty(n_keep)
+        x_out = np.empty((n_keep, self.n_points, 6))
+        y_out = np.zeros((n_keep, self.n_points), dtype=dtype("OutputType"))
+        status = lib.StC_Simulate(self._p, series, x0p, _method(method), int(interp_order),
+                                  int(samples_per_step), every, core.ptr("double *", t_out),
+                                  core.ptr("StC_ContinuousStateType *", x_out),
+                                  core.ptr("StC_OutputType *", y_out),
+                                  core.ptr("StC_OtherStateType *", self.other),
+                                  core.ptr("StC_MiscVarType *", self.misc), self._msg)
+        core.check(status, self._msg, "simulate: ")
+        return SimResult(y_out, t=t_out, x=x_out)
+
+    def __repr__(self):
+        kind = "TMDI" if self.is_tmdi else "TMD"
+        return f"<stc_tmdi.Model {kind}, mode {int(self.p[0]['StC_DOF_MODE'])}, {self.n_points} point(s)>"
+
+
+def _vector(v, name):
+    v = np.asarray(v, dtype=np.float64).reshape(-1)
+    if v.shape != (3,) or not np.all(np.isfinite(v)):
+        raise StcError(f"{name}: expected three finite numbers, got {v!r}")
+    return v
+
+
+def _method(method):
+    try:
+        return METHODS[str(method).lower()]
+    except KeyError:
+        raise StcError(f"method {method!r}; expected 'rk4' or 'abm4'") from None

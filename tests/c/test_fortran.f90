@@ -1,0 +1,89 @@
+! Fortran test program: a coupled-solver-style caller of the C ABI through the bind(C) types.
+! Checks the TMDI derivative against Eq. 7 and the load at T against Eq. 24, and that a rotated
+! orientation passed column-major arrives right.
+program test_fortran
+   use, intrinsic :: iso_c_binding
+   use stc_types
+   use stc_tmdi_shim
+   implicit none
+   type(StC_InputFile) :: inp
+   type(StC_InitInputType) :: init
+   type(StC_ParameterType) :: p
+   type(StC_ContinuousStateType) :: x(1), dxdt(1)
+   type(StC_OtherStateType) :: other(1)
+   type(StC_InitOutputType) :: initout
+   type(StC_MiscVarType) :: m(1)
+   type(StC_InputType) :: u(1)
+   type(StC_OutputType) :: y(1)
+   character(kind=c_char) :: msg(STC_MSG_LEN)
+   real(c_double) :: r(3, 3), expected, mx, bx, kx, cx, ang
+   integer :: passed, failed, status
+
+   passed = 0; failed = 0
+   mx = 322.2d0; bx = 322.2d3; kx = 399.04d3; cx = 42.225d3
+   inp = StC_InputFile(Echo=0, StC_DOF_MODE=DOFMode_Indept, StC_X_DOF=1, StC_Y_DOF=0, StC_Z_DOF=0, &
+                       StC_P_X=0d0, StC_P_Y=0d0, StC_P_Z=0d0, StC_T_X=0d0, StC_T_Y=0d0, StC_T_Z=-28.9d0, &
+                       StC_X_DSP=0d0, StC_Y_DSP=0d0, StC_Z_DSP=0d0, StC_Z_PreLdC=c_null_char, &
+                       StC_X_PSP=0d0, StC_X_NSP=0d0, StC_Y_PSP=0d0, StC_Y_NSP=0d0, StC_Z_PSP=0d0, StC_Z_NSP=0d0, &
+                       StC_X_M=mx, StC_Y_M=0d0, StC_Z_M=0d0, StC_Omni_M=0d0, StC_X_K=kx, StC_Y_K=0d0, &
+                       StC_Z_K=0d0, StC_X_C=cx, StC_Y_C=0d0, StC_Z_C=0d0, StC_X_b=bx, StC_Y_b=0d0, StC_Z_b=0d0, &
+                       StC_X_KS=0d0, StC_Y_KS=0d0, StC_Z_KS=0d0, StC_X_CS=0d0, StC_Y_CS=0d0, StC_Z_CS=0d0, &
+                       Use_F_TBL=0, NKInpSt=0, F_TBL=c_null_ptr, StC_CMODE=0, StC_CChan=0, StC_SA_MODE=1, &
+                       StC_X_C_HIGH=0d0, StC_X_C_LOW=0d0, StC_Y_C_HIGH=0d0, StC_Y_C_LOW=0d0, StC_Z_C_HIGH=0d0, &
+                       StC_Z_C_LOW=0d0, StC_X_C_BRAKE=0d0, StC_Y_C_BRAKE=0d0, StC_Z_C_BRAKE=0d0, L_X=0d0, &
+                       B_X=0d0, area_X=0d0, area_ratio_X=0d0, headLossCoeff_X=0d0, rho_X=0d0, L_Y=0d0, B_Y=0d0, &
+                       area_Y=0d0, area_ratio_Y=0d0, headLossCoeff_Y=0d0, rho_Y=0d0, PrescribedForcesCoordSys=1, &
+                       PrescribedForcesFile=c_null_char)
+   call stc_set_string(inp%StC_Z_PreLdC, "none")
+   init%NumMeshPts = 1
+   init%Gravity = [0d0, 0d0, -9.80665d0]
+   init%InitRefPos = 0d0
+   init%InitRefOrient = 0d0
+   call stc_set_orientation(init%InitRefOrient(:, :, 1), reshape([1d0, 0d0, 0d0, 0d0, 1d0, 0d0, 0d0, 0d0, 1d0], [3, 3]))
+   status = StC_Init(inp, init, p, x, other, initout, msg)
+   call check(status == STC_OK, "StC_Init: "//trim(stc_message(msg)))
+   call check(initout%NumNodes == 2, "two nodes for a TMDI")
+   call check(abs(initout%RefPosT(3, 1) + 28.9d0) < 1d-12, "node T 28.9 m below P")
+
+   ! P rotated 30 degrees about global z; acceleration of P along global x, of T along global y
+   ang = acos(-1d0) / 6d0
+   r = reshape([cos(ang), -sin(ang), 0d0, sin(ang), cos(ang), 0d0, 0d0, 0d0, 1d0], [3, 3])  ! columns
+   u(1)%P%TranslationDisp = 0d0; u(1)%P%TranslationVel = 0d0; u(1)%P%RotationVel = 0d0
+   u(1)%P%RotationAcc = 0d0; u(1)%T = u(1)%P
+   u(1)%CmdStiff = 0d0; u(1)%CmdDamp = 0d0; u(1)%CmdBrake = 0d0; u(1)%CmdForce = 0d0; u(1)%CmdMoment = 0d0
+   call stc_set_orientation(u(1)%P%Orientation, r)
+   call stc_set_orientation(u(1)%T%Orientation, r)
+   u(1)%P%TranslationAcc = [1d0, 0d0, 0d0]
+   u(1)%T%TranslationAcc = [0d0, 2d0, 0d0]
+   x(1)%StC_x = [0.1d0, 0.2d0, 0d0, 0d0, 0d0, 0d0]
+   status = StC_CalcContStateDeriv(0d0, u, p, x, m, dxdt, msg)
+   call check(status == STC_OK, "deriv: "//trim(stc_message(msg)))
+   ! local x of P's and T's accelerations: R a with R(1,:) = (cos, sin, 0)
+   expected = (-kx * 0.1d0 - cx * 0.2d0 - mx * cos(ang) - bx * (cos(ang) - 2d0 * sin(ang))) / (mx + bx)  ! Eq. 7
+   call check(abs(dxdt(1)%StC_x(2) - expected) < 1d-12 * abs(expected), "Eq. 7 through Fortran")
+   status = StC_CalcOutput(0d0, u, p, x, m, y, msg)
+   call check(status == STC_OK, "output")
+   expected = bx * (dxdt(1)%StC_x(2) + cos(ang) - 2d0 * sin(ang))  ! Eq. 24, local x
+   call check(abs(y(1)%InerterForce(1) - expected) < 1d-9 * abs(expected), "Eq. 24 through Fortran")
+   call check(abs(y(1)%ForceT(1) - cos(ang) * expected) < 1d-9 * abs(expected), "load at T, global x")
+   call check(abs(y(1)%ForceT(2) - sin(ang) * expected) < 1d-9 * abs(expected), "load at T, global y")
+
+   inp%StC_X_b = -1d0
+   status = StC_Init(inp, init, p, x, other, initout, msg)
+   call check(status == STC_ERROR .and. index(stc_message(msg), "StC_X_b") > 0, "negative inertance refused")
+
+   print '(a, i0, a, i0, a)', "Fortran shim tests: ", passed, " passed, ", failed, " failed"
+   if (failed > 0) error stop 1
+
+contains
+   subroutine check(ok, what)
+      logical, intent(in) :: ok
+      character(len=*), intent(in) :: what
+      if (ok) then
+         passed = passed + 1
+      else
+         failed = failed + 1
+         print '(a, a)', "FAIL: ", trim(what)
+      end if
+   end subroutine
+end program test_fortran

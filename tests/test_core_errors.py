@@ -1,0 +1,133 @@
+"""Bad input never crashes the core: it raises StcError naming the field or the sample."""
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import stc_tmdi as st
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+GOOD = dict(StC_DOF_MODE=1, StC_X_DOF=True, StC_X_M=322.2, StC_X_K=399.04e3, StC_X_C=42.225e3,
+            StC_X_b=322.2e3, StC_T_Z=-28.9)
+
+
+@pytest.mark.parametrize("change, field, words", [
+    (dict(StC_X_b=-1.0), "StC_X_b", "expected >= 0"),
+    (dict(StC_X_M=0.0), "StC_X_M", "expected > 0"),
+    (dict(StC_X_K=-5.0), "StC_X_K", "expected > 0"),
+    (dict(StC_X_C=float("nan")), "StC_X_C", "not a finite number"),
+    (dict(StC_DOF_MODE=4), "StC_DOF_MODE", "unknown DOF mode 4"),
+    (dict(StC_CMODE=4), "StC_CMODE", "Simulink"),
+    (dict(StC_CMODE=2), "StC_CMODE", "unknown control mode"),
+    (dict(StC_CMODE=1, StC_SA_MODE=9), "StC_SA_MODE", "expected 1 to 5"),
+    (dict(StC_CMODE=5, StC_CChan=[11]), "StC_CChan", "expected 0 to 10"),
+    (dict(StC_DOF_MODE=5, StC_CMODE=5), "StC_CMODE", "needs StC_DOF_MODE 1, 2, 3 or 7"),
+    (dict(StC_DOF_MODE=7, StC_CMODE=0), "StC_CMODE", "needs StC_CMODE 3 or 5"),
+    (dict(StC_DOF_MODE=7, StC_CMODE=5, StC_CChan=[1], PrescribedForcesCoordSys=2),
+     "PrescribedForcesCoordSys", "global"),
+    (dict(StC_Z_PreLd="heavy"), "StC_Z_PreLd", "gravity"),
+    (dict(StC_DOF_MODE=2, StC_Omni_M=0.0), "StC_Omni_M", "expected > 0"),
+    (dict(StC_DOF_MODE=3, StC_Omni_M=5.0, StC_Y_K=1.0, StC_Z_K=0.0), "StC_Z_K", "expected > 0"),
+    (dict(StC_X_PSP=-1.0, StC_X_NSP=1.0), "StC_X_PSP", "below the negative stop"),
+    (dict(Use_F_TBL=True, F_TBL=np.zeros((1, 6))), "NKInpSt", "at least 2"),
+])
+def test_validation_rules_name_the_field(change, field, words):
+    params = dict(GOOD, **change)
+    with pytest.raises(st.StcError) as exc:
+        st.validate_fields(params)
+    assert exc.value.field == field
+    assert words in str(exc.value)
+    with pytest.raises(st.StcError):
+        st.Model(params)
+
+
+def test_validation_warnings():
+    warnings = st.validate_fields(dict(GOOD, StC_CMODE=5, StC_CChan=[0, 2, 2]), n_points=3)
+    assert any("no control force" in w for w in warnings)
+    assert any("share control channel 2" in w for w in warnings)
+
+
+def test_modes_without_equations_are_refused_at_init_with_a_reason():
+    params = dict(GOOD, StC_DOF_MODE=2, StC_Omni_M=100.0, StC_Y_K=1e3)
+    st.validate_fields(params)  # validates (raises nothing) ...
+    with pytest.raises(st.StcError, match="not in this core yet"):
+        st.Model(params)  # ... but has no equations here yet
+
+
+def test_unknown_field_and_bad_types():
+    with pytest.raises(st.StcError, match="unknown StC field 'StC_X_Mass'"):
+        st.Model(dict(GOOD, StC_X_Mass=1.0))
+    with pytest.raises(st.StcError, match="StC_X_M"):
+        st.Model(dict(GOOD, StC_X_M="heavy"))
+    with pytest.raises(st.StcError, match="n_points"):
+        st.Model(GOOD, n_points=0)
+    with pytest.raises(st.StcError, match="n_points"):
+        st.Model(GOOD, n_points=99)
+    with pytest.raises(st.StcError, match="gravity"):
+        st.Model(GOOD, gravity=(0, 0))
+
+
+def test_nan_inputs_raise_with_the_field_and_time():
+    model = st.Model(GOOD)
+    u = st.Inputs(1)
+    u.acc_t = [np.nan, 0, 0]
+    with pytest.raises(st.StcError, match="T TranslationAcc is not finite"):
+        model.deriv(np.zeros((1, 6)), u)
+    with pytest.raises(st.StcError, match="not finite"):
+        model.output(np.zeros((1, 6)), u)
+    x = np.zeros((1, 6))
+    x[0, 1] = np.inf
+    with pytest.raises(st.StcError, match="state"):
+        model.deriv(x, st.Inputs(1))
+    t = np.arange(10) * 0.1
+    us = st.Inputs(1, n_times=10)
+    us.acc_p = np.zeros((10, 1, 3))
+    us.acc_p[4, 0, 0] = np.nan
+    with pytest.raises(st.StcError, match=r"u.acc_p: sample 4 \(t = 0.4 s\)"):
+        model.simulate(t, us)
+
+
+def test_empty_and_mismatched_arrays():
+    model = st.Model(GOOD)
+    with pytest.raises(st.StcError, match="shape"):
+        model.deriv(np.zeros((2, 6)), st.Inputs(1))
+    with pytest.raises(st.StcError, match="shape"):
+        model.deriv(np.zeros((0,)), st.Inputs(1))
+    with pytest.raises(st.StcError, match="mesh points"):
+        model.deriv(np.zeros((1, 6)), st.Inputs(2))
+    with pytest.raises(st.StcError, match="at least two"):
+        model.simulate(np.zeros(0), st.Inputs(1, n_times=1))
+    with pytest.raises(st.StcError, match="samples"):
+        model.simulate(np.arange(5) * 0.1, st.Inputs(1, n_times=4))
+    with pytest.raises(st.StcError, match="uniform"):
+        model.simulate(np.array([0, 0.1, 0.3]), st.Inputs(1, n_times=3))
+    with pytest.raises(st.StcError, match="uniform"):
+        model.simulate(np.array([0, -0.1, -0.2]), st.Inputs(1, n_times=3))
+    with pytest.raises(st.StcError, match="method"):
+        model.simulate(np.arange(3) * 0.1, st.Inputs(1, n_times=3), method="euler")
+    with pytest.raises(st.StcError, match="interp_order"):
+        model.simulate(np.arange(3) * 0.1, st.Inputs(1, n_times=3), interp_order=3)
+    with pytest.raises(st.StcError, match="every"):
+        model.simulate(np.arange(3) * 0.1, st.Inputs(1, n_times=3), every=0)
+    with pytest.raises(st.StcError, match="odd"):
+        model.simulate(np.arange(4) * 0.1, st.Inputs(1, n_times=4), samples_per_step=2)
+    u = st.Inputs(1, n_times=3)
+    with pytest.raises(st.StcError, match="does not fit"):
+        u.acc_p = np.zeros((4, 1, 3))
+    with pytest.raises(AttributeError, match="no field"):
+        u.acc = 1.0
+
+
+def test_generated_files_are_up_to_date_with_the_registry():
+    out = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "regen.py"), "--check"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_generated_files_say_so_on_their_first_line():
+    for path in ("csrc/stc_types.h", "csrc/stc_types.f90", "stc_tmdi/_registry.py"):
+        with open(os.path.join(ROOT, path)) as fh:
+            first = fh.readline()
+        assert "generated by tools/regen.py" in first and "make regen" in first, path
