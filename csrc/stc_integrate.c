@@ -89,18 +89,17 @@ typedef struct {
     StC_InputType ui[STC_MAX_POINTS];
 } step_ctx;
 
-/* Inputs at tau: a copy when tau is one of the levels (every RK4 stage but the middle one);
- * "is" allows for the rounding of t + dt against the level's own time. */
-static void inputs_at(const step_ctx *c, double tau, StC_InputType *out)
+/* Inputs at tau: the level itself when tau is one of the levels (every RK4 stage but the middle
+ * one; "is" allows for the rounding of t + dt against the level's own time), else interpolated
+ * into the context's work array. */
+static const StC_InputType *inputs_at(step_ctx *c, double tau)
 {
     const int np = c->p->NumMeshPts;
     const double tol = 1e-9 * fabs(c->times[1] - c->times[0]);
     for (int k = 0; k < c->n; ++k)
-        if (fabs(tau - c->times[k]) <= tol) {
-            memcpy(out, &c->u[k * np], np * sizeof *out);
-            return;
-        }
-    interp_inputs(c->p, c->u, c->times, c->n, tau, out);
+        if (fabs(tau - c->times[k]) <= tol) return &c->u[k * np];
+    interp_inputs(c->p, c->u, c->times, c->n, tau, c->ui);
+    return c->ui;
 }
 
 static int eval(const step_ctx *c, double tau, const StC_InputType *ui, const double (*x)[6],
@@ -121,19 +120,17 @@ static int rk4(step_ctx *c, double t, double dt, double (*x)[6], const double (*
     double k1[STC_MAX_POINTS][6], k2[STC_MAX_POINTS][6], k3[STC_MAX_POINTS][6],
         k4[STC_MAX_POINTS][6], xt[STC_MAX_POINTS][6];
     int s;
+    const StC_InputType *ui;
     if (k1_given) memcpy(k1, k1_given, np * sizeof k1[0]);
-    else {
-        inputs_at(c, t, c->ui);
-        if ((s = eval(c, t, c->ui, (const double(*)[6])x, k1, msg))) return s;
-    }
-    inputs_at(c, t + 0.5 * dt, c->ui);  /* one interpolation serves both middle stages */
+    else if ((s = eval(c, t, inputs_at(c, t), (const double(*)[6])x, k1, msg))) return s;
+    ui = inputs_at(c, t + 0.5 * dt);  /* one interpolation serves both middle stages */
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + 0.5 * dt * k1[i][e];
-    if ((s = eval(c, t + 0.5 * dt, c->ui, (const double(*)[6])xt, k2, msg))) return s;
+    if ((s = eval(c, t + 0.5 * dt, ui, (const double(*)[6])xt, k2, msg))) return s;
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + 0.5 * dt * k2[i][e];
-    if ((s = eval(c, t + 0.5 * dt, c->ui, (const double(*)[6])xt, k3, msg))) return s;
-    inputs_at(c, t + dt, c->ui);
+    if ((s = eval(c, t + 0.5 * dt, ui, (const double(*)[6])xt, k3, msg))) return s;
+    ui = inputs_at(c, t + dt);
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + dt * k3[i][e];
-    if ((s = eval(c, t + dt, c->ui, (const double(*)[6])xt, k4, msg))) return s;
+    if ((s = eval(c, t + dt, ui, (const double(*)[6])xt, k4, msg))) return s;
     for (int i = 0; i < np; ++i)
         for (int e = 0; e < 6; ++e)
             x[i][e] += dt / 6.0 * (k1[i][e] + 2.0 * k2[i][e] + 2.0 * k3[i][e] + k4[i][e]);
@@ -148,8 +145,7 @@ static int abm4(step_ctx *c, double t, double dt, double (*x)[6], StC_OtherState
     const int np = c->p->NumMeshPts;
     double f0[STC_MAX_POINTS][6];
     int s;
-    inputs_at(c, t, c->ui);
-    if ((s = eval(c, t, c->ui, (const double(*)[6])x, f0, msg))) return s;
+    if ((s = eval(c, t, inputs_at(c, t), (const double(*)[6])x, f0, msg))) return s;
     for (int i = 0; i < np; ++i) {
         StC_OtherStateType *o = &other[i];
         memmove(o->xdot_hist[1], o->xdot_hist[0], 3 * sizeof o->xdot_hist[0]);
@@ -164,8 +160,7 @@ static int abm4(step_ctx *c, double t, double dt, double (*x)[6], StC_OtherState
         for (int e = 0; e < 6; ++e)
             xp[i][e] = x[i][e] + dt / 24.0 * (55.0 * h[0][e] - 59.0 * h[1][e] + 37.0 * h[2][e] - 9.0 * h[3][e]);
     }
-    inputs_at(c, t + dt, c->ui);
-    if ((s = eval(c, t + dt, c->ui, (const double(*)[6])xp, fp, msg))) return s;
+    if ((s = eval(c, t + dt, inputs_at(c, t + dt), (const double(*)[6])xp, fp, msg))) return s;
     for (int i = 0; i < np; ++i) {
         const double (*h)[6] = (const double(*)[6])other[i].xdot_hist;
         for (int e = 0; e < 6; ++e)

@@ -31,8 +31,8 @@ static double table_force(const StC_ParameterType *p, int j, double q)
 }
 
 /* Local-frame kinematics, control and the forces on the mass (fills m). */
-static void local_terms(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
-                        StC_MiscVarType *m)
+static void local_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                        const double *restrict x, StC_MiscVarType *restrict m)
 {
     const double (*R)[3] = u->P.Orientation;
     stc_matvec(R, p->Gravity, m->a_G);
@@ -68,10 +68,10 @@ static double centripetal(const double w[3], int j)
     return a * a + b * b;
 }
 
-/* Local terms (into m) and the mass accelerations qdd (Eqs. 7, 12, 17) of one mesh point; m is a
- * caller's local variable, so the compiler knows no store aliases the inputs. */
-static int point_terms(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
-                       StC_MiscVarType *m, double qdd[3])
+/* Local terms (into m) and the mass accelerations qdd (Eqs. 7, 12, 17) of one mesh point; restrict:
+ * no store into m aliases the inputs, so they stay in registers. */
+static int point_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                       const double *restrict x, StC_MiscVarType *restrict m, double *restrict qdd)
 {
     local_terms(p, u, x, m);
     double check = 0.0;
@@ -102,14 +102,12 @@ int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const do
         memset(dxdt, 0, 6 * sizeof(double));
         return STC_OK;
     }
-    StC_MiscVarType m;
     double qdd[3];
-    const int status = point_terms(p, u, x, &m, qdd);
+    const int status = point_terms(p, u, x, misc, qdd);
     for (int j = 0; j < 3; ++j) {
         dxdt[2 * j] = p->DOF[j] ? x[2 * j + 1] : 0.0;  /* Eq. 20, rows 1, 3, 5 */
         dxdt[2 * j + 1] = qdd[j];
     }
-    *misc = m;
     return status;
 }
 
@@ -167,20 +165,16 @@ int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_Parameter
 }
 
 /* Loads of one mesh point (Eqs. 23-24) from the states, the misc terms and the derivative. */
-static void output_point(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
-                         const StC_MiscVarType *m, const double qdd[3], StC_OutputType *out)
+static void output_point(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                         const double *restrict x, const StC_MiscVarType *restrict m,
+                         const double *restrict qdd, StC_OutputType *restrict y)
 {
-    StC_OutputType local;  /* see stc_deriv_point: no aliasing with the inputs */
-    StC_OutputType *y = &local;
     memset(y, 0, sizeof *y);
     for (int j = 0; j < 3; ++j) {
         y->MeasDisp[j] = x[2 * j];
         y->MeasVel[j] = x[2 * j + 1];
     }
-    if (p->StC_DOF_MODE == DOFMode_None) {
-        *out = local;
-        return;
-    }
+    if (p->StC_DOF_MODE == DOFMode_None) return;
     const double *aG = m->a_G, *rdd = m->rddot_P, *w = m->omega_P, *al = m->alpha_P;
     const double xq = x[0], xd = x[1], yq = x[2], yd = x[3], zq = x[4], zd = x[5];
     /* Constraint reactions on each axis' mass (first index: which mass, second: component);
@@ -219,7 +213,6 @@ static void output_point(const StC_ParameterType *p, const StC_InputType *u, con
     stc_matTvec(R, F, y->ForceP);
     stc_matTvec(R, M, y->MomentP);
     stc_matTvec(R, FT, y->ForceT);  /* Eq. 24: rotated back with P's DCM; M_T = 0 */
-    *out = local;
 }
 
 int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
@@ -229,14 +222,12 @@ int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
     int status = check_args(p, u, x, m, y, "StC_CalcOutput", msg);
     if (status != STC_OK) return status;
     for (int i = 0; i < p->NumMeshPts; ++i) {
-        StC_MiscVarType local;
         double qdd[3] = {0.0, 0.0, 0.0};
-        if (p->StC_DOF_MODE == DOFMode_None) memset(&local, 0, sizeof local);
-        else if (point_terms(p, &u[i], x[i].StC_x, &local, qdd) != STC_OK)
+        if (p->StC_DOF_MODE == DOFMode_None) memset(&m[i], 0, sizeof m[i]);
+        else if (point_terms(p, &u[i], x[i].StC_x, &m[i], qdd) != STC_OK)
             return stc_fail(msg, STC_ERROR, "StC_CalcOutput: t = %g s, mesh point %d: %s is not finite",
                             t, i + 1, first_bad(p, &u[i], x[i].StC_x));
-        output_point(p, &u[i], x[i].StC_x, &local, qdd, &y[i]);
-        m[i] = local;
+        output_point(p, &u[i], x[i].StC_x, &m[i], qdd, &y[i]);
     }
     stc_clear(msg);
     return STC_OK;

@@ -334,6 +334,9 @@ class _Parser:
         if name.lower() not in names:
             if _clean_name(vtok).lower() in names:
                 raise self.error(i, field, "no value before the name", self._expect(kind, field))
+            if vtok[:1] in "\"'" and any(w.lower() in names for w in vtok.split()[1:]):
+                # the quote of the value runs over the name: its closing quote is missing
+                raise self.error(i, field, f"unterminated quote in {vtok.split()[0]!r}", self._expect(kind, field))
             self._wrong_name(i, name, field)
         value, quoted = self._convert(i, kind, field, vtok)
         self.p.raw[field] = value

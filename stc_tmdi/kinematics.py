@@ -236,6 +236,35 @@ def _rot(axis, ang):
     return r
 
 
+def _cross(a, b):
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
+
+
+def _chain(steps, n):
+    """Columns of Q = A_1(th_1) A_2(th_2) ... (active elementary rotations) and its exact rates.
+
+    Returns (cols, omega, alpha): cols[r] (n, 3) is Q e_r, the local axis r in global coordinates;
+    omega = sum_k th_k' u_k with u_k = Q_{<k} e_{a_k}, alpha = sum_k (th_k'' u_k + th_k' omega_{<k} x u_k).
+    """
+    cols = [np.broadcast_to(e, (n, 3)) for e in np.eye(3)]
+    w = np.zeros((n, 3))
+    a = np.zeros((n, 3))
+    for axis, th, d1, d2 in steps:
+        th, d1, d2 = (np.broadcast_to(np.asarray(x, dtype=float), (n,))[:, None] for x in (th, d1, d2))
+        u = cols[axis]
+        a = a + d2 * u + d1 * _cross(w, u)
+        w = w + d1 * u
+        i, j = ((1, 2), (2, 0), (0, 1))[axis]
+        c, s = np.cos(th), np.sin(th)
+        # Q A_axis(th) mixes only columns i and j: (Q A)e_i = c Q e_i + s Q e_j, (Q A)e_j = c Q e_j - s Q e_i
+        cols[i], cols[j] = cols[i] * c + cols[j] * s, cols[j] * c - cols[i] * s
+    return cols, w, a
+
+
 def rotation_chain(steps, n):
     """Orientation and exact rates of Q = A_1(th_1) A_2(th_2) ... (active rotations, local to global).
 
@@ -243,16 +272,8 @@ def rotation_chain(steps, n):
     DCM, v_local = R v_global) (n, 3, 3), omega and alpha (global, (n, 3)), from
     omega = sum_k th_k' u_k, u_k = Q_{<k} e_k, and alpha = sum_k (th_k'' u_k + th_k' omega_{<k} x u_k).
     """
-    q = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()
-    w = np.zeros((n, 3))
-    a = np.zeros((n, 3))
-    for axis, th, d1, d2 in steps:
-        th, d1, d2 = (np.broadcast_to(np.asarray(x, dtype=float), (n,)) for x in (th, d1, d2))
-        u = q[:, :, axis]
-        a = a + d2[:, None] * u + d1[:, None] * np.cross(w, u)
-        w = w + d1[:, None] * u
-        q = q @ _rot(axis, th)
-    return np.ascontiguousarray(np.swapaxes(q, 1, 2)), w, a
+    cols, w, a = _chain(steps, n)
+    return np.stack(cols, axis=1), w, a       # row r of R is local axis r in global coordinates
 
 
 # -- the Kinematics object ---------------------------------------------------------------------
@@ -277,6 +298,8 @@ class Kinematics:
     ``ref_pos_p``/``ref_pos_t`` (reference positions, global, (n_points, 3)),
     ``ref_orient`` (reference DCM of P, (n_points, 3, 3)).
     """
+
+    CHUNK = 2 ** 15         # times per evaluation pass
 
     def __init__(self, *, name, n_points, t_offset, params, description, rotations, duration,
                  evaluate, modal, ref_pos_p, ref_orient, ref_pos_t, gravity=GRAVITY):
@@ -313,8 +336,18 @@ class Kinematics:
             bad = sorted(want - set(KIN_FIELDS))
             if bad:
                 raise StcError(f"kinematics: unknown field(s) {', '.join(bad)}; fields: {', '.join(KIN_FIELDS)}")
-        out = self._evaluate(t, want)
-        return {k: out[k] for k in KIN_FIELDS if k in want}
+        names = [k for k in KIN_FIELDS if k in want]
+        if len(t) <= self.CHUNK:
+            out = self._evaluate(t, want)
+            return {k: out[k] for k in names}
+        # chunks of times keep the temporaries in cache (and bounded)
+        out = {k: np.empty((len(t), self.n_points, 3, 3) if k.startswith("orient") else (len(t), self.n_points, 3))
+               for k in names}
+        for s in range(0, len(t), self.CHUNK):
+            part = self._evaluate(t[s:s + self.CHUNK], want)
+            for k in names:
+                out[k][s:s + self.CHUNK] = part[k]
+        return out
 
     __call__ = kin
 
@@ -330,7 +363,7 @@ class Kinematics:
         """The modal coordinates driving the case: {name: (q, q', q'')} arrays (n,) or (n, n_points)."""
         return self._modal(_times(times))
 
-    def axis_samples(self, times, axis, point=0, chunk=2 ** 17):
+    def axis_samples(self, times, axis, point=0, chunk=2 ** 15):
         """Motion of P and T along local axis ``axis`` (0/1/2 or "x"/"y"/"z") of mesh point ``point``.
 
         The local axis is row ``axis`` of P's orientation at each time (constant when
@@ -346,11 +379,18 @@ class Kinematics:
         out = {k: np.empty(len(t)) for k in names}
         fields = ("orient_p", "disp_p", "vel_p", "acc_p", "disp_t", "vel_t", "acc_t")
         for s in range(0, len(t), chunk):
-            d = self.kin(t[s:s + chunk], fields)
-            e = d["orient_p"][:, point, ax, :]
-            for key, f in zip(names[:6], fields[1:]):
-                out[key][s:s + chunk] = np.einsum("ij,ij->i", e, d[f][:, point, :])
-            out["g"][s:s + chunk] = e @ self.gravity
+            if self.rotations:
+                d = self.kin(t[s:s + chunk], fields)
+                e = d["orient_p"][:, point, ax, :]
+                for key, f in zip(names[:6], fields[1:]):
+                    out[key][s:s + chunk] = np.einsum("ij,ij->i", e, d[f][:, point, :])
+                out["g"][s:s + chunk] = e @ self.gravity
+            else:                    # constant orientation: the reference one
+                d = self.kin(t[s:s + chunk], fields[1:])
+                e = self.ref_orient[point, ax]
+                for key, f in zip(names[:6], fields[1:]):
+                    out[key][s:s + chunk] = d[f][:, point, :] @ e
+                out["g"][s:s + chunk] = e @ self.gravity
         return out
 
     def terminals(self, axis, point=0):
@@ -692,41 +732,40 @@ def blade_case(seed=0, duration=100.0, rotations=True, **overrides):
         wvec = np.array([big_omega, 0.0, 0.0])
         for k in range(nb):
             psi = psi0[k] + big_omega * t
-            rb, wb, _ = rotation_chain([(0, psi, big_omega, 0.0)], n)       # R = Q^T, omega = Omega e_x
-            qb = np.swapaxes(rb, 1, 2)
+            cb, wb, _ = _chain([(0, psi, big_omega, 0.0)], n)       # Q = Rx(psi), omega = Omega e_x
             q_ref = _rot(0, np.array(psi0[k]))
-            # P: rigid, at r_p along the span: position hub + Q r_p e_z
-            rp_g = qb[:, :, 2] * r_p
+            # P: rigid, at r_p along the span: position hub + Q r_p e_z; Omega constant
+            rp_g = cb[2] * r_p
             if "disp_p" in want:
                 out["disp_p"][:, k] = rp_g - q_ref[:, 2] * r_p
             if "vel_p" in want:
-                out["vel_p"][:, k] = np.cross(wvec, rp_g)
+                out["vel_p"][:, k] = _cross(wvec, rp_g)
             if "acc_p" in want:
-                out["acc_p"][:, k] = np.cross(wvec, np.cross(wvec, rp_g))
+                out["acc_p"][:, k] = _cross(wvec, _cross(wvec, rp_g))
             if need_t:
                 # T: local position s = (phi_fl q_f, phi_ed q_e, r_t), global Q s
                 qf = [mq["flap"][o][:, k] for o in range(3)]
                 qe = [mq["edge"][o][:, k] for o in range(3)]
-                s = [np.stack([phi_fl * qf[o], phi_ed * qe[o], (r_t if o == 0 else 0.0) * np.ones(n)], axis=1)
-                     for o in range(3)]
-                sg = [np.einsum("nij,nj->ni", qb, s[o]) for o in range(3)]
+                sg = [cb[0] * (phi_fl * qf[o])[:, None] + cb[1] * (phi_ed * qe[o])[:, None] for o in range(3)]
+                sg[0] = sg[0] + cb[2] * r_t
                 if "disp_t" in want:
-                    out["disp_t"][:, k] = sg[0] - q_ref @ (r_t * ez)
-                if "vel_t" in want:
-                    out["vel_t"][:, k] = np.cross(wvec, sg[0]) + sg[1]
-                if "acc_t" in want:   # Omega constant: w x (w x r) + 2 w x Q s' + Q s''
-                    out["acc_t"][:, k] = np.cross(wvec, np.cross(wvec, sg[0])) + 2.0 * np.cross(wvec, sg[1]) + sg[2]
+                    out["disp_t"][:, k] = sg[0] - q_ref[:, 2] * r_t
+                if "vel_t" in want:    # d/dt (Q s) = w x Q s + Q s'
+                    out["vel_t"][:, k] = _cross(wvec, sg[0]) + sg[1]
+                if "acc_t" in want:    # w x (w x Q s) + 2 w x Q s' + Q s''
+                    out["acc_t"][:, k] = _cross(wvec, _cross(wvec, sg[0])) + 2.0 * _cross(wvec, sg[1]) + sg[2]
             if rotations:
-                if {"orient_p", "omega_p", "alpha_p"} & want:
-                    out.setdefault("orient_p", np.zeros((n, nb, 3, 3)))[:, k] = rb
-                    out.setdefault("omega_p", _vec(n, nb))[:, k] = wb
+                if "orient_p" in want:
+                    out["orient_p"][:, k] = np.stack(cb, axis=1)
+                if "omega_p" in want:
+                    out["omega_p"][:, k] = wb          # alpha_p stays 0: Omega is constant
                 if {"orient_t", "omega_t", "alpha_t"} & want:
                     th_f = [sl_fl * qf[o] for o in range(3)]
                     th_e = [-sl_ed * qe[o] for o in range(3)]
-                    rt, wt, at = rotation_chain([(0, psi, big_omega, 0.0), (1, *th_f), (0, *th_e)], n)
-                    out.setdefault("orient_t", np.zeros((n, nb, 3, 3)))[:, k] = rt
-                    out.setdefault("omega_t", _vec(n, nb))[:, k] = wt
-                    out.setdefault("alpha_t", _vec(n, nb))[:, k] = at
+                    ct, wt, at = _chain([(0, psi, big_omega, 0.0), (1, *th_f), (0, *th_e)], n)
+                    for name, val in (("orient_t", None), ("omega_t", wt), ("alpha_t", at)):
+                        if name in want:
+                            out[name][:, k] = np.stack(ct, axis=1) if val is None else val
             else:
                 for node in ("p", "t"):
                     if f"orient_{node}" in want:

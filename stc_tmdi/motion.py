@@ -772,6 +772,34 @@ def kaimal(f, *, u_hub, comp="x", turb="ntm"):
     return 4.0 * (ratio * sigma_u) ** 2 * lu / (1.0 + 6.0 * f * lu) ** (5.0 / 3.0)  # Eq. B.1
 
 
+def _sum_of_cosines(t, w, amp, phase):
+    """d = sum A_i cos(w_i t + phi_i) and its exact first and second derivatives, each (n,).
+
+    On a uniform t the phasors of a block of rows are the block's first phasor times the fixed
+    phasors exp(i w_i j dt) (both computed directly, so no round-off accumulates beyond a block):
+    a complex product per entry instead of a cosine and a sine.
+    """
+    n, nf = len(t), len(w)
+    block = max(1, min(n, 2 ** 21 // nf))           # bounded memory for long histories
+    d, v, a = np.empty(n), np.empty(n), np.empty(n)
+    aw, aww = amp * w, amp * w * w
+    steps = np.diff(t)
+    uniform = n > 1 and np.all(np.abs(steps - steps[0]) <= 1e-12 * max(abs(steps[0]), np.abs(t).max()))
+    if uniform:
+        step = np.exp(1j * np.outer(np.arange(block) * (t[1] - t[0]), w))
+    for s in range(0, n, block):
+        m = min(block, n - s)
+        if uniform:
+            z = step[:m] * np.exp(1j * (w * t[s] + phase))
+        else:
+            z = np.exp(1j * (np.outer(t[s:s + m], w) + phase))
+        c, sn = z.real, z.imag
+        d[s:s + m] = c @ amp
+        v[s:s + m] = -(sn @ aw)
+        a[s:s + m] = -(c @ aww)
+    return d, v, a
+
+
 def _spectrum(values, t, n_points):
     kind = values.get("kind")
     if kind not in ("jonswap", "kaimal"):
@@ -801,7 +829,7 @@ def _spectrum(values, t, n_points):
             if key in values:
                 raise StcError(f"--motion spectrum: {key} is a jonswap key, not one of kind=kaimal", field=key)
         u_hub = positive("u", 10.59)
-        std_needed = positive("std", required=True)  # noqa: F841 (Kaimal gives a shape only)
+        positive("std", required=True)       # Eq. B.1 is a wind-speed spectrum: its shape only
         spec = lambda f: kaimal(f, u_hub=u_hub, comp=values.get("comp", "x"), turb=values.get("turb", "ntm"))  # noqa: E731
         fmin_d, fmax_d = 0.01, 1.0
     fmin = positive("fmin", fmin_d)
@@ -836,15 +864,9 @@ def _spectrum(values, t, n_points):
     d = np.zeros((len(t), 3))
     v = np.zeros((len(t), 3))
     acc = np.zeros((len(t), 3))
-    chunk = max(1, 2 ** 22 // nf)                   # bounded memory for long histories
     for a, ph in phases.items():
         i = "xyz".index(a)
-        for s in range(0, len(t), chunk):
-            arg = np.outer(t[s:s + chunk], w) + ph
-            c, sn = np.cos(arg), np.sin(arg)
-            d[s:s + chunk, i] = c @ amp
-            v[s:s + chunk, i] = -(sn @ (amp * w))
-            acc[s:s + chunk, i] = -(c @ (amp * w * w))
+        d[:, i], v[:, i], acc[:, i] = _sum_of_cosines(t, w, amp, ph)
     u = Inputs(n_points, n_times=len(t))
     zero = np.zeros((len(t), 3))
     for k in range(n_points):

@@ -588,7 +588,8 @@ def _on_bound(x, bounds, tol):
 
 
 def tune(*, mu, beta, phi=1.0, zeta1=0.01, method="exact", bounds=BOUNDS, rtol=None,
-         mass=None, f1=None, g_cut=G_CUT, dg=None, n_grid=21, keep=1, warn=True, details=True):
+         mass=None, f1=None, g_cut=G_CUT, dg=None, n_grid=21, keep=1, warn=True, details=True,
+         x0=None):
     """Optimal nu and xi_d of a TMD(I) for the first mode (Eq. 29), and k, c if mass and f1 given.
 
     mu, beta: mass and inertance ratios (Eq. 28, >= 0, not both zero); phi: phi1(chi) in [-1, 1]
@@ -601,6 +602,8 @@ def tune(*, mu, beta, phi=1.0, zeta1=0.01, method="exact", bounds=BOUNDS, rtol=N
     `objective_quad`); n_grid, keep: pattern grid size and box half-width in grid steps.
     An optimum on a bound is listed in ``on_bound`` and warned about (StcWarning) when warn.
     details: also compute ``peaks`` and ``h2_stroke`` (the performance / inerter-force trade-off).
+    x0: (nu, xi_d) start of the exact optimiser instead of its coarse scan of the box (a warm
+    start, e.g. from a neighbouring tuning).
     """
     t0 = time.perf_counter()
     mu, beta, phi, zeta1 = _check(mu, beta, phi, zeta1)
@@ -614,7 +617,14 @@ def tune(*, mu, beta, phi=1.0, zeta1=0.01, method="exact", bounds=BOUNDS, rtol=N
     if method == "exact":
         from scipy.optimize import minimize
         ftol = 1e-13 if rtol is None else _real("rtol", rtol, lo=0.0, lo_open=True)
-        x0, scale, n_eval = _start(mu, beta, phi, zeta1, bounds)
+        if x0 is None:
+            x0, scale, n_eval = _start(mu, beta, phi, zeta1, bounds)
+        else:
+            x0 = np.clip(np.asarray(x0, float), [max(bounds[0][0], _NU_MIN), bounds[1][0]],
+                         [bounds[0][1], bounds[1][1]])
+            scale, n_eval = 0.0025 * np.array([b - a for a, b in bounds]), 0
+            if not np.isfinite(objective(x0[0], x0[1], **kw)):
+                x0, scale, n_eval = _start(mu, beta, phi, zeta1, bounds)
         # optimise in variables scaled by the scan step: a well-conditioned problem for L-BFGS-B
         lb = [(max(bounds[0][0], _NU_MIN), bounds[0][1]), bounds[1]]
         zb = [((lo - x0[k]) / scale[k], (hi - x0[k]) / scale[k]) for k, (lo, hi) in enumerate(lb)]
@@ -694,7 +704,7 @@ def tune_location(*, mu, beta, mode_shape, zeta1=0.01, chi_bounds=None, n_scan=2
     if beta == 0:
         raise StcError("beta = 0: a TMD has no inerter, so there is no location chi to optimise",
                        field="beta")
-    cache = {}
+    cache, warm = {}, {}
 
     def j(chi):
         chi = float(np.clip(chi, lo, hi))
@@ -705,8 +715,10 @@ def tune_location(*, mu, beta, mode_shape, zeta1=0.01, chi_bounds=None, n_scan=2
                                f"shape must be normalised to 1 at the top and peak there",
                                field="phi")
             phi = float(np.clip(phi, -1.0, 1.0))
+            start = warm.get("x0") if kwargs["method"] == "exact" else None
             cache[chi] = tune(mu=mu, beta=beta, phi=phi, zeta1=zeta1, warn=False, details=False,
-                              **kwargs)
+                              x0=start, **kwargs)
+            warm["x0"] = (cache[chi].nu, cache[chi].xi_d)     # warm start for the next height
         return cache[chi].objective
 
     chis = np.linspace(lo, hi, int(n_scan))

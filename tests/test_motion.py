@@ -350,6 +350,16 @@ def test_spectrum_exact_derivatives_seed_and_std():
     assert abs(d.std() / 0.5 - 1) < 0.06
 
 
+def test_spectrum_same_on_uniform_and_nonuniform_times():
+    t = 0.02 * np.arange(3000)
+    pick = np.array([0, 1, 5, 17, 1000, 2999])
+    spec = "spectrum:kind=kaimal,std=0.4,dir=y,seed=9"
+    full = generate_motion(spec, t=t)           # phasor recurrence on a uniform grid
+    some = generate_motion(spec, t=t[pick])     # direct cosines
+    for f in ("disp_p", "vel_p", "acc_p"):
+        np.testing.assert_allclose(getattr(some, f), getattr(full, f)[pick], rtol=0, atol=1e-12)
+
+
 def test_jonswap_and_kaimal_spectra():
     # Eq. B.2 is normalised so that m0 = integral S df ~ Hs^2/16 (within a few %, all gamma)
     f = np.linspace(0.01, 3.0, 300001)

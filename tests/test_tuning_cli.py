@@ -40,7 +40,7 @@ def test_beta_list_gives_a_table(capsys):
     assert main(args) == 0
     lines = [ln for ln in capsys.readouterr().out.splitlines() if ln.strip()]
     assert "k (kN/m)" in lines[0] and len(lines) == 4
-    ks = [float(ln.split()[6]) for ln in lines[1:]]
+    ks = [float(ln.split()[5]) for ln in lines[1:]]
     for k, (beta, k_tab) in zip(ks, [(0.05, 201.86), (0.1, 399.04), (0.2, 781.63)]):
         assert k == pytest.approx(k_tab, rel=5e-3)
 
