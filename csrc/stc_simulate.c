@@ -86,7 +86,6 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
     for (int i = 0; i < np; ++i) {
         if (x0) memcpy(x[i].StC_x, x0[i].StC_x, sizeof x[i].StC_x);
         else memcpy(x[i].StC_x, p->X0, sizeof p->X0);
-        memset(&other[i], 0, sizeof other[i]);
     }
     StC_InputType lev[3 * STC_MAX_POINTS];
     double lev_t[3];

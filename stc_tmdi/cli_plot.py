@@ -55,19 +55,26 @@ def select_channels(names, requested, path="OUT"):
 
 
 def psd(t, x, nperseg=None):
-    """One-sided PSD of x(t) (Welch, Hann window, mean removed): ``(f, p)`` in Hz and units^2/Hz.
+    """One-sided PSD of x(t) by Welch's method: ``(f, p)`` in Hz and units^2/Hz.
 
-    Default segment: a quarter of the record (at least 64 samples), so four-plus averages.
+    Hann window, segments of ``nperseg`` samples overlapping by half, each segment's mean removed,
+    periodograms averaged (scipy.signal.welch's defaults, in numpy: scipy.signal takes seconds to
+    import).  Default segment: a quarter of the record (at least 64 samples).
     """
-    from scipy.signal import welch
     t = np.asarray(t, dtype=float)
     x = np.asarray(x, dtype=float)
     dt = float(np.median(np.diff(t)))
     nper = int(nperseg) if nperseg else min(len(t), max(64, len(t) // 4))
     if not 8 <= nper <= len(t):
         raise StcError(f"--nperseg must be 8..{len(t)} (samples in the window), got {nper}")
-    f, p = welch(x - x.mean(), fs=1.0 / dt, nperseg=nper)
-    return f, p
+    win = 0.5 - 0.5 * np.cos(2.0 * np.pi * np.arange(nper) / nper)   # periodic Hann
+    hop = nper - nper // 2                                            # overlap nper // 2
+    starts = range(0, len(x) - nper + 1, hop)
+    seg = np.stack([x[s:s + nper] for s in starts])
+    seg = (seg - seg.mean(axis=1, keepdims=True)) * win
+    p = np.mean(np.abs(np.fft.rfft(seg, axis=1)) ** 2, axis=0) * dt / np.sum(win ** 2)
+    p[1:-1 if nper % 2 == 0 else None] *= 2.0          # one-sided: fold negative frequencies
+    return np.fft.rfftfreq(nper, dt), p
 
 
 def _default_output(out, want_psd):

@@ -149,6 +149,8 @@ class HarmonicSum:
         h = (t[-1] - t[0]) / (len(t) - 1)
         if not h > 0:
             return None
+        if self._table is not None and abs(self._table[0] - h) <= 1e-12 * h:
+            h = self._table[0]       # the cached table's step (chunks of one grid differ by rounding)
         dev = np.max(np.abs(t - (t[0] + h * np.arange(len(t)))))
         # phase error of the angle addition below: w_max * 2 dev (rad); keep it below 1e-10
         if np.max(np.abs(self.omega)) * 2.0 * dev > 1e-10:

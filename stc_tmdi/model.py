@@ -191,7 +191,8 @@ class Model:
         self.other[:] = 0
 
     # -- a whole history ----------------------------------------------------------------------
-    def simulate(self, t, u, x0=None, method="rk4", interp_order=1, every=1, samples_per_step=1):
+    def simulate(self, t, u, x0=None, method="rk4", interp_order=1, every=1, samples_per_step=1,
+                 resume=False):
         """Run a prescribed input history in C.
 
         Parameters
@@ -207,6 +208,9 @@ class Model:
         interp_order : 1 (linear) or 2 (quadratic) input interpolation inside a step.
         every : int
             Keep every ``every``-th step (memory grows with the records kept).
+        resume : bool
+            Continue the ABM4 history of the previous call (a run in chunks: pass the last
+            state as x0 and t starting at the last time); False starts afresh.
 
         Returns a ``SimResult``: t, x and the outputs of ``output`` with a leading record axis.
         """
@@ -247,6 +251,8 @@ class Model:
         if x0 is not None:
             x0 = self._states(x0, "x0")
             x0p = core.ptr("StC_ContinuousStateType *", x0)
+        if not resume:
+            self.other[:] = 0
         t_out = np.empty(n_keep)
         x_out = np.empty((n_keep, self.n_points, 6))
         y_out = np.zeros((n_keep, self.n_points), dtype=dtype("OutputType"))

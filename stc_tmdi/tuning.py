@@ -532,15 +532,18 @@ class TuningResult:
 
 
 def _peaks(nu, xi_d, mu, beta, phi, zeta1):
+    """Maxima over g of |H|, |stroke| and |inerter force|: a coarse grid, then a fine one
+    around each coarse maximum."""
     gmax = max(3.0, 1.5 * _natural_g_max(np.array([nu]), mu, beta, phi))
-    g = np.linspace(0.0, gmax, int(gmax / min(_default_dg(zeta1), 5e-4)) + 1)
+    g = np.linspace(0.0, gmax, 3001)
     r = responses(g, nu, xi_d, mu=mu, beta=beta, phi=phi, zeta1=zeta1)
-    out = {}
+    out, step = {}, g[1] - g[0]
     for key in ("displacement", "stroke", "inerter_force"):
-        mag = np.abs(r[key])
-        i = int(np.argmax(mag))
-        out[key] = float(mag[i])
-        out[f"{key}_g"] = float(g[i])
+        i = int(np.argmax(np.abs(r[key])))
+        gf = np.linspace(max(g[i] - 2 * step, 0.0), g[i] + 2 * step, 401)
+        mag = np.abs(responses(gf, nu, xi_d, mu=mu, beta=beta, phi=phi, zeta1=zeta1)[key])
+        k = int(np.argmax(mag))
+        out[key], out[f"{key}_g"] = float(mag[k]), float(gf[k])
     return out
 
 

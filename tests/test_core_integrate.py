@@ -177,3 +177,21 @@ def test_rotating_orientation_is_interpolated_as_a_rotation():
     assert scale > 1e-3  # gravity swings round in the blade frame and drives the z mass
     # a rotation about a fixed axis at constant rate is interpolated exactly by the log map
     np.testing.assert_allclose(lin.x[:, 0, 4], exact.x[:, 0, 4], atol=1e-9 * scale)
+
+
+@pytest.mark.parametrize("method", ["rk4", "abm4"])
+def test_a_run_in_chunks_equals_one_run(method):
+    model = x_tmdi()
+    w = 2 * np.pi * 0.18
+    t = np.arange(0, 30.0 + 1e-9, 0.01)
+    u = harmonic_series(t, 0.4, 0.1, 0.3, w)
+    whole = model.simulate(t, u, method=method, every=5)
+    parts, x0, resume = [], None, False
+    for a, b in ((0, 1000), (1000, 2000), (2000, len(t) - 1)):
+        piece = st.Inputs(1, n_times=b - a + 1)
+        for name, arr in u.series_arrays().items():
+            setattr(piece, name, arr[a:b + 1])
+        res = model.simulate(t[a:b + 1], piece, x0=x0, method=method, every=5, resume=resume)
+        parts.append(res.x if not parts else res.x[1:])
+        x0, resume = res.x[-1], True
+    np.testing.assert_allclose(np.concatenate(parts), whole.x, rtol=1e-12, atol=1e-14)

@@ -80,3 +80,15 @@ def test_select_channels_and_windows(outfile, capsys):
     assert main(["plot", str(outfile), "TStC1_XQ", "--tmin", "1000"]) == 2
     assert "samples in the time window" in capsys.readouterr().err
     assert main(["plot", str(outfile), "TStC1_XQ", "--psd", "--nperseg", "3"]) == 2
+
+
+@pytest.mark.parametrize("n,nper", [(5000, None), (4097, 333), (999, 9)])
+def test_psd_equals_scipy_welch(n, nper):
+    welch = pytest.importorskip("scipy.signal").welch
+    rng = np.random.default_rng(n)
+    t = 0.05 * np.arange(n)
+    x = rng.normal(size=n) + np.sin(t) + 3.0
+    f, p = psd(t, x, nper)
+    f2, p2 = welch(x, fs=20.0, nperseg=nper or max(64, n // 4))
+    np.testing.assert_allclose(f, f2, atol=1e-12)
+    np.testing.assert_allclose(p, p2, rtol=1e-10, atol=1e-12 * p2.max())

@@ -141,6 +141,7 @@ int main(void)
     s.dt = 0.01;
     CHECK(StC_NumKept(N, 1, 1) == N && StC_NumKept(N, 2, 10) == 101 && StC_NumKept(N - 1, 2, 1) == 0,
           "record counts");
+    memset(other, 0, sizeof other);
     CHECK(StC_Simulate(&p, &s, NULL, STC_METHOD_RK4, 2, 1, 1, t_out, x_out, y_out, other, m, msg) ==
           STC_OK, msg);
     int crossings = 0;
