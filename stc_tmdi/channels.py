@@ -18,8 +18,8 @@ With a TMDI (``tmdi=True``), after those, in the same style:
 ====================================  =======  =================================================
 ``{p}_FxiT  _FyiT  _FziT``            kN       force at the inerter terminal T, global (Eq. 24)
 ``{p}_FxlT  _FylT  _FzlT``            kN       the same in the local frame
-``{p}_XFInr  _YFInr  _ZFInr``         kN       inerter force per local axis
-``{p}_XAInr  _YAInr  _ZAInr``         m/s^2    inerter terminal relative acceleration, local axis
+``{p}_XFIn  _YFIn  _ZFIn``            kN       inerter force per local axis
+``{p}_XAIn  _YAIn  _ZAIn``         m/s^2    inerter terminal relative acceleration, local axis
 ====================================  =======  =================================================
 
 The moment at T is zero by Eq. 24 (force only), so it has no channel.
@@ -40,8 +40,8 @@ _LOADS = [
 _TMDI = [
     (("FxiT", "FyiT", "FziT"), "kN", "force_t", 1e-3),
     (("FxlT", "FylT", "FzlT"), "kN", "force_t_local", 1e-3),
-    (("XFInr", "YFInr", "ZFInr"), "kN", "inerter_force", 1e-3),
-    (("XAInr", "YAInr", "ZAInr"), "m/s^2", "inerter_rel_acc", 1.0),
+    (("XFIn", "YFIn", "ZFIn"), "kN", "inerter_force", 1e-3),
+    (("XAIn", "YAIn", "ZAIn"), "m/s^2", "inerter_rel_acc", 1.0),
 ]
 MAX_INSTANCES = 4
 

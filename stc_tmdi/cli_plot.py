@@ -2,8 +2,8 @@
 power spectral densities (Welch, mean removed), one panel per channel, into a PNG (headless).
 
 Channels are matched case-insensitively and may be wildcards (TStC1_X*).  Examples:
-  stc-tmdi plot run.outb TStC1_XQ TStC1_XFInr -o run.png
-  stc-tmdi plot run.out 'TStC1_*Inr' --psd --tmin 100
+  stc-tmdi plot run.outb TStC1_XQ TStC1_XFIn -o run.png
+  stc-tmdi plot run.out 'TStC1_*In' --psd --tmin 100
 """
 import difflib
 import fnmatch

@@ -35,8 +35,11 @@ def summary(deck):
     """The one-line summary of a deck that read without error."""
     mode = deck.dof_mode
     axes = _axes(deck)
-    parts = [f"mode {mode} ({DOF_MODES[mode]})", "axes " + (" ".join(a for a, *_ in axes) or "none"),
-             "TMDI" if deck.is_tmdi else "TMD"]
+    head = [f"mode {mode} ({DOF_MODES[mode]})", "axes " + (" ".join(a for a, *_ in axes) or "none"),
+            "TMDI" if deck.is_tmdi else "TMD"]
+    if deck.codes == "old":
+        head.append("older OpenFAST codes")
+    parts = [", ".join(head)]
     for a, m, b, k, c in axes:
         meff = m + b
         if meff > 0 and k > 0:
@@ -46,9 +49,7 @@ def summary(deck):
                          f"zeta {zeta:.4g}")
         else:
             parts.append(f"{a}: m {m:g} kg, b {b:g} kg, k {k:g} N/m")
-    if deck.codes == "old":
-        parts.append("older OpenFAST codes")
-    return ", ".join(parts)
+    return "; ".join(parts)
 
 
 def run(args):

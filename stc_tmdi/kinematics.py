@@ -111,7 +111,7 @@ class HarmonicSum:
 
     BLOCK = 2048
 
-    def __init__(self, omega, coef, chunk=2 ** 17):
+    def __init__(self, omega, coef, chunk=2 ** 18):
         self.omega = np.asarray(omega, dtype=float).reshape(-1)
         coef = np.asarray(coef, dtype=complex)
         self.coef = coef.reshape(len(self.omega), -1)
@@ -225,57 +225,59 @@ def wavenumber(f, depth, g=G):
 
 
 # -- rotations -----------------------------------------------------------------------------------
+# Vectors are kept component-major, (3, n), while they are computed (contiguous elementwise work);
+# the outputs are (n, n_points, 3).
 def _rot(axis, ang):
-    """Active rotations about coordinate axis 0/1/2 by angles (n,) -> (n, 3, 3)."""
-    c, s = np.cos(ang), np.sin(ang)
-    r = np.zeros(np.shape(ang) + (3, 3))
+    """Active rotation matrix about coordinate axis 0/1/2 by the angle ``ang`` (rad) -> (3, 3)."""
+    c, s = math.cos(ang), math.sin(ang)
+    r = np.eye(3)
     i, j = ((1, 2), (2, 0), (0, 1))[axis]
-    r[..., axis, axis] = 1.0
-    r[..., i, i] = c
-    r[..., j, j] = c
-    r[..., i, j] = -s
-    r[..., j, i] = s
+    r[i, i] = r[j, j] = c
+    r[i, j] = -s
+    r[j, i] = s
     return r
 
 
 def _cross(a, b):
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
-    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
-    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
-    return out
+    """Cross product of component-major vectors (3, ...)."""
+    return np.stack([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
 def _chain(steps, n):
     """Columns of Q = A_1(th_1) A_2(th_2) ... (active elementary rotations) and its exact rates.
 
-    Returns (cols, omega, alpha): cols[r] (n, 3) is Q e_r, the local axis r in global coordinates;
-    omega = sum_k th_k' u_k with u_k = Q_{<k} e_{a_k}, alpha = sum_k (th_k'' u_k + th_k' omega_{<k} x u_k).
+    ``steps``: (axis, th, th', th'') with arrays (n,) or scalars.  Returns (cols, omega, alpha),
+    each component-major (3, n): cols[r] = Q e_r is local axis r in global coordinates,
+    omega = sum_k th_k' u_k with u_k = Q_{<k} e_{a_k} and alpha = sum_k (th_k'' u_k + th_k' omega_{<k} x u_k).
     """
-    cols = [np.broadcast_to(e, (n, 3)) for e in np.eye(3)]
-    w = np.zeros((n, 3))
-    a = np.zeros((n, 3))
+    cols = [np.broadcast_to(e[:, None], (3, n)) for e in np.eye(3)]
+    w = np.zeros((3, n))
+    a = np.zeros((3, n))
     for axis, th, d1, d2 in steps:
-        th, d1, d2 = (np.broadcast_to(np.asarray(x, dtype=float), (n,))[:, None] for x in (th, d1, d2))
+        th, d1, d2 = (np.broadcast_to(np.asarray(x, dtype=float), (n,)) for x in (th, d1, d2))
         u = cols[axis]
         a = a + d2 * u + d1 * _cross(w, u)
         w = w + d1 * u
         i, j = ((1, 2), (2, 0), (0, 1))[axis]
         c, s = np.cos(th), np.sin(th)
-        # Q A_axis(th) mixes only columns i and j: (Q A)e_i = c Q e_i + s Q e_j, (Q A)e_j = c Q e_j - s Q e_i
+        # Q A_axis(th) mixes only columns i and j: (Q A) e_i = c Q e_i + s Q e_j, (Q A) e_j = c Q e_j - s Q e_i
         cols[i], cols[j] = cols[i] * c + cols[j] * s, cols[j] * c - cols[i] * s
     return cols, w, a
+
+
+def _dcm(cols):
+    """R = Q^T (v_local = R v_global) as (n, 3, 3) from the columns of Q: row r of R is Q e_r."""
+    return np.ascontiguousarray(np.stack(cols).transpose(2, 0, 1))
 
 
 def rotation_chain(steps, n):
     """Orientation and exact rates of Q = A_1(th_1) A_2(th_2) ... (active rotations, local to global).
 
     ``steps``: list of (axis, th, th', th'') with arrays (n,) or scalars.  Returns R = Q^T (the
-    DCM, v_local = R v_global) (n, 3, 3), omega and alpha (global, (n, 3)), from
-    omega = sum_k th_k' u_k, u_k = Q_{<k} e_k, and alpha = sum_k (th_k'' u_k + th_k' omega_{<k} x u_k).
+    DCM, v_local = R v_global) (n, 3, 3), omega and alpha (global, (n, 3)).
     """
     cols, w, a = _chain(steps, n)
-    return np.stack(cols, axis=1), w, a       # row r of R is local axis r in global coordinates
+    return _dcm(cols), w.T.copy(), a.T.copy()
 
 
 # -- the Kinematics object ---------------------------------------------------------------------
@@ -290,6 +292,10 @@ def _times(times):
     return t
 
 
+def _slice(mq, s, e):
+    return {k: tuple(a[s:e] for a in v) for k, v in mq.items()}
+
+
 class Kinematics:
     """Prescribed motion of P and T for ``n_points`` mesh points.
 
@@ -301,7 +307,7 @@ class Kinematics:
     ``ref_orient`` (reference DCM of P, (n_points, 3, 3)).
     """
 
-    CHUNK = 2 ** 15         # times per evaluation pass
+    CHUNK = 2 ** 15         # times per assembly pass (keeps the temporaries in cache)
 
     def __init__(self, *, name, n_points, t_offset, params, description, rotations, duration,
                  evaluate, modal, ref_pos_p, ref_orient, ref_pos_t, gravity=GRAVITY):
@@ -327,8 +333,8 @@ class Kinematics:
         """Motion at ``times`` (s): {field: array} with (n, n_points, 3) or (n, n_points, 3, 3).
 
         ``fields``: names among disp_p, orient_p, vel_p, omega_p, acc_p, alpha_p and the same
-        with _t (default all).  Memory is about 8 * n * n_points * (9 per orientation, 3 per
-        vector) bytes: evaluate long histories by slices of times.
+        with _t (default all).  Memory is about 8 n n_points (9 per orientation, 3 per vector)
+        bytes: evaluate very long histories by slices of times.
         """
         t = _times(times)
         if fields is None:
@@ -339,16 +345,17 @@ class Kinematics:
             if bad:
                 raise StcError(f"kinematics: unknown field(s) {', '.join(bad)}; fields: {', '.join(KIN_FIELDS)}")
         names = [k for k in KIN_FIELDS if k in want]
+        mq = self._modal(t)
         if len(t) <= self.CHUNK:
-            out = self._evaluate(t, want)
+            out = self._evaluate(t, want, mq)
             return {k: out[k] for k in names}
-        # chunks of times keep the temporaries in cache (and bounded)
         out = {k: np.empty((len(t), self.n_points, 3, 3) if k.startswith("orient") else (len(t), self.n_points, 3))
                for k in names}
         for s in range(0, len(t), self.CHUNK):
-            part = self._evaluate(t[s:s + self.CHUNK], want)
+            e = min(len(t), s + self.CHUNK)
+            part = self._evaluate(t[s:e], want, _slice(mq, s, e))
             for k in names:
-                out[k][s:s + self.CHUNK] = part[k]
+                out[k][s:e] = part[k]
         return out
 
     __call__ = kin
@@ -362,48 +369,49 @@ class Kinematics:
         return u
 
     def modal(self, times):
-        """The modal coordinates driving the case: {name: (q, q', q'')} arrays (n,) or (n, n_points)."""
+        """The modal coordinates driving the case: {name: (q, q', q'')}, arrays (n,) or (n, n_points)."""
         return self._modal(_times(times))
 
-    def axis_samples(self, times, axis, point=0, chunk=2 ** 15):
+    def axis_samples(self, times, axis, point=0, chunk=2 ** 18):
         """Motion of P and T along local axis ``axis`` (0/1/2 or "x"/"y"/"z") of mesh point ``point``.
 
-        The local axis is row ``axis`` of P's orientation at each time (constant when
-        rotations=False); returns {u1, v1, a1, u2, v2, a2, g} arrays (n,): the projections of P's
-        (terminal 1) and T's (terminal 2) global displacement, velocity and acceleration, and of
-        gravity, on that axis.  These are the terminals of the Eq. 25 reference model.
+        The local axis is row ``axis`` of P's orientation at each time (the constant reference
+        orientation when rotations=False); returns {u1, v1, a1, u2, v2, a2, g} arrays (n,): the
+        projections of P's (terminal 1) and T's (terminal 2) global displacement, velocity and
+        acceleration, and of gravity, on that axis: the terminals of the Eq. 25 reference model.
         """
         ax = self._axis(axis)
         if not 0 <= int(point) < self.n_points:
             raise StcError(f"kinematics: point must be in 0..{self.n_points - 1}, got {point}")
         t = _times(times)
-        names = ("u1", "v1", "a1", "u2", "v2", "a2", "g")
-        out = {k: np.empty(len(t)) for k in names}
-        fields = ("orient_p", "disp_p", "vel_p", "acc_p", "disp_t", "vel_t", "acc_t")
+        names = ("u1", "v1", "a1", "u2", "v2", "a2")
+        out = {k: np.empty(len(t)) for k in names + ("g",)}
+        fields = ("disp_p", "vel_p", "acc_p", "disp_t", "vel_t", "acc_t")
         for s in range(0, len(t), chunk):
+            sl = slice(s, s + chunk)
             if self.rotations:
-                d = self.kin(t[s:s + chunk], fields)
+                d = self.kin(t[sl], fields + ("orient_p",))
                 e = d["orient_p"][:, point, ax, :]
-                for key, f in zip(names[:6], fields[1:]):
-                    out[key][s:s + chunk] = np.einsum("ij,ij->i", e, d[f][:, point, :])
-                out["g"][s:s + chunk] = e @ self.gravity
+                for key, f in zip(names, fields):
+                    out[key][sl] = np.einsum("ij,ij->i", e, d[f][:, point, :])
+                out["g"][sl] = e @ self.gravity
             else:                    # constant orientation: the reference one
-                d = self.kin(t[s:s + chunk], fields[1:])
+                d = self.kin(t[sl], fields)
                 e = self.ref_orient[point, ax]
-                for key, f in zip(names[:6], fields[1:]):
-                    out[key][s:s + chunk] = d[f][:, point, :] @ e
-                out["g"][s:s + chunk] = e @ self.gravity
+                for key, f in zip(names, fields):
+                    out[key][sl] = d[f][:, point, :] @ e
+                out["g"][sl] = e @ self.gravity
         return out
 
     def terminals(self, axis, point=0):
-        """(terminal1, terminal2) callables ``times -> (u, v, a)`` for ``reference.simulate_network``."""
+        """(terminal1, terminal2) callables ``times -> (u, v, a)`` for ``reference.simulate_network``
+        (see ``axis_samples``; the samples of the last times asked are cached for the other)."""
         cache = {}
 
         def samples(times):
             t = _times(times)
-            key = (len(t), t[0] if len(t) else 0.0, t[-1] if len(t) else 0.0)
-            if cache.get("key") != key or not np.array_equal(cache["t"], t):
-                cache.update(key=key, t=t.copy(), s=self.axis_samples(t, axis, point))
+            if "t" not in cache or cache["t"].shape != t.shape or not np.array_equal(cache["t"], t):
+                cache.update(t=t.copy(), s=self.axis_samples(t, axis, point))
             return cache["s"]
 
         def terminal1(times):
@@ -417,8 +425,8 @@ class Kinematics:
         return terminal1, terminal2
 
     def gravity_along(self, axis, point=0, times=None):
-        """Gravity component (m/s^2) along local axis ``axis`` of P: a float for a constant
-        orientation (rotations=False, or times=None: the reference orientation), else an array."""
+        """Gravity component (m/s^2) along local axis ``axis`` of P's frame: a float for the
+        reference orientation (rotations=False, or times=None), else an array over ``times``."""
         ax = self._axis(axis)
         if times is None or not self.rotations:
             return float(self.ref_orient[point, ax] @ self.gravity)
@@ -429,11 +437,10 @@ class Kinematics:
         dur = self.duration if duration is None else float(duration)
         if not dt > 0:
             raise StcError(f"kinematics: dt must be > 0, got {dt!r}")
-        n = int(round(dur / dt)) + 1
-        return np.arange(n) * float(dt)
+        return np.arange(int(round(dur / dt)) + 1) * float(dt)
 
     def write_motion(self, path, times, **kwargs):
-        """Write the motion at ``times`` as a motion file (``stc_tmdi.motion.write_motion``),
+        """Write the motion at ``times`` as a motion file (``stc_tmdi.motion.write_motion``):
         the file ``stc-tmdi run --motion`` reads."""
         from .motion import write_motion
         t = _times(times)
@@ -473,8 +480,15 @@ def _positive(p, case, *names):
             raise StcError(f"{case}: parameter {k} must be > 0, got {p[k]!r}")
 
 
-def _vec(n_t, n_p):
-    return np.zeros((n_t, n_p, 3))
+def _count(p, case, *names):
+    for k in names:
+        if not (p[k] == int(p[k]) and p[k] >= 1):
+            raise StcError(f"{case}: parameter {k} must be a positive integer, got {p[k]!r}")
+        p[k] = int(p[k])
+
+
+def _zeros(want, n, npt):
+    return {k: np.zeros((n, npt, 3, 3) if k.startswith("orient") else (n, npt, 3)) for k in want}
 
 
 # -- tower: IEA 15 MW on monopile, DLC 1.6 -------------------------------------------------------
@@ -490,9 +504,11 @@ TOWER_DEFAULTS = {
     "std_fa": 0.30, "std_ss": 0.15, "mean_fa": 0.0, "mean_ss": 0.0,
     "f_min": 0.004, "f_max": 3.0, "n_log": 80, "n_peak": 40, "n_wave": 30,
 }
+TOWER_MODES = ("fa1", "fa2", "ss1", "ss2")
 
 
-def _tower_modal_mass(coeffs, length, rna_mass, n=2001):
+def tower_modal_mass(coeffs, length, rna_mass, n=2001):
+    """Generalized mass (kg) of a tower mode: int mu phi^2 dz over the deck's TMassDen plus the RNA."""
     x = np.linspace(0.0, 1.0, n)
     mu = np.interp(x, TOWER_MASS_DEN[:, 0], TOWER_MASS_DEN[:, 1])
     phi = mode_shape(coeffs, x)
@@ -526,7 +542,8 @@ def tower_case(seed=0, duration=500.0, rotations=True, **overrides):
     p = _merge_params(TOWER_DEFAULTS, overrides, case)
     _positive(p, case, "tower_height", "h", "f_fa1", "f_fa2", "f_ss1", "f_ss2", "zeta_fa1", "zeta_fa2",
               "zeta_ss1", "zeta_ss2", "u_hub", "rotor_radius", "hs", "tp", "gamma", "water_depth",
-              "pile_diameter", "std_fa", "std_ss", "f_min", "f_max", "n_log")
+              "pile_diameter", "std_fa", "std_ss", "f_min", "f_max")
+    _count(p, case, "n_log", "n_peak", "n_wave")
     length = p["tower_height"] - p["tower_base"]
     if not 0 < p["h"] < length:
         raise StcError(f"{case}: h must be in (0, {length:g}) m (the flexible tower), got {p['h']:g}")
@@ -534,112 +551,109 @@ def tower_case(seed=0, duration=500.0, rotations=True, **overrides):
         raise StcError(f"{case}: turb must be ntm or etm, got {p['turb']!r}")
     x_t = 1.0 - p["h"] / length
     rng = np.random.default_rng([int(seed), 1])
-    modes = ("fa1", "fa2", "ss1", "ss2")
-    fn = {j: p[f"f_{j}"] for j in modes}
-    zeta = {j: p[f"zeta_{j}"] for j in modes}
+    fn = {j: p[f"f_{j}"] for j in TOWER_MODES}
+    zeta = {j: p[f"zeta_{j}"] for j in TOWER_MODES}
 
-    dense = [(fn[j] * (1 - 8 * zeta[j]), fn[j] * (1 + 8 * zeta[j]), int(p["n_peak"])) for j in modes]
+    # frequencies: log bins, plus dense bins over +-8 zeta of each resonance and the wave peak
+    dense = [(fn[j] * (1 - 8 * zeta[j]), fn[j] * (1 + 8 * zeta[j]), p["n_peak"]) for j in TOWER_MODES]
     fp = 1.0 / p["tp"]
-    dense.append((0.5 * fp, 3.0 * fp, int(p["n_wave"])))
-    f, df = _components(rng, _bins(p["f_min"], p["f_max"], int(p["n_log"]), dense))
+    dense.append((0.5 * fp, 3.0 * fp, p["n_wave"]))
+    f, df = _components(rng, _bins(p["f_min"], p["f_max"], p["n_log"], dense))
     ph_u, ph_w, ph_ws = _phasors(rng, len(f)), _phasors(rng, len(f)), _phasors(rng, len(f))
 
-    # source amplitudes (one-sided spectra: a = sqrt(2 S df))
+    # source amplitudes (one-sided spectra: a = sqrt(2 S df)) and their gains
     area = math.pi * p["rotor_radius"] ** 2
     chi = 1.0 / (1.0 + (2.0 * f * math.sqrt(area) / p["u_hub"]) ** (4.0 / 3.0))
-    a_u = np.sqrt(2.0 * kaimal(f, u_hub=p["u_hub"], comp="x", turb=p["turb"]) * df) * chi
-    a_eta = np.sqrt(2.0 * jonswap(f, hs=p["hs"], tp=p["tp"], gamma=p["gamma"]) * df)
-    thrust_gain = p["rho_air"] * area * p["ct"] * p["u_hub"]                       # N per m/s
-    torque_gain = 2.0 * p["rated_power"] / (p["rotor_rpm"] * math.pi / 30.0) / p["u_hub"]  # N m per m/s
+    a_u = np.sqrt(2.0 * kaimal(f, u_hub=p["u_hub"], comp="x", turb=p["turb"]) * df) * chi   # Eq. B.1
+    a_eta = np.sqrt(2.0 * jonswap(f, hs=p["hs"], tp=p["tp"], gamma=p["gamma"]) * df)      # Eqs. B.2-B.4
+    thrust_gain = p["rho_air"] * area * p["ct"] * p["u_hub"]                                # N per m/s
+    torque_gain = 2.0 * p["rated_power"] / (p["rotor_rpm"] * math.pi / 30.0) / p["u_hub"]   # N m per m/s
     kd = wavenumber(f, p["water_depth"]) * p["water_depth"]
     wave_gain = p["rho_water"] * p["cm"] * math.pi * p["pile_diameter"] ** 2 / 4.0 * G * np.tanh(kd)
 
-    coef = {}
-    parts = {}
-    for j in modes:
+    coef, wind_part = {}, {}
+    for j in TOWER_MODES:
         cj = TOWER_MODE_COEFFS[j]
-        kj = _tower_modal_mass(cj, length, p["rna_mass"]) * (2 * math.pi * fn[j]) ** 2
-        hj = _sdof(f, fn[j], zeta[j]) / kj
+        hj = _sdof(f, fn[j], zeta[j]) / (tower_modal_mass(cj, length, p["rna_mass"]) * (2 * math.pi * fn[j]) ** 2)
         if j.startswith("fa"):
             wind = mode_shape(cj, 1.0) * thrust_gain * a_u * ph_u
             wave = p["wave_participation"] * wave_gain * a_eta * ph_w
         else:
             wind = mode_shape(cj, 1.0, 1) / length * torque_gain * a_u * ph_u
             wave = p["wave_participation"] * p["wave_ss_fraction"] * wave_gain * a_eta * ph_ws
-        parts[j] = (hj * wind, hj * wave)
+        wind_part[j] = hj * wind
         coef[j] = hj * (wind + wave)
     stats = {}
-    for d, pair in (("fa", ("fa1", "fa2")), ("ss", ("ss1", "ss2"))):
-        top = coef[pair[0]] + coef[pair[1]]                   # phi_j(1) = 1
-        std = math.sqrt(0.5 * np.sum(np.abs(top) ** 2))
-        scale = p[f"std_{d}"] / std
-        for j in pair:
-            coef[j] = coef[j] * scale
-        wind = (parts[pair[0]][0] + parts[pair[1]][0]) * scale
-        stats[d] = {"wind_share": 0.5 * np.sum(np.abs(wind) ** 2) / p[f"std_{d}"] ** 2,
-                    "mode2_share": 0.5 * np.sum(np.abs(coef[pair[1]]) ** 2) / p[f"std_{d}"] ** 2}
-    hs_sum = HarmonicSum(2 * math.pi * f, np.stack([coef[j] for j in modes], axis=1))
-    phi_p = {j: 1.0 for j in modes}
-    phi_t = {j: float(mode_shape(TOWER_MODE_COEFFS[j], x_t)) for j in modes}
-    slope_p = {j: float(mode_shape(TOWER_MODE_COEFFS[j], 1.0, 1)) / length for j in modes}
-    slope_t = {j: float(mode_shape(TOWER_MODE_COEFFS[j], x_t, 1)) / length for j in modes}
+    for d in ("fa", "ss"):
+        j1, j2 = d + "1", d + "2"
+        scale = p[f"std_{d}"] / math.sqrt(0.5 * np.sum(np.abs(coef[j1] + coef[j2]) ** 2))   # phi_j(1) = 1
+        coef[j1], coef[j2] = coef[j1] * scale, coef[j2] * scale
+        stats[d] = {"wind": 0.5 * np.sum(np.abs(scale * (wind_part[j1] + wind_part[j2])) ** 2) / p[f"std_{d}"] ** 2,
+                    "mode2": 0.5 * np.sum(np.abs(coef[j2]) ** 2) / p[f"std_{d}"] ** 2}
+    hsum = HarmonicSum(2 * math.pi * f, np.stack([coef[j] for j in TOWER_MODES], axis=1))
+    phi = {"p": {j: 1.0 for j in TOWER_MODES},
+           "t": {j: float(mode_shape(TOWER_MODE_COEFFS[j], x_t)) for j in TOWER_MODES}}
+    slope = {"p": {j: float(mode_shape(TOWER_MODE_COEFFS[j], 1.0, 1)) / length for j in TOWER_MODES},
+             "t": {j: float(mode_shape(TOWER_MODE_COEFFS[j], x_t, 1)) / length for j in TOWER_MODES}}
     mean = {"fa1": p["mean_fa"], "fa2": 0.0, "ss1": p["mean_ss"], "ss2": 0.0}
 
     def modal(t):
-        q, qd, qdd = hs_sum(t)
-        return {j: (q[:, i] + mean[j], qd[:, i].copy(), qdd[:, i].copy()) for i, j in enumerate(modes)}
+        q, qd, qdd = hsum(t)
+        return {j: (q[:, i] + mean[j], qd[:, i], qdd[:, i]) for i, j in enumerate(TOWER_MODES)}
 
-    def evaluate(t, want):
+    def evaluate(t, want, mq):
         n = len(t)
-        mq = modal(t)
-        out = {}
-        for node, phi, slope in (("p", phi_p, slope_p), ("t", phi_t, slope_t)):
-            for order, name in enumerate(("disp", "vel", "acc")):
+        out = _zeros(want, n, 1)
+        for node in ("p", "t"):
+            ph, sl = phi[node], slope[node]
+            for o, name in enumerate(("disp", "vel", "acc")):
                 if f"{name}_{node}" in want:
-                    v = _vec(n, 1)
-                    v[:, 0, 0] = phi["fa1"] * mq["fa1"][order] + phi["fa2"] * mq["fa2"][order]
-                    v[:, 0, 1] = phi["ss1"] * mq["ss1"][order] + phi["ss2"] * mq["ss2"][order]
-                    out[f"{name}_{node}"] = v
-            if not want & {f"orient_{node}", f"omega_{node}", f"alpha_{node}"}:
+                    out[f"{name}_{node}"][:, 0, 0] = ph["fa1"] * mq["fa1"][o] + ph["fa2"] * mq["fa2"][o]
+                    out[f"{name}_{node}"][:, 0, 1] = ph["ss1"] * mq["ss1"][o] + ph["ss2"] * mq["ss2"][o]
+            if not rotations:
+                if f"orient_{node}" in want:
+                    out[f"orient_{node}"][:] = np.eye(3)
                 continue
-            if rotations:
-                th_fa = [slope["fa1"] * mq["fa1"][o] + slope["fa2"] * mq["fa2"][o] for o in range(3)]
-                th_ss = [-(slope["ss1"] * mq["ss1"][o] + slope["ss2"] * mq["ss2"][o]) for o in range(3)]
-                r, w, a = rotation_chain([(1, *th_fa), (0, *th_ss)], n)
-            else:
-                r, w, a = np.broadcast_to(np.eye(3), (n, 3, 3)).copy(), np.zeros((n, 3)), np.zeros((n, 3))
-            out[f"orient_{node}"] = r[:, None]
-            out[f"omega_{node}"] = w[:, None]
-            out[f"alpha_{node}"] = a[:, None]
+            if want & {f"orient_{node}", f"omega_{node}", f"alpha_{node}"}:
+                th_fa = [sl["fa1"] * mq["fa1"][o] + sl["fa2"] * mq["fa2"][o] for o in range(3)]
+                th_ss = [-(sl["ss1"] * mq["ss1"][o] + sl["ss2"] * mq["ss2"][o]) for o in range(3)]
+                cols, w, a = _chain([(1, *th_fa), (0, *th_ss)], n)
+                if f"orient_{node}" in want:
+                    out[f"orient_{node}"][:, 0] = _dcm(cols)
+                if f"omega_{node}" in want:
+                    out[f"omega_{node}"][:, 0] = w.T
+                if f"alpha_{node}" in want:
+                    out[f"alpha_{node}"][:, 0] = a.T
         return out
 
     top = np.array([0.0, 0.0, p["tower_height"]])
-    var = hs_sum.variance()
-    acc_std = {d: math.sqrt(0.5 * np.sum(np.abs((2 * math.pi * f) ** 2 * (coef[d + "1"] + coef[d + "2"])) ** 2))
-               for d in ("fa", "ss")}
-    t_std = {d: math.sqrt(0.5 * np.sum(np.abs(phi_t[d + "1"] * coef[d + "1"] + phi_t[d + "2"] * coef[d + "2"]) ** 2))
+    w2 = (2 * math.pi * f) ** 2
+    acc_std = {d: math.sqrt(0.5 * np.sum(np.abs(w2 * (coef[d + "1"] + coef[d + "2"])) ** 2)) for d in ("fa", "ss")}
+    t_std = {d: math.sqrt(0.5 * np.sum(np.abs(phi["t"][d + "1"] * coef[d + "1"] + phi["t"][d + "2"] * coef[d + "2"]) ** 2))
              for d in ("fa", "ss")}
+    sig_u = 0.096 * (0.75 * p["u_hub"] + 5.6) if p["turb"] == "ntm" else 0.11 * p["u_hub"]
+    pt = phi["t"]
     desc = f"""\
 tower: IEA 15 MW on monopile, DLC 1.6 (paper Appendix B, Table B.1), seed {seed}, rotations={rotations}
   P: tower top, {p['tower_height']:g} m above MSL (ElastoDyn TowerHt; TowerBsHt {p['tower_base']:g} m, flexible length L = {length:g} m);
   T: h = {p['h']:g} m below P (paper Sec. 3), height fraction x_T = {x_t:.4f}; local axes = global (x FA, y SS, z up).
   Mode shapes: ElastoDyn tower polynomials TwFAM1Sh, TwFAM2Sh, TwSSM1Sh, TwSSM2Sh (decks/rosco-iea15);
-    phi at T: FA1 {phi_t['fa1']:.4f}, FA2 {phi_t['fa2']:.4f}, SS1 {phi_t['ss1']:.4f}, SS2 {phi_t['ss2']:.4f}.
+    phi at T: FA1 {pt['fa1']:.4f}, FA2 {pt['fa2']:.4f}, SS1 {pt['ss1']:.4f}, SS2 {pt['ss2']:.4f}.
   Frequencies (paper Table 1, OpenFAST column): FA1 {fn['fa1']:g} Hz, FA2 {fn['fa2']:g} Hz, SS1 {fn['ss1']:g} Hz, SS2 {fn['ss2']:g} Hz.
   Damping ratios: FA1 {zeta['fa1']:g} (deck TwrFADmp 1 % plus assumed aerodynamic damping at rated), FA2 {zeta['fa2']:g},
     SS1 {zeta['ss1']:g}, SS2 {zeta['ss2']:g} (deck TwrFADmp/TwrSSDmp 1 %).
   Generalized masses: deck TMassDen with the mode shapes plus the RNA mass {p['rna_mass']:.0f} kg at the top
     (HubMass + NacMass + YawBrMass of the deck + 3 blades of 68.4 Mg, paper Sec. 3).
-  Wind: U = {p['u_hub']:g} m/s (rated), {p['turb'].upper()} sigma_u = {0.096 * (0.75 * p['u_hub'] + 5.6) if p['turb'] == 'ntm' else 0.11 * p['u_hub']:.3f} m/s, Kaimal S_x (Eq. B.1),
-    rotor-disc admittance 1/(1+(2 f sqrt(A)/U)^(4/3))^2, R = {p['rotor_radius']:g} m (TipRad); thrust rho A C_T U u' (C_T = {p['ct']:g}, assumed),
-    SS by the torque 2 (P/Omega) u'/U (P = {p['rated_power'] / 1e6:g} MW, {p['rotor_rpm']:g} rpm) through the slope at the top.
+  Wind: U = {p['u_hub']:g} m/s (rated), {p['turb'].upper()} sigma_u = {sig_u:.3f} m/s, Kaimal S_x (Eq. B.1),
+    rotor-disc admittance 1/(1+(2 f sqrt(A)/U)^(4/3))^2, R = {p['rotor_radius']:g} m (TipRad); thrust rho A C_T U u' (C_T = {p['ct']:g}, assumed);
+    SS from the torque 2 (P/Omega) u'/U (P = {p['rated_power'] / 1e6:g} MW, {p['rotor_rpm']:g} rpm) through the slope at the top.
   Waves: JONSWAP Hs = {p['hs']:g} m, Tp = {p['tp']:g} s, gamma = {p['gamma']:g} (Eqs. B.2-B.4); linear-wave inertia force on the
     {p['pile_diameter']:g} m monopile in {p['water_depth']:g} m of water (paper Sec. 4.1), C_M = {p['cm']:g}; modal participation
     {p['wave_participation']:g} (assumed: a mudline-clamped first mode near the wave-load centroid); SS: {p['wave_ss_fraction']:g} of it, independent sea.
   Scaled to tower-top std FA {p['std_fa']:g} m, SS {p['std_ss']:g} m (assumed realistic for DLC 1.6; mean FA {p['mean_fa']:g} m, SS {p['mean_ss']:g} m);
-    variance shares: FA wind {stats['fa']['wind_share']:.2f}, 2nd mode {stats['fa']['mode2_share']:.3f}; SS wind {stats['ss']['wind_share']:.2f}, 2nd mode {stats['ss']['mode2_share']:.3f}.
+    variance shares: FA wind {stats['fa']['wind']:.2f}, 2nd mode {stats['fa']['mode2']:.4f}; SS wind {stats['ss']['wind']:.2f}, 2nd mode {stats['ss']['mode2']:.4f}.
   Result: P acceleration std FA {acc_std['fa']:.3f} m/s^2, SS {acc_std['ss']:.3f} m/s^2; T displacement std FA {t_std['fa']:.3f} m, SS {t_std['ss']:.3f} m.
-  {len(f)} sinusoids, {f.min():.4f} to {f.max():.3f} Hz (log bins plus dense bins over each resonance and the wave peak); modal variance {np.array2string(var, precision=4)} m^2."""
+  {len(f)} sinusoids, {f.min():.4f} to {f.max():.3f} Hz (log bins plus dense bins over each resonance and the wave peak)."""
     return Kinematics(name="tower", n_points=1, t_offset=(0.0, 0.0, -p["h"]), params=p,
                       description=desc, rotations=rotations, duration=duration, evaluate=evaluate,
                       modal=modal, ref_pos_p=top[None], ref_orient=np.eye(3)[None],
@@ -671,132 +685,123 @@ def blade_case(seed=0, duration=100.0, rotations=True, **overrides):
     frequencies, damping zeta) to the longitudinal turbulence (Kaimal S_x, Eq. B.1, one
     independent realisation per blade), scaled to the tip standard deviations
     ``std_flap_tip`` and ``std_edge_tip``; the edge mode also carries the deterministic 1P
-    response to gravity, g int(mu phi) sin(psi) / (m w^2 (1 - r^2)) with the blade's
+    response to gravity, g int(mu phi) sin(psi) / (m w^2 (1 - r^2 + 2 i zeta r)) with the blade's
     generalized mass and load (unscaled).  ``overrides``: any key of ``BLADE_DEFAULTS``.
     """
     case = "blade_case"
     p = _merge_params(BLADE_DEFAULTS, overrides, case)
     _positive(p, case, "rotor_rpm", "hub_radius", "blade_length", "h", "f_flap", "f_edge", "zeta_flap",
-              "zeta_edge", "u_hub", "f_min", "f_max", "n_log")
-    nb = int(p["n_blades"])
-    if nb < 1 or nb != p["n_blades"]:
-        raise StcError(f"{case}: n_blades must be a positive integer, got {p['n_blades']!r}")
+              "zeta_edge", "u_hub", "f_min", "f_max")
+    _count(p, case, "n_blades", "n_log", "n_peak")
     if not 0 < p["h"] < p["blade_length"]:
         raise StcError(f"{case}: h must be in (0, {p['blade_length']:g}) m (the blade span), got {p['h']:g}")
     if p["turb"] not in ("ntm", "etm"):
         raise StcError(f"{case}: turb must be ntm or etm, got {p['turb']!r}")
+    nb = p["n_blades"]
     big_omega = p["rotor_rpm"] * math.pi / 30.0
     length = p["blade_length"]
     x_t = p["h"] / length
     rng = np.random.default_rng([int(seed), 2])
-    dense = [(p["f_flap"] * (1 - 8 * p["zeta_flap"]), p["f_flap"] * (1 + 8 * p["zeta_flap"]), int(p["n_peak"])),
-             (p["f_edge"] * (1 - 8 * p["zeta_edge"]), p["f_edge"] * (1 + 8 * p["zeta_edge"]), int(p["n_peak"]))]
-    f, df = _components(rng, _bins(p["f_min"], p["f_max"], int(p["n_log"]), dense))
-    a_u = np.sqrt(2.0 * kaimal(f, u_hub=p["u_hub"], comp="x", turb=p["turb"]) * df)
+    dense = [(p["f_flap"] * (1 - 8 * p["zeta_flap"]), p["f_flap"] * (1 + 8 * p["zeta_flap"]), p["n_peak"]),
+             (p["f_edge"] * (1 - 8 * p["zeta_edge"]), p["f_edge"] * (1 + 8 * p["zeta_edge"]), p["n_peak"])]
+    f, df = _components(rng, _bins(p["f_min"], p["f_max"], p["n_log"], dense))
+    a_u = np.sqrt(2.0 * kaimal(f, u_hub=p["u_hub"], comp="x", turb=p["turb"]) * df)        # Eq. B.1
     h_fl = _sdof(f, p["f_flap"], p["zeta_flap"])
     h_ed = _sdof(f, p["f_edge"], p["zeta_edge"])
     psi0 = math.radians(p["azimuth0"]) + 2.0 * math.pi * np.arange(nb) / nb
-    flap, edge = [], []
-    for k in range(nb):
-        ph = _phasors(rng, len(f))                       # one turbulence history per blade
-        cf = h_fl * a_u * ph
-        ce = h_ed * a_u * ph
-        flap.append(cf * p["std_flap_tip"] / math.sqrt(0.5 * np.sum(np.abs(cf) ** 2)))
-        edge.append(ce * p["std_edge_tip"] / math.sqrt(0.5 * np.sum(np.abs(ce) ** 2)))
     # 1P edgewise gravity: gravity along local y is -g sin(psi) = Re(i g e^{i psi}); the mode's
     # static response per unit acceleration is int(mu phi) / (m w^2)
     w_e = 2 * math.pi * p["f_edge"]
-    grav_amp = (G * BLADE_MODAL_LOAD["edge"] / (BLADE_MODAL_MASS["edge"] * w_e ** 2)
-                * _sdof(big_omega / (2 * math.pi), p["f_edge"], p["zeta_edge"])) if p["edge_gravity"] else 0.0
-    omega = np.concatenate([2 * math.pi * f, [big_omega]])
-    coef = np.zeros((len(omega), 2 * nb), dtype=complex)
+    grav = (G * BLADE_MODAL_LOAD["edge"] / (BLADE_MODAL_MASS["edge"] * w_e ** 2)
+            * complex(_sdof(big_omega / (2 * math.pi), p["f_edge"], p["zeta_edge"]))) if p["edge_gravity"] else 0j
+    coef = np.zeros((len(f) + 1, 2 * nb), dtype=complex)
     for k in range(nb):
-        coef[:-1, k] = flap[k]
-        coef[:-1, nb + k] = edge[k]
-        coef[-1, nb + k] = 1j * grav_amp * np.exp(1j * psi0[k])
-    hs_sum = HarmonicSum(omega, coef)
+        ph = _phasors(rng, len(f))                       # one turbulence history per blade
+        cf, ce = h_fl * a_u * ph, h_ed * a_u * ph
+        coef[:-1, k] = cf * p["std_flap_tip"] / math.sqrt(0.5 * np.sum(np.abs(cf) ** 2))
+        coef[:-1, nb + k] = ce * p["std_edge_tip"] / math.sqrt(0.5 * np.sum(np.abs(ce) ** 2))
+        coef[-1, nb + k] = 1j * grav * np.exp(1j * psi0[k])
+    hsum = HarmonicSum(np.concatenate([2 * math.pi * f, [big_omega]]), coef)
     phi_fl, phi_ed = (float(mode_shape(BLADE_MODE_COEFFS[m], x_t)) for m in ("flap", "edge"))
     sl_fl, sl_ed = (float(mode_shape(BLADE_MODE_COEFFS[m], x_t, 1)) / length for m in ("flap", "edge"))
     r_p = p["hub_radius"]
     r_t = p["hub_radius"] + p["h"]
     hub = np.array([0.0, 0.0, p["hub_height"]])
-    ez = np.array([0.0, 0.0, 1.0])
+    q_ref = [_rot(0, a) for a in psi0]
+    wvec = np.array([big_omega, 0.0, 0.0])[:, None]
 
     def modal(t):
-        q, qd, qdd = hs_sum(t)
+        q, qd, qdd = hsum(t)
         return {"flap": (q[:, :nb], qd[:, :nb], qdd[:, :nb]), "edge": (q[:, nb:], qd[:, nb:], qdd[:, nb:])}
 
-    def evaluate(t, want):
+    def evaluate(t, want, mq):
         n = len(t)
-        out = {name: (np.zeros((n, nb, 3, 3)) if name.startswith("orient") else _vec(n, nb)) for name in want}
-        need_t = any(name.endswith("_t") for name in want)
-        mq = modal(t) if need_t else None
-        wvec = np.array([big_omega, 0.0, 0.0])
+        out = _zeros(want, n, nb)
         for k in range(nb):
             psi = psi0[k] + big_omega * t
-            cb, wb, _ = _chain([(0, psi, big_omega, 0.0)], n)       # Q = Rx(psi), omega = Omega e_x
-            q_ref = _rot(0, np.array(psi0[k]))
-            # P: rigid, at r_p along the span: position hub + Q r_p e_z; Omega constant
-            rp_g = cb[2] * r_p
+            cb, wb, _ = _chain([(0, psi, big_omega, 0.0)], n)          # Q = Rx(psi), omega = Omega e_x
+            e_ref = q_ref[k][:, 2:3]                                   # span axis at the reference azimuth
+            rp = cb[2] * r_p                                           # P - hub, rigid; Omega constant
             if "disp_p" in want:
-                out["disp_p"][:, k] = rp_g - q_ref[:, 2] * r_p
+                out["disp_p"][:, k] = (rp - e_ref * r_p).T
             if "vel_p" in want:
-                out["vel_p"][:, k] = _cross(wvec, rp_g)
+                out["vel_p"][:, k] = _cross(wvec, rp).T
             if "acc_p" in want:
-                out["acc_p"][:, k] = _cross(wvec, _cross(wvec, rp_g))
-            if need_t:
-                # T: local position s = (phi_fl q_f, phi_ed q_e, r_t), global Q s
-                qf = [mq["flap"][o][:, k] for o in range(3)]
-                qe = [mq["edge"][o][:, k] for o in range(3)]
-                sg = [cb[0] * (phi_fl * qf[o])[:, None] + cb[1] * (phi_ed * qe[o])[:, None] for o in range(3)]
-                sg[0] = sg[0] + cb[2] * r_t
-                if "disp_t" in want:
-                    out["disp_t"][:, k] = sg[0] - q_ref[:, 2] * r_t
-                if "vel_t" in want:    # d/dt (Q s) = w x Q s + Q s'
-                    out["vel_t"][:, k] = _cross(wvec, sg[0]) + sg[1]
-                if "acc_t" in want:    # w x (w x Q s) + 2 w x Q s' + Q s''
-                    out["acc_t"][:, k] = _cross(wvec, _cross(wvec, sg[0])) + 2.0 * _cross(wvec, sg[1]) + sg[2]
-            if rotations:
-                if "orient_p" in want:
-                    out["orient_p"][:, k] = np.stack(cb, axis=1)
-                if "omega_p" in want:
-                    out["omega_p"][:, k] = wb          # alpha_p stays 0: Omega is constant
-                if {"orient_t", "omega_t", "alpha_t"} & want:
-                    th_f = [sl_fl * qf[o] for o in range(3)]
-                    th_e = [-sl_ed * qe[o] for o in range(3)]
-                    ct, wt, at = _chain([(0, psi, big_omega, 0.0), (1, *th_f), (0, *th_e)], n)
-                    for name, val in (("orient_t", None), ("omega_t", wt), ("alpha_t", at)):
-                        if name in want:
-                            out[name][:, k] = np.stack(ct, axis=1) if val is None else val
-            else:
+                out["acc_p"][:, k] = _cross(wvec, _cross(wvec, rp)).T
+            qf = [mq["flap"][o][:, k] for o in range(3)]
+            qe = [mq["edge"][o][:, k] for o in range(3)]
+            # T - hub = Q s, s = (phi_fl q_f, phi_ed q_e, r_t) local; its derivatives Q s', Q s''
+            sg = [cb[0] * (phi_fl * qf[o]) + cb[1] * (phi_ed * qe[o]) for o in range(3)]
+            sg[0] = sg[0] + cb[2] * r_t
+            if "disp_t" in want:
+                out["disp_t"][:, k] = (sg[0] - e_ref * r_t).T
+            if "vel_t" in want:       # w x Q s + Q s'
+                out["vel_t"][:, k] = (_cross(wvec, sg[0]) + sg[1]).T
+            if "acc_t" in want:       # w x (w x Q s) + 2 w x Q s' + Q s''
+                out["acc_t"][:, k] = (_cross(wvec, _cross(wvec, sg[0])) + 2.0 * _cross(wvec, sg[1]) + sg[2]).T
+            if not rotations:
                 for node in ("p", "t"):
                     if f"orient_{node}" in want:
-                        out[f"orient_{node}"][:, k] = q_ref.T
+                        out[f"orient_{node}"][:, k] = q_ref[k].T
+                continue
+            if "orient_p" in want:
+                out["orient_p"][:, k] = _dcm(cb)
+            if "omega_p" in want:
+                out["omega_p"][:, k] = wb.T                            # alpha_p = 0: Omega is constant
+            if want & {"orient_t", "omega_t", "alpha_t"}:
+                th_f = [sl_fl * qf[o] for o in range(3)]
+                th_e = [-sl_ed * qe[o] for o in range(3)]
+                ct, wt, at = _chain([(0, psi, big_omega, 0.0), (1, *th_f), (0, *th_e)], n)
+                if "orient_t" in want:
+                    out["orient_t"][:, k] = _dcm(ct)
+                if "omega_t" in want:
+                    out["omega_t"][:, k] = wt.T
+                if "alpha_t" in want:
+                    out["alpha_t"][:, k] = at.T
         return out
 
-    ref_orient = np.stack([_rot(0, np.array(a)).T for a in psi0])
-    ref_p = hub + np.stack([_rot(0, np.array(a))[:, 2] * r_p for a in psi0])
-    ref_t = hub + np.stack([_rot(0, np.array(a))[:, 2] * r_t for a in psi0])
     desc = f"""\
 blade: IEA 15 MW rotor at rated speed, one history per blade, seed {seed}, rotations={rotations}
   Rotor speed {p['rotor_rpm']:g} rpm (Omega = {big_omega:.5f} rad/s; IEA 15 MW rated, Gaertner et al. 2020), rotor axis global x,
-    hub fixed at (0, 0, {p['hub_height']:g}) m (tower top), no tilt, precone or pitch; blades at azimuth {p['azimuth0']:g} + 120 k deg.
+    hub fixed at (0, 0, {p['hub_height']:g}) m (tower top), no tilt, precone or pitch; blades at azimuth {p['azimuth0']:g} + {360 / nb:g} k deg.
   P: blade root at the hub radius {r_p:g} m (ElastoDyn HubRad); T: {p['h']:g} m out along the span (paper Sec. 3),
     span fraction x_T = {x_t:.4f} of the {length:g} m blade (TipRad - HubRad).
   Frames: local z along the span, x flapwise (downwind), y edgewise; Q = Rx(psi); omega includes Omega e_x,
     gravity (0, 0, -g) rotates in the blade frame (local y component -g sin psi).
-  First flap {p['f_flap']:g} Hz and first edge {p['f_edge']:g} Hz: isolated-blade frequencies of Gaertner et al. (2020, Table 2.1),
+  First flap {p['f_flap']:g} Hz and first edge {p['f_edge']:g} Hz: isolated-blade frequencies of Gaertner et al. (2020, Table 2.1)
     (Rayleigh quotient of the ElastoDyn blade file's mode shapes and stiffness: 0.559 and 0.653 Hz).
   Mode shapes: ElastoDyn blade polynomials BldFl1Sh, BldEdgSh of IEA-15-240-RWT_ElastoDyn_blade.dat
     (IEAWindTask37/IEA-15-240-RWT); at T phi_flap = {phi_fl:.5f}, phi_edge = {phi_ed:.5f}.
   Damping: flap {p['zeta_flap']:g} (BldFlDmp1 3 % plus assumed aerodynamic flap damping), edge {p['zeta_edge']:g} (BldEdDmp1 3 %).
   Forcing: Kaimal S_x (Eq. B.1, U = {p['u_hub']:g} m/s, {p['turb'].upper()}), independent per blade, scaled to tip std
-    flap {p['std_flap_tip']:g} m, edge {p['std_edge_tip']:g} m (assumed); plus 1P edgewise gravity, tip amplitude {abs(grav_amp):.3f} m
+    flap {p['std_flap_tip']:g} m, edge {p['std_edge_tip']:g} m (assumed); plus 1P edgewise gravity, tip amplitude {abs(grav):.3f} m
     (generalized mass {BLADE_MODAL_MASS['edge']:g} kg and load {BLADE_MODAL_LOAD['edge']:g} kg of the blade file's BMassDen).
-  {len(omega)} sinusoids per signal, {f.min():.4f} to {f.max():.3f} Hz, plus the 1P line."""
+  {len(f)} sinusoids per signal, {f.min():.4f} to {f.max():.3f} Hz, plus the 1P line."""
+    ref_orient = np.stack([q.T for q in q_ref])
     return Kinematics(name="blade", n_points=nb, t_offset=(0.0, 0.0, p["h"]), params=p, description=desc,
                       rotations=rotations, duration=duration, evaluate=evaluate, modal=modal,
-                      ref_pos_p=ref_p, ref_orient=ref_orient, ref_pos_t=ref_t)
+                      ref_pos_p=hub + np.stack([q[:, 2] * r_p for q in q_ref]), ref_orient=ref_orient,
+                      ref_pos_t=hub + np.stack([q[:, 2] * r_t for q in q_ref]))
 
 
 # -- semi-submersible columns: OC4 DeepCwind heave -----------------------------------------------
@@ -814,7 +819,7 @@ def semisub_case(seed=0, duration=500.0, rotations=True, **overrides):
     Heave z(t) = Re sum X(f) a_n e^{i(w t + phi)} from a JONSWAP sea (Eqs. B.2-B.4) through the
     heave response X(f) = [cosh(k (d - T)) / cosh(k d)] / (1 - r^2 + 2 i zeta r): the wave pressure
     at the draft T over a single heave mode (natural frequency f_heave, damping zeta).  One point
-    per offset column (``columns``, 1 upwind at azimuth 180 deg, 2 and 3 at -60 and +60 deg, radius
+    per offset column (``columns``: 1 upwind at azimuth 180 deg, 2 and 3 at -60 and +60 deg, radius
     ``column_radius``), P at z = ``p_z`` (12 m below the column top), T at P; local = global, the
     damper axis z up, gravity along -z.  No rotations (``rotations`` is accepted and ignored).
     The start-up transient of Fig. 7 is the TMDI's: released at rest on P at t = 0 under its
@@ -823,58 +828,53 @@ def semisub_case(seed=0, duration=500.0, rotations=True, **overrides):
     case = "semisub_case"
     p = _merge_params(SEMISUB_DEFAULTS, overrides, case)
     _positive(p, case, "hs", "tp", "gamma", "f_heave", "zeta_heave", "water_depth", "column_radius",
-              "f_min", "f_max", "n_log")
+              "f_min", "f_max")
+    _count(p, case, "n_log", "n_peak")
     cols = tuple(int(c) for c in np.atleast_1d(p["columns"]))
     if not cols or any(c not in (1, 2, 3) for c in cols):
         raise StcError(f"{case}: columns must be a subset of (1, 2, 3), got {p['columns']!r}")
+    p["columns"] = cols
     if not 0 <= p["draft"] < p["water_depth"]:
         raise StcError(f"{case}: draft must be in [0, water_depth), got {p['draft']!r}")
     rng = np.random.default_rng([int(seed), 3])
     fp = 1.0 / p["tp"]
-    dense = [(p["f_heave"] * (1 - 8 * p["zeta_heave"]), p["f_heave"] * (1 + 8 * p["zeta_heave"]), int(p["n_peak"])),
-             (0.6 * fp, 2.0 * fp, int(p["n_peak"]))]
-    f, df = _components(rng, _bins(p["f_min"], p["f_max"], int(p["n_log"]), dense))
+    dense = [(p["f_heave"] * (1 - 8 * p["zeta_heave"]), p["f_heave"] * (1 + 8 * p["zeta_heave"]), p["n_peak"]),
+             (0.6 * fp, 2.0 * fp, p["n_peak"])]
+    f, df = _components(rng, _bins(p["f_min"], p["f_max"], p["n_log"], dense))
     k = wavenumber(f, p["water_depth"])
     depth_factor = np.cosh(k * (p["water_depth"] - p["draft"])) / np.cosh(k * p["water_depth"])
     rao = depth_factor * _sdof(f, p["f_heave"], p["zeta_heave"])
-    a_eta = np.sqrt(2.0 * jonswap(f, hs=p["hs"], tp=p["tp"], gamma=p["gamma"]) * df)
+    a_eta = np.sqrt(2.0 * jonswap(f, hs=p["hs"], tp=p["tp"], gamma=p["gamma"]) * df)       # Eqs. B.2-B.4
     coef = (rao * a_eta * _phasors(rng, len(f)))[:, None]
-    hs_sum = HarmonicSum(2 * math.pi * f, coef)
+    hsum = HarmonicSum(2 * math.pi * f, coef)
     npt = len(cols)
     az = {1: math.pi, 2: -math.pi / 3, 3: math.pi / 3}
     ref = np.array([[p["column_radius"] * math.cos(az[c]), p["column_radius"] * math.sin(az[c]), p["p_z"]]
                     for c in cols])
 
     def modal(t):
-        q, qd, qdd = hs_sum(t)
+        q, qd, qdd = hsum(t)
         return {"heave": (q[:, 0], qd[:, 0], qdd[:, 0])}
 
-    def evaluate(t, want):
-        n = len(t)
-        out = {}
-        if want & {"disp_p", "vel_p", "acc_p", "disp_t", "vel_t", "acc_t"}:
-            z = modal(t)["heave"]
-            for order, name in enumerate(("disp", "vel", "acc")):
-                for node in ("p", "t"):
-                    if f"{name}_{node}" in want:
-                        v = _vec(n, npt)
-                        v[:, :, 2] = z[order][:, None]
-                        out[f"{name}_{node}"] = v
+    def evaluate(t, want, mq):
+        out = _zeros(want, len(t), npt)
+        z = mq["heave"]
+        for o, name in enumerate(("disp", "vel", "acc")):
+            for node in ("p", "t"):                                 # T at P
+                if f"{name}_{node}" in want:
+                    out[f"{name}_{node}"][:, :, 2] = z[o][:, None]
         for node in ("p", "t"):
             if f"orient_{node}" in want:
-                out[f"orient_{node}"] = np.broadcast_to(np.eye(3), (n, npt, 3, 3)).copy()
-            for name in ("omega", "alpha"):
-                if f"{name}_{node}" in want:
-                    out[f"{name}_{node}"] = _vec(n, npt)
+                out[f"orient_{node}"][:] = np.eye(3)
         return out
 
-    std = math.sqrt(hs_sum.variance()[0])
+    std = math.sqrt(hsum.variance()[0])
     acc_std = math.sqrt(0.5 * np.sum(np.abs((2 * math.pi * f) ** 2 * coef[:, 0]) ** 2))
     desc = f"""\
 semisub: OC4 DeepCwind semi-submersible, heave, columns {cols}, seed {seed}
   Sea: JONSWAP Hs = {p['hs']:g} m, Tp = {p['tp']:g} s, gamma = {p['gamma']:g} (paper Sec. 3, Eqs. B.2-B.4), linear waves in {p['water_depth']:g} m of water.
-  Heave response: single mode at {p['f_heave']:g} Hz (OC4 DeepCwind heave natural frequency, Robertson et al., OC4 Phase II),
-    damping ratio {p['zeta_heave']:g} (assumed, linearised heave-plate drag), excitation by the wave pressure at the {p['draft']:g} m draft.
+  Heave response: single mode at {p['f_heave']:g} Hz (OC4 DeepCwind heave natural frequency, OC4 Phase II, Robertson et al.),
+    damping ratio {p['zeta_heave']:g} (assumed, linearised heave-plate drag), excited by the wave pressure at the {p['draft']:g} m draft.
   Result: heave std {std:.4f} m, heave acceleration std {acc_std:.4f} m/s^2.
   Points: offset columns at radius {p['column_radius']:g} m (OC4: 50 m apart), P {p['p_z']:g} m above SWL (12 m below the column top),
     T at P (h = 0); local = global, damper axis z (up), gravity (0, 0, -{G:g}) m/s^2 along it.

@@ -57,9 +57,13 @@ Optimisers
   the adjoint equation A^T Q + Q A + c^T c = 0 (dJ/dp = 2 pi tr(Q dA/dp P)), minimised by
   L-BFGS-B inside the bounds after a coarse scan for the start.  A few milliseconds.
 * ``method="pattern"``: the paper's method: A(g_c) by quadrature, a gradient-free pattern search
-  that evaluates an n x n grid over the search box, recentres a box a few grid steps wide on the
+  that evaluates an n x n grid over the search box, recentres a box +-keep grid steps wide on the
   best point and repeats until the best objective changes by less than ``rtol`` (1e-2 in the
-  paper) relative between successive iterations.
+  paper) relative between successive iterations.  The defaults n = 21, keep = 1 shrink the box
+  tenfold per iteration (steps 0.1, 0.01, 0.001 from the paper's [0, 2] x [0, 2]); with rtol = 1e-2
+  they stop after three iterations, like Fig. 11, and give Table 2 to its printed digits.  The
+  objective is flat in xi_d near the optimum, so rtol = 1e-2 on the objective alone does not pin
+  xi_d with a coarser refinement; ask for a smaller rtol for more digits.
 
 Both report an optimum on a search bound (``result.on_bound``, with a StcWarning) instead of
 returning it silently.  With a mode shape, `tune_location` also optimises the inerter location
@@ -678,6 +682,11 @@ def tune(*, mu, beta, phi=1.0, zeta1=0.01, method="exact", bounds=BOUNDS, rtol=N
     if warn and on_bound:
         warnings.warn(f"optimum on the search bound ({', '.join(on_bound)}): nu = {nu:.6g}, "
                       f"xi_d = {xi_d:.6g}, bounds {bounds}; the true optimum may lie outside",
+                      StcWarning, stacklevel=2)
+    if warn and qcheck is not None and max(qcheck["rel_change_cut"], qcheck["rel_change_grid"]) > 1e-4:
+        warnings.warn(f"the quadrature of Eq. 29 is not converged at the optimum (relative change "
+                      f"{qcheck['rel_change_cut']:.2g} doubling g_cut, {qcheck['rel_change_grid']:.2g} "
+                      f"halving dg); pass a larger g_cut or a smaller dg, or use method='exact'",
                       StcWarning, stacklevel=2)
     if warn and not converged:
         warnings.warn(f"{method} tuning did not converge (mu={mu:g}, beta={beta:g}, phi={phi:g})",

@@ -31,7 +31,7 @@ def _fid(path):
 # -- channels -----------------------------------------------------------------------------------
 STANDARD = ["XQ", "XQD", "YQ", "YQD", "ZQ", "ZQD", "Fxi", "Fyi", "Fzi", "Mxi", "Myi", "Mzi",
             "Fxl", "Fyl", "Fzl", "Mxl", "Myl", "Mzl"]
-EXTRA = ["FxiT", "FyiT", "FziT", "FxlT", "FylT", "FzlT", "XFInr", "YFInr", "ZFInr", "XAInr", "YAInr", "ZAInr"]
+EXTRA = ["FxiT", "FyiT", "FziT", "FxlT", "FylT", "FzlT", "XFIn", "YFIn", "ZFIn", "XAIn", "YAIn", "ZAIn"]
 
 
 @pytest.mark.parametrize("component,prefix", [("nacelle", "NStC"), ("tower", "TStC"), ("platform", "SStC")])
@@ -50,7 +50,7 @@ def test_blade_channels_per_blade():
     tab = channel_table("blade", 2, 3, True)
     names = [n for n, _ in tab]
     assert len(names) == 1 + 3 * (18 + 12)
-    assert names[1] == "BStC2_B1_XQ" and names[31] == "BStC2_B2_XQ" and names[-1] == "BStC2_B3_ZAInr"
+    assert names[1] == "BStC2_B1_XQ" and names[31] == "BStC2_B2_XQ" and names[-1] == "BStC2_B3_ZAIn"
     assert "BStC2_B2_FxiT" in names and "BStC2_B3_Mzl" in names
 
 
@@ -80,9 +80,9 @@ def test_channel_data_places_and_scales():
     np.testing.assert_allclose(data[:, col["BStC1_B1_Fzl"]], 1e-3 * r.force_p_local[:, 0, 2])
     np.testing.assert_allclose(data[:, col["BStC1_B2_FyiT"]], 1e-3 * r.force_t[:, 1, 1])
     np.testing.assert_allclose(data[:, col["BStC1_B3_FxlT"]], 1e-3 * r.force_t_local[:, 2, 0])
-    np.testing.assert_allclose(data[:, col["BStC1_B1_ZFInr"]], 1e-3 * r.inerter_force[:, 0, 2])
-    np.testing.assert_array_equal(data[:, col["BStC1_B2_XAInr"]], r.inerter_rel_acc[:, 1, 0])
-    assert units[col["BStC1_B2_XAInr"]] == "m/s^2" and units[col["BStC1_B1_Mxl"]] == "kN-m"
+    np.testing.assert_allclose(data[:, col["BStC1_B1_ZFIn"]], 1e-3 * r.inerter_force[:, 0, 2])
+    np.testing.assert_array_equal(data[:, col["BStC1_B2_XAIn"]], r.inerter_rel_acc[:, 1, 0])
+    assert units[col["BStC1_B2_XAIn"]] == "m/s^2" and units[col["BStC1_B1_Mxl"]] == "kN-m"
     r1 = _fake_result(n=1)
     names, _, data = channel_data(r1, "tower", 3, False)
     assert names[1] == "TStC3_XQ" and data.shape == (7, 19)
@@ -152,9 +152,23 @@ def test_outb_fileid3_is_exact(tmp_path):
     assert n3 == names and np.array_equal(d3, d2)
 
 
-@pytest.mark.parametrize("component,n", [("tower", 1), ("blade", 3)])
+@pytest.mark.parametrize("component,n", [("tower", 1), ("nacelle", 1), ("platform", 1)])
+def test_outb_of_a_tmdi_off_the_blades_is_exact_fileid3(tmp_path, component, n):
+    names, units = _table(component, n, True)   # every name fits 10 characters (TStC1_XFIn)
+    assert max(len(x) for x in names) <= 10
+    data = _record(names)
+    p = tmp_path / "run.outb"
+    w = _write(p, names, units, data)
+    assert w.file_id == 3 and _fid(p) == 3
+    n2, u2, d2, _ = ofio_read(p)
+    assert n2 == names
+    np.testing.assert_array_equal(d2[:, 1:], data[:, 1:])          # channels bit for bit
+    np.testing.assert_allclose(d2[:, 0], data[:, 0], rtol=0, atol=1e-12)  # time: t0 + k dt
+
+
+@pytest.mark.parametrize("component,n", [("blade", 3)])
 def test_outb_fileid4_long_names(tmp_path, component, n):
-    names, units = _table(component, n, True)   # TStC1_XFInr, BStC1_B1_XQD: longer than 10
+    names, units = _table(component, n, True)   # BStC1_B1_XQD: longer than 10
     data = _record(names)
     p = tmp_path / "run.outb"
     w = _write(p, names, units, data)
@@ -171,7 +185,7 @@ def test_outb_fileid4_long_names(tmp_path, component, n):
 
 
 def test_fileid_choice(tmp_path):
-    names, units = _table(tmdi=True)
+    names, units = _table("blade", 3, tmdi=True)
     with pytest.raises(StcError, match="10-character"):
         OutWriter(tmp_path / "x.outb", names, units, fmt="outb", file_id=3)
     assert not os.path.exists(tmp_path / "x.outb")
@@ -272,3 +286,39 @@ def test_read_out_errors(tmp_path):
     (tmp_path / "junk.out").write_text("hello\nworld\n")
     with pytest.raises(StcError, match="names line"):
         read_out(tmp_path / "junk.out")
+
+
+@pytest.mark.parametrize("fid", [1, 2])
+def test_read_out_reads_other_openfast_fileids(tmp_path, fid):
+    # a file as OpenFAST's WrBinFAST writes FileID 1 (packed time) or 2 (start and step)
+    rng = np.random.default_rng(fid)
+    nt, n = 40, 3
+    t = 1.0 + 0.025 * np.arange(nt)
+    vals = rng.normal(size=(nt, n)) * [1.0, 50.0, 1e-3]
+    scl = (65535.0 / (vals.max(0) - vals.min(0))).astype(np.float32)
+    off = (np.float32(-32768.0) - scl * vals.min(0).astype(np.float32)).astype(np.float32)
+    packed = np.clip(np.rint(scl.astype(float) * vals + off.astype(float)), -32768, 32767).astype("<i2")
+    names = [s.ljust(10).encode() for s in ("Time", "A", "B", "C")]
+    units = [s.ljust(10).encode() for s in ("(s)", "(m)", "(kN)", "(-)")]
+    out = struct.pack("<hii", fid, n, nt)
+    if fid == 1:
+        tscl = (2 ** 32 - 1) / (t[-1] - t[0])
+        toff = -2147483648.0 - tscl * t[0]
+        out += struct.pack("<dd", tscl, toff)
+    else:
+        out += struct.pack("<dd", t[0], t[1] - t[0])
+    desc = b"written like OpenFAST"
+    out += scl.astype("<f4").tobytes() + off.astype("<f4").tobytes() + struct.pack("<i", len(desc)) + desc
+    out += b"".join(names) + b"".join(units)
+    if fid == 1:
+        out += np.clip(np.rint(tscl * t + toff), -2147483648, 2147483647).astype("<i4").tobytes()
+    out += packed.tobytes()
+    p = tmp_path / "of.outb"
+    p.write_bytes(out)
+    n1, u1, d1, info = read_out(p, info=True)
+    n2, u2, d2, _ = ofio_read(p)
+    assert n1 == n2 == ["Time", "A", "B", "C"] and u1 == u2 == ["s", "m", "kN", "-"]
+    assert info["file_id"] == fid and info["description"] == "written like OpenFAST"
+    np.testing.assert_allclose(d1, d2, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(d1[:, 0], t, atol=1e-6)
+    np.testing.assert_allclose(d1[:, 1:], vals, atol=(vals.max(0) - vals.min(0)).max() / 65535 + 1e-9)

@@ -20,7 +20,7 @@ def outfile(tmp_path):
     data = np.zeros((len(t), len(names)))
     data[:, 0] = t
     data[:, 1] = 0.3 * np.sin(2 * np.pi * F0 * t)             # TStC1_XQ
-    data[:, names.index("TStC1_XFInr")] = 40 * np.cos(2 * np.pi * 0.5 * t)
+    data[:, names.index("TStC1_XFIn")] = 40 * np.cos(2 * np.pi * 0.5 * t)
     data[:, names.index("TStC1_Fxi")] = np.exp(-t / 50)
     p = tmp_path / "run.outb"
     with OutWriter(p, names, units, description="plot test") as w:
@@ -39,7 +39,7 @@ def _png_ok(path, min_colored=0.01):
 
 def test_time_histories_png(outfile, tmp_path, capsys):
     png = tmp_path / "h.png"
-    assert main(["plot", str(outfile), "TStC1_XQ", "tstc1_xfinr", "-o", str(png)]) == 0
+    assert main(["plot", str(outfile), "TStC1_XQ", "tstc1_xfin", "-o", str(png)]) == 0
     img = _png_ok(png)
     assert img.shape[0] > img.shape[1] * 0.5          # two stacked panels
     assert "wrote" in capsys.readouterr().out
@@ -64,9 +64,9 @@ def test_psd_peak_and_parseval():
 
 
 def test_unknown_channel_lists_close_matches(outfile, capsys):
-    assert main(["plot", str(outfile), "TStC1_XFInt"]) == 2
+    assert main(["plot", str(outfile), "TStC1_XFIx"]) == 2
     err = capsys.readouterr().err
-    assert "no channel 'TStC1_XFInt'" in err and "TStC1_XFInr" in err
+    assert "no channel 'TStC1_XFIx'" in err and "TStC1_XFIn" in err
     assert main(["plot", str(outfile), "Nothing_like_it"]) == 2
     assert "channels: TStC1_XQ" in capsys.readouterr().err
 

@@ -187,3 +187,15 @@ def test_bad_input_in_helpers():
         T.ratios(m=1.0, b=1.0, k=-1.0, c=1.0, mass=M, f1=F1)
     with pytest.raises(StcError, match="undamped"):
         T.tune(mu=0.0, beta=0.1, phi=1.0, zeta1=0.0)   # the mode (1, 1) has no damping at all
+
+
+def test_unresolved_quadrature_is_flagged():
+    # phi = 1 with a tiny mass makes the device useless: the pattern search runs into xi_d = 0,
+    # where the undamped peak is too sharp for the grid; the check says so instead of staying silent.
+    with pytest.warns(StcWarning) as rec:
+        r = T.tune(method="pattern", mu=1e-4, beta=0.1, phi=1.0)
+    text = " ".join(str(w.message) for w in rec)
+    assert "not converged" in text and "xi_d lower" in text
+    assert r.quad_check["rel_change_grid"] > 1e-4
+    ex = T.tune(mu=1e-4, beta=0.1, phi=1.0, warn=False)
+    assert ex.objective == pytest.approx(np.pi / (4 * 0.01), rel=1e-3)   # the bare structure's A

@@ -1,0 +1,195 @@
+"""The standalone StC driver: a deck on a prescribed motion of its attachment points.
+
+``run_deck`` reads the deck and the motion (a file, or a built-in generator), runs the C core in
+chunks (so a progress bar can move and Ctrl-C can stop between chunks), streams OpenFAST output
+channels to a ``.out`` or ``.outb`` file, and writes a summary (``<root>.sum``) and, when the deck
+asks for it, an echo (``<root>.ech``).
+"""
+import os
+import sys
+import time
+
+import numpy as np
+
+from .channels import PREFIX, channel_data, channel_table
+from .deck import read_deck
+from .errors import StcError
+from .inputs import Inputs
+from .model import Model
+from .motion import generate_motion, read_motion
+from .outfile import OutWriter
+from .summary import write_echo, write_summary
+
+CHUNK_STEPS = 20000  # about 20 ms of C per chunk: the granularity of progress and Ctrl-C
+GENERATORS = ("harmonic:", "spectrum:")
+
+
+class RunResult:
+    """What a run did: paths, counts, timing, and peak stroke and inerter force per mesh point."""
+
+    def __init__(self, **kw):
+        self.__dict__.update(kw)
+
+
+def output_path(out, deck_path, fmt):
+    """The output file: ``out`` as given (root or file), else the deck's root; extension by format."""
+    root = out or os.path.splitext(deck_path)[0]
+    base, ext = os.path.splitext(root)
+    if ext.lower() in (".out", ".outb"):
+        ext_fmt = ext.lower()[1:]
+        if fmt and fmt != ext_fmt:
+            raise StcError(f"-o {out}: the extension says {ext_fmt} but --format says {fmt}")
+        return root, base, ext_fmt
+    fmt = fmt or "outb"
+    return f"{root}.{fmt}", root, fmt
+
+
+def load_motion(motion, *, n_points, dt, tmax, fill_zeros, tmdi):
+    """(t, Inputs) from a motion file or a generator spec."""
+    if motion.lower().startswith(GENERATORS):
+        if tmax is None:
+            raise StcError(f"--motion {motion}: a generator needs --tmax (s)")
+        dt = 5e-4 if dt is None else dt
+        if not (dt > 0 and tmax > 0):
+            raise StcError(f"--dt {dt} and --tmax {tmax}: expected positive times (s)")
+        n = int(round(tmax / dt)) + 1
+        t = np.arange(n) * dt
+        return t, generate_motion(motion, t=t, n_points=n_points)
+    if not os.path.exists(motion):
+        raise StcError(f"--motion {motion}: no such file, and not a generator "
+                       f"({' or '.join(g + '...' for g in GENERATORS)})")
+    t, u = read_motion(motion, n_points=n_points, fill_zeros=fill_zeros, dt=dt,
+                       nodes="PT" if tmdi else "P")
+    if tmax is not None:
+        if tmax > t[-1] + 1e-9 * max(1.0, abs(t[-1])):
+            raise StcError(f"--tmax {tmax} s: the motion file {motion} ends at {t[-1]:.9g} s")
+        n = int(np.searchsorted(t, tmax + 1e-9 * max(1.0, abs(tmax)), side="right"))
+        t, u = t[:n], _head(u, n)
+    return t, u
+
+
+def _head(u, n, start=0):
+    part = Inputs(u.n_points, n_times=n)
+    for name, arr in u.series_arrays().items():
+        setattr(part, name, arr[start:start + n])  # C-contiguous slices: no copy
+    return part
+
+
+class Progress:
+    """A one-line progress bar on stderr, shown only on a terminal for runs longer than a second."""
+
+    def __init__(self, total, enabled):
+        self.total, self.enabled, self.t0, self.shown = total, enabled, time.perf_counter(), False
+
+    def update(self, done, t_sim):
+        if not self.enabled:
+            return
+        elapsed = time.perf_counter() - self.t0
+        if elapsed < 1.0 and not self.shown:
+            return
+        frac = done / self.total if self.total else 1.0
+        eta = elapsed / frac - elapsed if frac > 0 else 0.0
+        bar = "#" * int(30 * frac)
+        sys.stderr.write(f"\r  [{bar:<30}] {100 * frac:5.1f}%  t = {t_sim:9.3f} s  ETA {eta:5.1f} s ")
+        sys.stderr.flush()
+        self.shown = True
+
+    def close(self):
+        if self.shown:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, method="rk4", interp=1,
+             every=1, component="tower", instance=1, gravity=(0.0, 0.0, -9.80665), fill_zeros=False,
+             n_points=None, quiet=False, dof_codes="auto"):
+    """Run an StC deck on a prescribed motion; returns a RunResult.
+
+    Parameters
+    ----------
+    deck_path : str
+        The StC deck.
+    motion : str
+        A motion file (see ``stc_tmdi.motion``) or a generator spec ``harmonic:...``/``spectrum:...``.
+    out : str, optional
+        Output file or root (default: the deck's root); ``.out`` text or ``.outb`` binary.
+    fmt : "out" or "outb", optional
+        Output format (default from ``out``'s extension, else "outb").
+    dt, tmax : float, optional
+        Time step and end time (s); a motion file's step must equal dt when given.
+    method : "rk4" or "abm4"; interp : 1 or 2 (input interpolation order inside a step)
+    every : int
+        Write every ``every``-th step.
+    component : "nacelle", "tower", "blade" or "platform"; instance : 1..4
+        Where the StC sits: names the ServoDyn channels (``TStC1_...``, ``BStC1_B2_...``).
+    gravity : 3 floats (m/s^2, global)
+    n_points : int, optional
+        Mesh points; default from the motion file, or 3 blades / 1 point for a generator.
+    """
+    if component not in PREFIX:
+        raise StcError(f"--component {component}: expected one of {', '.join(PREFIX)}")
+    if not 1 <= int(instance) <= 4:
+        raise StcError(f"--instance {instance}: expected 1 to 4 (ServoDyn's instances per location)")
+    if int(every) < 1:
+        raise StcError(f"--every {every}: expected a whole number >= 1")
+    deck = read_deck(deck_path, dof_codes=dof_codes)
+    path, root, fmt = output_path(out, deck_path, fmt)
+    if n_points is None and motion.lower().startswith(GENERATORS):
+        n_points = 3 if component == "blade" else 1
+    t, u = load_motion(motion, n_points=n_points, dt=dt, tmax=tmax, fill_zeros=fill_zeros,
+                       tmdi=deck.is_tmdi)
+    n_points = u.n_points
+    if component != "blade" and n_points != 1:
+        raise StcError(f"--motion {motion}: {n_points} mesh points, but a {component} StC has one "
+                       "(only blade StCs have one mesh point per blade)")
+    model = Model(deck, n_points=n_points, gravity=gravity)
+    if len(t) < 2:
+        raise StcError(f"--motion {motion}: {len(t)} sample(s); a run needs at least two")
+
+    names, units = zip(*channel_table(component, instance, n_points, model.is_tmdi))
+    n_steps = len(t) - 1
+    n_rows = n_steps // every + 1
+    chunk = max(every, (CHUNK_STEPS // every) * every)
+    desc = (f"stc-tmdi run of {os.path.basename(deck_path)} on {os.path.basename(motion)} "
+            f"({method.upper()}, dt = {t[1] - t[0]:.6g} s)")
+    progress = Progress(n_steps, enabled=not quiet and sys.stderr.isatty())
+    peak_stroke = np.zeros((n_points, 3))
+    peak_inerter = np.zeros((n_points, 3))
+    x0, resume, done, rows_written = None, False, 0, 0
+    status = "complete"
+    wall0 = time.perf_counter()
+    writer = OutWriter(path, list(names), list(units), fmt=fmt, description=desc, n_rows=n_rows)
+    try:
+        while done < n_steps:
+            steps = min(chunk, n_steps - done)
+            res = model.simulate(t[done:done + steps + 1], _head(u, steps + 1, done), x0=x0,
+                                 method=method, interp_order=interp, every=every, resume=resume)
+            _, _, data = channel_data(res, component, instance, model.is_tmdi)
+            writer.write(data if done == 0 else data[1:])
+            rows_written += len(data) if done == 0 else len(data) - 1
+            np.maximum(peak_stroke, np.abs(res.x[:, :, 0::2]).max(axis=0), out=peak_stroke)
+            np.maximum(peak_inerter, np.abs(res.inerter_force).max(axis=0), out=peak_inerter)
+            x0, resume = res.x[-1], True
+            done += steps
+            progress.update(done, t[done])
+        writer.close()
+    except KeyboardInterrupt:
+        status = f"interrupted at t = {t[done]:.6g} s"
+        writer.close()  # keeps what was written, header complete and marked INCOMPLETE
+        raise
+    except BaseException as exc:
+        status = f"failed: {exc}"
+        writer.abort(str(exc))
+        raise
+    finally:
+        progress.close()
+        wall = time.perf_counter() - wall0
+        result = RunResult(deck=deck, model=model, out_path=path, root=root, fmt=fmt, t0=t[0],
+                           t_end=t[done], dt=t[1] - t[0], n_steps=done, rows=rows_written,
+                           wall=wall, method=method, interp=interp, every=every,
+                           component=component, instance=instance, motion=motion, status=status,
+                           peak_stroke=peak_stroke, peak_inerter=peak_inerter, n_points=n_points,
+                           channels=len(names))
+        result.sum_path = write_summary(root + ".sum", result)
+        result.echo_path = write_echo(root + ".ech", deck) if deck["Echo"] else None
+    return result
