@@ -230,6 +230,8 @@ class Deck:
         slot = self._p.slots[key]
         body = _body(self._lines[slot.index])
         text = self._format(key, kind, value, slot)
+        if self._same(key, kind, value):
+            return                      # an equal value keeps its text (2.8E4 stays 2.8E4)
         new = _place(body, slot.start, slot.end, slot.name_start, text)
         if new == body:
             return
@@ -238,6 +240,14 @@ class Deck:
         self._replace(lines)
 
     # -- value formatting for set ------------------------------------------------------------
+    def _same(self, key, kind, value):
+        old = self[key]
+        if kind == "chan":
+            return old == ([int(value)] if isinstance(value, numbers.Real) else [int(v) for v in value])
+        if kind == "preld" and isinstance(old, str) != isinstance(value, str):
+            return False
+        return type(old) is not bool and old == value or type(old) is bool and old is bool(value)
+
     def _err(self, key, message, expected):
         return DeckError(self._where, self.line_of(key), key, message, expected)
 
@@ -270,7 +280,7 @@ class Deck:
         if kind in ("int", "dof", "cmode"):
             v = self._int(key, value)
             if kind in ("dof", "cmode"):
-                if v not in _CURRENT_CODES[key] or (kind == "dof" and v == 4):
+                if v not in _CURRENT_CODES[key]:
                     raise self._err(key, f"unknown mode {v}", _EXPECTED_CODES[(key, "current")])
                 if self.codes == "old":
                     back = {c: o for o, c in _OLD_TO_CURRENT[key].items()}
@@ -309,6 +319,8 @@ class Deck:
                 raise self._err("PrescribedForcesFile", f"{f!r} cannot be written as a file name",
                                 "a file name without quotes or control characters")
             texts.append(f)
+        if texts == self.prescribed_files:
+            return
         lines = list(self._lines)
         old = self._p.files
         first = old[0][1]
@@ -463,10 +475,10 @@ def _set_table(deck, t):
             new_rows.append(lines[old_rows[r]])            # unchanged row: keep its text
         else:
             new_rows.append(_row_text(row, like) + eol)
-    # NKInpSt line
-    slot = p.slots["NKInpSt"]
-    body = _body(lines[slot.index])
-    lines[slot.index] = _place(body, slot.start, slot.end, slot.name_start, str(len(t))) + _eol(lines[slot.index])
+    if len(t) != len(old_rows):            # the NKInpSt line follows the row count
+        slot = p.slots["NKInpSt"]
+        body = _body(lines[slot.index])
+        lines[slot.index] = _place(body, slot.start, slot.end, slot.name_start, str(len(t))) + _eol(lines[slot.index])
     drop = set(old_rows)
     anchor = old_rows[-1] if old_rows else p.table_units
     out = []

@@ -255,13 +255,14 @@ class _Parsed:
         self.table_rows = []    # line indices of the rows
         self.table_units = None  # line index of the units line (rows follow it)
         self.layout = "mainline"
-        self.inline_t = self.inline_b = None   # line index after which the inline lines sit
         self.trailing_header = None
         self.tmdi_lines = []    # line indices of TMDI lines (any layout)
         self.dof_desc = ""
 
 
 class _Parser:
+    """One pass over a deck's lines; ``parse()`` returns a _Parsed or raises DeckError."""
+
     def __init__(self, lines, where):
         self.lines = lines
         self.where = where
@@ -533,7 +534,6 @@ class _Parser:
             elif tag == "T":
                 if self.tmdi_block(_T_FIELDS):
                     self.p.layout = "inline"
-                    self.p.inline_t = self.p.slots["StC_P_Z"].index
             elif tag == "B":
                 i = self.peek()
                 found = i is not None and self.name_at_tmdi(i) is not None
@@ -543,7 +543,6 @@ class _Parser:
                                          "and StC_T_Z are not after StC_P_Z", "StC_T_X/Y/Z after StC_P_Z")
                     if not self.tmdi_block(_B_FIELDS):
                         self.value(_R, "StC_X_b")          # reports the line found instead
-                    self.p.inline_b = self.p.slots["StC_Z_C"].index
             elif tag == "table":
                 self.table()
             else:

@@ -329,14 +329,18 @@ class Kinematics:
         return (f"<Kinematics {self.name}: {self.n_points} point(s), rotations={self.rotations}, "
                 f"duration={self.duration:g} s>")
 
-    def kin(self, times, fields=None):
+    def kin(self, times, fields=None, points=None):
         """Motion at ``times`` (s): {field: array} with (n, n_points, 3) or (n, n_points, 3, 3).
 
         ``fields``: names among disp_p, orient_p, vel_p, omega_p, acc_p, alpha_p and the same
-        with _t (default all).  Memory is about 8 n n_points (9 per orientation, 3 per vector)
-        bytes: evaluate very long histories by slices of times.
+        with _t (default all).  ``points``: indices of the mesh points to return (default all;
+        the arrays then have len(points) points).  Memory is about 8 n n_points (9 per
+        orientation, 3 per vector) bytes: evaluate very long histories by slices of times.
         """
         t = _times(times)
+        pts = list(range(self.n_points)) if points is None else [int(i) for i in np.atleast_1d(points)]
+        if not pts or any(not 0 <= i < self.n_points for i in pts):
+            raise StcError(f"kinematics: points must be indices in 0..{self.n_points - 1}, got {points!r}")
         if fields is None:
             want = set(KIN_FIELDS)
         else:
@@ -347,13 +351,13 @@ class Kinematics:
         names = [k for k in KIN_FIELDS if k in want]
         mq = self._modal(t)
         if len(t) <= self.CHUNK:
-            out = self._evaluate(t, want, mq)
+            out = self._evaluate(t, want, mq, pts)
             return {k: out[k] for k in names}
-        out = {k: np.empty((len(t), self.n_points, 3, 3) if k.startswith("orient") else (len(t), self.n_points, 3))
+        out = {k: np.empty((len(t), len(pts), 3, 3) if k.startswith("orient") else (len(t), len(pts), 3))
                for k in names}
         for s in range(0, len(t), self.CHUNK):
             e = min(len(t), s + self.CHUNK)
-            part = self._evaluate(t[s:e], want, _slice(mq, s, e))
+            part = self._evaluate(t[s:e], want, _slice(mq, s, e), pts)
             for k in names:
                 out[k][s:e] = part[k]
         return out
@@ -390,16 +394,16 @@ class Kinematics:
         for s in range(0, len(t), chunk):
             sl = slice(s, s + chunk)
             if self.rotations:
-                d = self.kin(t[sl], fields + ("orient_p",))
-                e = d["orient_p"][:, point, ax, :]
+                d = self.kin(t[sl], fields + ("orient_p",), points=[point])
+                e = d["orient_p"][:, 0, ax, :]
                 for key, f in zip(names, fields):
-                    out[key][sl] = np.einsum("ij,ij->i", e, d[f][:, point, :])
+                    out[key][sl] = np.einsum("ij,ij->i", e, d[f][:, 0, :])
                 out["g"][sl] = e @ self.gravity
             else:                    # constant orientation: the reference one
-                d = self.kin(t[sl], fields)
+                d = self.kin(t[sl], fields, points=[point])
                 e = self.ref_orient[point, ax]
                 for key, f in zip(names, fields):
-                    out[key][sl] = d[f][:, point, :] @ e
+                    out[key][sl] = d[f][:, 0, :] @ e
                 out["g"][sl] = e @ self.gravity
         return out
 
@@ -601,7 +605,7 @@ def tower_case(seed=0, duration=500.0, rotations=True, **overrides):
         q, qd, qdd = hsum(t)
         return {j: (q[:, i] + mean[j], qd[:, i], qdd[:, i]) for i, j in enumerate(TOWER_MODES)}
 
-    def evaluate(t, want, mq):
+    def evaluate(t, want, mq, pts):
         n = len(t)
         out = _zeros(want, n, 1)
         for node in ("p", "t"):
@@ -734,50 +738,50 @@ def blade_case(seed=0, duration=100.0, rotations=True, **overrides):
         q, qd, qdd = hsum(t)
         return {"flap": (q[:, :nb], qd[:, :nb], qdd[:, :nb]), "edge": (q[:, nb:], qd[:, nb:], qdd[:, nb:])}
 
-    def evaluate(t, want, mq):
+    def evaluate(t, want, mq, pts):
         n = len(t)
-        out = _zeros(want, n, nb)
-        for k in range(nb):
+        out = _zeros(want, n, len(pts))
+        for ik, k in enumerate(pts):
             psi = psi0[k] + big_omega * t
             cb, wb, _ = _chain([(0, psi, big_omega, 0.0)], n)          # Q = Rx(psi), omega = Omega e_x
             e_ref = q_ref[k][:, 2:3]                                   # span axis at the reference azimuth
             rp = cb[2] * r_p                                           # P - hub, rigid; Omega constant
             if "disp_p" in want:
-                out["disp_p"][:, k] = (rp - e_ref * r_p).T
+                out["disp_p"][:, ik] = (rp - e_ref * r_p).T
             if "vel_p" in want:
-                out["vel_p"][:, k] = _cross(wvec, rp).T
+                out["vel_p"][:, ik] = _cross(wvec, rp).T
             if "acc_p" in want:
-                out["acc_p"][:, k] = _cross(wvec, _cross(wvec, rp)).T
+                out["acc_p"][:, ik] = _cross(wvec, _cross(wvec, rp)).T
             qf = [mq["flap"][o][:, k] for o in range(3)]
             qe = [mq["edge"][o][:, k] for o in range(3)]
             # T - hub = Q s, s = (phi_fl q_f, phi_ed q_e, r_t) local; its derivatives Q s', Q s''
             sg = [cb[0] * (phi_fl * qf[o]) + cb[1] * (phi_ed * qe[o]) for o in range(3)]
             sg[0] = sg[0] + cb[2] * r_t
             if "disp_t" in want:
-                out["disp_t"][:, k] = (sg[0] - e_ref * r_t).T
+                out["disp_t"][:, ik] = (sg[0] - e_ref * r_t).T
             if "vel_t" in want:       # w x Q s + Q s'
-                out["vel_t"][:, k] = (_cross(wvec, sg[0]) + sg[1]).T
+                out["vel_t"][:, ik] = (_cross(wvec, sg[0]) + sg[1]).T
             if "acc_t" in want:       # w x (w x Q s) + 2 w x Q s' + Q s''
-                out["acc_t"][:, k] = (_cross(wvec, _cross(wvec, sg[0])) + 2.0 * _cross(wvec, sg[1]) + sg[2]).T
+                out["acc_t"][:, ik] = (_cross(wvec, _cross(wvec, sg[0])) + 2.0 * _cross(wvec, sg[1]) + sg[2]).T
             if not rotations:
                 for node in ("p", "t"):
                     if f"orient_{node}" in want:
-                        out[f"orient_{node}"][:, k] = q_ref[k].T
+                        out[f"orient_{node}"][:, ik] = q_ref[k].T
                 continue
             if "orient_p" in want:
-                out["orient_p"][:, k] = _dcm(cb)
+                out["orient_p"][:, ik] = _dcm(cb)
             if "omega_p" in want:
-                out["omega_p"][:, k] = wb.T                            # alpha_p = 0: Omega is constant
+                out["omega_p"][:, ik] = wb.T                            # alpha_p = 0: Omega is constant
             if want & {"orient_t", "omega_t", "alpha_t"}:
                 th_f = [sl_fl * qf[o] for o in range(3)]
                 th_e = [-sl_ed * qe[o] for o in range(3)]
                 ct, wt, at = _chain([(0, psi, big_omega, 0.0), (1, *th_f), (0, *th_e)], n)
                 if "orient_t" in want:
-                    out["orient_t"][:, k] = _dcm(ct)
+                    out["orient_t"][:, ik] = _dcm(ct)
                 if "omega_t" in want:
-                    out["omega_t"][:, k] = wt.T
+                    out["omega_t"][:, ik] = wt.T
                 if "alpha_t" in want:
-                    out["alpha_t"][:, k] = at.T
+                    out["alpha_t"][:, ik] = at.T
         return out
 
     desc = f"""\
@@ -856,8 +860,8 @@ def semisub_case(seed=0, duration=500.0, rotations=True, **overrides):
         q, qd, qdd = hsum(t)
         return {"heave": (q[:, 0], qd[:, 0], qdd[:, 0])}
 
-    def evaluate(t, want, mq):
-        out = _zeros(want, len(t), npt)
+    def evaluate(t, want, mq, pts):
+        out = _zeros(want, len(t), len(pts))
         z = mq["heave"]
         for o, name in enumerate(("disp", "vel", "acc")):
             for node in ("p", "t"):                                 # T at P

@@ -522,3 +522,47 @@ def test_unreadable_path(tmp_path):
     assert err.value.line is None
     with pytest.raises(DeckError, match="cannot read"):
         read_deck(tmp_path)
+
+
+def test_setting_an_equal_value_keeps_the_text(tmp_path):
+    text = new_deck().text.replace("          0   StC_X_K ", "      0.0E0   StC_X_K ").replace(
+        "false         StC_X_DOF", "F             StC_X_DOF")
+    (tmp_path / "d.dat").write_text(text)
+    deck = _read(tmp_path / "d.dat")
+    deck["StC_X_K"] = 0
+    deck["StC_X_DOF"] = False
+    deck["StC_CChan"] = 0
+    deck["StC_Z_PreLd"] = "none"
+    deck["PrescribedForcesFile"] = "unused"
+    deck.spring_table = deck.spring_table
+    assert deck.text == text
+    deck["StC_X_DOF"] = True
+    assert "T             StC_X_DOF" in deck.text           # the flag keeps its style
+
+
+def test_lines_after_the_known_ones_are_kept_verbatim(tmp_path):
+    extra = "! notes of the user\nanything at all: 1 2 3 \"quoted\n\n   \t\nlast line without newline"
+    for base in (new_deck().text, new_deck(layout="trailing", StC_X_b=1.0).text):
+        path = tmp_path / "d.dat"
+        path.write_bytes((base + extra).encode())
+        deck = _read(path)
+        assert deck.text.endswith(extra)
+        deck["StC_X_K"] = 5.0
+        write_deck(deck, tmp_path / "o.dat", validate=False)
+        assert (tmp_path / "o.dat").read_text().endswith(extra)
+
+
+def test_crlf_and_comment_lines_are_kept(tmp_path):
+    text = new_deck().text.replace("\n", "\r\n")
+    lines = text.splitlines(True)
+    lines.insert(10, "! a comment line OpenFAST skips\r\n")
+    lines.insert(11, "\r\n")
+    path = tmp_path / "d.dat"
+    path.write_bytes("".join(lines).encode())
+    deck = _read(path)
+    assert deck.line_of("StC_P_X") == 13
+    deck["StC_P_X"] = 2.5
+    write_deck(deck, tmp_path / "o.dat", validate=False)
+    out = (tmp_path / "o.dat").read_bytes()
+    assert out.count(b"\r\n") == len(lines) and b"! a comment line" in out
+    assert _read(tmp_path / "o.dat")["StC_P_X"] == 2.5
