@@ -746,7 +746,8 @@ def _harmonic(values, t, n_points):
         u.disp_t[:, k] = amp_t * s
         u.vel_t[:, k] = amp_t * w * c
         u.acc_t[:, k] = -amp_t * w * w * s
-        _set_rigid_rotation(u, k, rot * s, rot * w * c, -rot * w * w * s)
+        if rot.any():  # untouched orientation fields stay NULL for the core: identity, no copy
+            _set_rigid_rotation(u, k, rot * s, rot * w * c, -rot * w * w * s)
     return u
 
 
@@ -868,11 +869,9 @@ def _spectrum(values, t, n_points):
         i = "xyz".index(a)
         d[:, i], v[:, i], acc[:, i] = _sum_of_cosines(t, w, amp, ph)
     u = Inputs(n_points, n_times=len(t))
-    zero = np.zeros((len(t), 3))
-    for k in range(n_points):
+    for k in range(n_points):  # translations only: orientations stay NULL (identity) for the core
         u.disp_p[:, k], u.vel_p[:, k], u.acc_p[:, k] = d, v, acc
         u.disp_t[:, k], u.vel_t[:, k], u.acc_t[:, k] = tr * d, tr * v, tr * acc
-        _set_rigid_rotation(u, k, zero, zero, zero)
     return u
 
 
