@@ -1,5 +1,7 @@
 /* StC_Init and StC_End: deck data to parameters, initial states and node positions
- * (OpenFAST's StC_Init, StC_SetParameters and the two-node mesh of the paper's Appendix A). */
+ * (OpenFAST's StC_Init, StC_SetParameters and the two-node mesh of the paper's Appendix A).
+ * Every DOF mode and control mode of the current OpenFAST codes has its equations here:
+ * mode 1 in stc_physics.c, the others and semi-active control in stc_modes.c. */
 #include "stc_internal.h"
 #include "stc_validate.h"
 
@@ -7,8 +9,33 @@
 
 const char *StC_Version(void) { return STC_VERSION; }
 
-/* Modes whose equations this core implements; the others are validated but refused at init. */
-static int implemented(int dof_mode) { return dof_mode == DOFMode_None || dof_mode == DOFMode_Indept; }
+/* The prescribed force series of StC_DOF_MODE 6 (OpenFAST reads them in StC_Init from
+ * PrescribedForcesFile, one per mesh point, or takes PassedPrescribeFrcData from the init input;
+ * here the caller passes the rows, NumPrescribed per mesh point, one point after another). */
+static int check_prescribed(const StC_InitInputType *init, int n, char *msg)
+{
+    if (!init->PrescribedForces)
+        return stc_fail(msg, STC_ERROR, "PrescribedForcesFile: StC_DOF_MODE 6 (prescribed force) needs "
+                        "the time series of every mesh point (init input PrescribedForces, NumPrescribed)");
+    const double *row = init->PrescribedForces;
+    for (int i = 0; i < n; ++i) {
+        const int rows = init->NumPrescribed[i];
+        if (rows < 1)
+            return stc_fail(msg, STC_ERROR, "PrescribedForcesFile: mesh point %d: %d rows; expected at "
+                            "least one row of time, FX, FY, FZ, MX, MY, MZ", i + 1, rows);
+        for (int r = 0; r < rows; ++r, row += 7) {
+            for (int c = 0; c < 7; ++c)
+                if (!isfinite(row[c]))
+                    return stc_fail(msg, STC_ERROR, "PrescribedForcesFile: mesh point %d, row %d, column "
+                                    "%d is not finite", i + 1, r + 1, c + 1);
+            if (r > 0 && row[0] < row[-7])  /* InterpStp needs times that do not decrease */
+                return stc_fail(msg, STC_ERROR, "PrescribedForcesFile: mesh point %d, row %d: time %g s "
+                                "after %g s; expected times that do not decrease", i + 1, r + 1,
+                                row[0], row[-7]);
+        }
+    }
+    return STC_OK;
+}
 
 int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_ParameterType *p,
              StC_ContinuousStateType *x, StC_OtherStateType *other, StC_InitOutputType *initout,
@@ -24,28 +51,29 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
     for (int j = 0; j < 3; ++j)
         if (!isfinite(init->Gravity[j]))
             return stc_fail(msg, STC_ERROR, "Gravity: component %d is not finite", j + 1);
-    if (!implemented(inp->StC_DOF_MODE))
-        return stc_fail(msg, STC_ERROR,
-                        "StC_DOF_MODE: mode %d validates but its equations are not in this core yet "
-                        "(implemented: 0 none, 1 independent X/Y/Z TMD or TMDI)",
-                        inp->StC_DOF_MODE);
-    if (inp->StC_CMODE == CMODE_Semi)
-        return stc_fail(msg, STC_ERROR,
-                        "StC_CMODE: semi-active control (1) is not in this core yet "
-                        "(implemented: 0 passive, 3 and 5 active through the command inputs)");
+    const int dm = inp->StC_DOF_MODE;
+    if (dm == DOFMode_Prescribed) {
+        int s = check_prescribed(init, n, msg);
+        if (s != STC_OK) return s;
+    }
 
     memset(p, 0, sizeof *p);
     p->NumMeshPts = n;
     p->StC_DOF_MODE = inp->StC_DOF_MODE;
     p->StC_CMODE = inp->StC_CMODE;
     p->StC_SA_MODE = inp->StC_SA_MODE;
-    const int indept = inp->StC_DOF_MODE == DOFMode_Indept;
-    p->DOF[0] = indept && inp->StC_X_DOF;
-    p->DOF[1] = indept && inp->StC_Y_DOF;
-    p->DOF[2] = indept && inp->StC_Z_DOF;
+    const int indept = dm == DOFMode_Indept;
+    const int omni = dm == DOFMode_Omni || dm == DOFMode_OmniXYZ;
+    /* Axes with a state equation (OpenFAST StC_CalcContStateDeriv): mode 1 the deck's; omni XY
+     * and the TLCDs x and y; omni XYZ all three; modes 0, 6 and 7 none. */
+    p->DOF[0] = indept ? inp->StC_X_DOF != 0 : (omni || dm == DOFMode_TLCD);
+    p->DOF[1] = indept ? inp->StC_Y_DOF != 0 : (omni || dm == DOFMode_TLCD);
+    p->DOF[2] = indept ? inp->StC_Z_DOF != 0 : dm == DOFMode_OmniXYZ;
     /* The deck's masses act on every axis in the constraint reactions (Eqs. 8, 13, 18), as in
-     * OpenFAST; inertance only on enabled axes (a disabled axis has no inerter, stc-notes.md). */
-    const double mass[3] = {inp->StC_X_M, inp->StC_Y_M, inp->StC_Z_M};
+     * OpenFAST; inertance only on enabled axes (a disabled axis has no inerter, stc-notes.md).
+     * The omni modes have one mass, StC_Omni_M, on every axis (StC_SetParameters: M_Omni). */
+    const double mass[3] = {omni ? inp->StC_Omni_M : inp->StC_X_M, omni ? inp->StC_Omni_M : inp->StC_Y_M,
+                            omni ? inp->StC_Omni_M : inp->StC_Z_M};
     const double k[3] = {inp->StC_X_K, inp->StC_Y_K, inp->StC_Z_K};
     const double c[3] = {inp->StC_X_C, inp->StC_Y_C, inp->StC_Z_C};
     const double b[3] = {inp->StC_X_b, inp->StC_Y_b, inp->StC_Z_b};
@@ -62,9 +90,9 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
         p->M[j] = mass[j];
         p->K[j] = k[j];
         p->C[j] = c[j];
-        p->B[j] = p->DOF[j] ? b[j] : 0.0;
+        p->B[j] = indept && p->DOF[j] ? b[j] : 0.0;  /* the inerter is mode 1's only */
         p->Meff[j] = p->M[j] + p->B[j];
-        p->InvMeff[j] = p->DOF[j] ? 1.0 / p->Meff[j] : 0.0;
+        p->InvMeff[j] = p->DOF[j] && p->Meff[j] > 0.0 ? 1.0 / p->Meff[j] : 0.0;  /* TLCD: no mass */
         p->P_SP[j] = psp[j];
         p->N_SP[j] = nsp[j];
         p->K_S[j] = ks[j];
@@ -73,7 +101,7 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
         p->C_Low[j] = clo[j];
         p->C_Brake[j] = cbr[j];
         p->Gravity[j] = init->Gravity[j];
-        p->X0[2 * j] = p->DOF[j] ? dsp[j] : 0.0;
+        p->X0[2 * j] = p->DOF[j] ? dsp[j] : 0.0;  /* OpenFAST StC_Init; 6 and 7 have no states */
         p->X0[2 * j + 1] = 0.0;
         if (p->B[j] > 0.0) tmdi = 1;
     }
@@ -90,10 +118,33 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
     else
         p->Z_PreLd = preload_mode == PreLd_Value && p->DOF[2] ? preload : 0.0;
 
-    p->Use_F_TBL = inp->Use_F_TBL && indept;
+    p->Use_F_TBL = inp->Use_F_TBL && (indept || omni);
     p->NKInpSt = p->Use_F_TBL ? inp->NKInpSt : 0;
     p->F_TBL = p->Use_F_TBL ? inp->F_TBL : NULL;
     for (int i = 0; i < STC_MAX_POINTS; ++i) p->StC_CChan[i] = inp->StC_CChan[i];
+
+    /* StC_SetParameters: TLCD parameters (fore-aft X, side-side Y) */
+    p->L_X = inp->L_X;
+    p->B_X = inp->B_X;
+    p->area_X = inp->area_X;
+    p->area_ratio_X = inp->area_ratio_X;
+    p->headLossCoeff_X = inp->headLossCoeff_X;
+    p->rho_X = inp->rho_X;
+    p->L_Y = inp->L_Y;
+    p->B_Y = inp->B_Y;
+    p->area_Y = inp->area_Y;
+    p->area_ratio_Y = inp->area_ratio_Y;
+    p->headLossCoeff_Y = inp->headLossCoeff_Y;
+    p->rho_Y = inp->rho_Y;
+    /* StC_SetParameters: prescribed forces (the caller's rows, kept by pointer like F_TBL) */
+    p->PrescribedForcesCoordSys = inp->PrescribedForcesCoordSys;
+    if (dm == DOFMode_Prescribed) {
+        p->PrescribedForces = init->PrescribedForces;
+        for (int i = 0, start = 0; i < n; start += init->NumPrescribed[i], ++i) {
+            p->NumPrescribed[i] = init->NumPrescribed[i];
+            p->PrescribedStart[i] = start;
+        }
+    }
 
     const double pos[3] = {inp->StC_P_X, inp->StC_P_Y, inp->StC_P_Z};
     if (initout) {

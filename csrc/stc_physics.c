@@ -3,6 +3,7 @@
  * sign; node T's acceleration taken into the local frame with P's direction cosine matrix).
  * With b = 0 these are OpenFAST's TMD equations of StrucCtrl.f90 term by term. */
 #include "stc_internal.h"
+#include "stc_modes.h"  /* DOF modes 2, 3, 5, 6, 7 and semi-active control (OpenFAST's equations) */
 
 /* Stop spring and damper (stc-notes.md): on beyond a stop, damping only while moving further out. */
 static double stop_force(const StC_ParameterType *p, int j, double q, double v)
@@ -30,6 +31,10 @@ static double table_force(const StC_ParameterType *p, int j, double q)
     return f0 + (f1 - f0) * (q - x0) / (x1 - x0);
 }
 
+/* The two above for the other DOF modes (stc_modes.c). */
+double stc_stop_force(const StC_ParameterType *p, int j, double q, double v) { return stop_force(p, j, q, v); }
+double stc_table_force(const StC_ParameterType *p, int j, double q) { return table_force(p, j, q); }
+
 /* Local-frame kinematics, control and the forces on the mass (fills m). */
 static void local_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
                         const double *restrict x, StC_MiscVarType *restrict m)
@@ -50,6 +55,7 @@ static void local_terms(const StC_ParameterType *restrict p, const StC_InputType
         m->K[j] = p->Use_F_TBL ? 0.0 : (active ? u->CmdStiff[j] : p->K[j]);
         m->C_ctrl[j] = active ? u->CmdDamp[j] : p->C[j];
         m->C_Brake[j] = active ? u->CmdBrake[j] : 0.0;
+        m->F_fr[j] = m->F_k[j] = 0.0;  /* semi-active friction (point_terms); omni factors unused */
         if (!p->DOF[j]) {  /* a locked axis carries no spring, stop or actuator force */
             m->F_ext[j] = m->F_stop[j] = m->F_table[j] = 0.0;
             continue;
@@ -74,6 +80,15 @@ static int point_terms(const StC_ParameterType *restrict p, const StC_InputType 
                        const double *restrict x, StC_MiscVarType *restrict m, double *restrict qdd)
 {
     local_terms(p, u, x, m);
+    const int semi = p->StC_CMODE == CMODE_Semi;
+    if (semi) {
+        /* StC_GroundHookDamp (stc_modes.c) replaces C_ctrl and C_Brake and adds the friction
+         * force; its dxdt(1), dxdt(3), dxdt(5) are zero on locked axes, which get no friction. */
+        double qd[3];
+        for (int j = 0; j < 3; ++j) qd[j] = p->DOF[j] ? x[2 * j + 1] : 0.0;
+        stc_ground_hook(p, u, x, qd, m);
+        for (int j = 0; j < 3; ++j) if (!p->DOF[j]) m->F_fr[j] = 0.0;
+    }
     double check = 0.0;
     for (int j = 0; j < 3; ++j) {
         if (!p->DOF[j]) {
@@ -84,6 +99,7 @@ static int point_terms(const StC_ParameterType *restrict p, const StC_InputType 
         const double mj = p->M[j], bj = p->B[j];
         double forces = m->F_ext[j] + m->F_stop[j] - m->F_table[j];
         if (j == 2) forces += p->Z_PreLd;  /* Eq. 17: the Z pre-load */
+        if (semi) forces += m->F_fr[j];     /* OpenFAST StC_CalcContStateDeriv: + F_fr / M */
         /* Eqs. 7, 12, 17 (rows 2, 4, 6 of Eqs. 20-22): A q + B */
         qdd[j] = ((mj * centripetal(m->omega_P, j) - m->K[j]) * q
                   - (m->C_ctrl[j] + m->C_Brake[j]) * v
@@ -102,6 +118,7 @@ int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const do
         memset(dxdt, 0, 6 * sizeof(double));
         return STC_OK;
     }
+    if (p->StC_DOF_MODE != DOFMode_Indept) return stc_modes_deriv(p, u, x, misc, dxdt);
     double qdd[3];
     const int status = point_terms(p, u, x, misc, qdd);
     for (int j = 0; j < 3; ++j) {
@@ -134,7 +151,7 @@ static const char *first_bad(const StC_ParameterType *p, const StC_InputType *u,
     }
     for (int j = 0; j < 3; ++j)
         if (!isfinite(u->CmdStiff[j]) || !isfinite(u->CmdDamp[j]) || !isfinite(u->CmdBrake[j]) ||
-            !isfinite(u->CmdForce[j]))
+            !isfinite(u->CmdForce[j]) || !isfinite(u->CmdMoment[j]))
             return "controller commands";
     return "an intermediate result (overflow)";
 }
@@ -194,6 +211,7 @@ static void output_point(const StC_ParameterType *restrict p, const StC_InputTyp
          * force replaces k q (OpenFAST adds both: the double count of stc-notes.md, not copied). */
         F[j] = m->K[j] * q + (m->C_ctrl[j] + m->C_Brake[j]) * v - m->F_stop[j] - m->F_ext[j]
                - react[j] + m->F_table[j];
+        if (p->StC_CMODE == CMODE_Semi) F[j] -= m->F_fr[j];  /* OpenFAST StC_CalcOutput: - F_fr */
         if (p->DOF[j] && p->B[j] > 0.0) {
             const double rel = qdd[j] + rdd[j] - m->rddot_T[j];
             y->InerterRelAcc[j] = rel;
@@ -223,6 +241,12 @@ int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
     if (status != STC_OK) return status;
     for (int i = 0; i < p->NumMeshPts; ++i) {
         double qdd[3] = {0.0, 0.0, 0.0};
+        if (p->StC_DOF_MODE != DOFMode_None && p->StC_DOF_MODE != DOFMode_Indept) {
+            if (stc_modes_output(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK)
+                return stc_fail(msg, STC_ERROR, "StC_CalcOutput: t = %g s, mesh point %d: %s is "
+                                "not finite", t, i + 1, first_bad(p, &u[i], x[i].StC_x));
+            continue;
+        }
         if (p->StC_DOF_MODE == DOFMode_None) memset(&m[i], 0, sizeof m[i]);
         else if (point_terms(p, &u[i], x[i].StC_x, &m[i], qdd) != STC_OK)
             return stc_fail(msg, STC_ERROR, "StC_CalcOutput: t = %g s, mesh point %d: %s is not finite",

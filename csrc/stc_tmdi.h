@@ -32,7 +32,8 @@ int StC_ValidateInputFile(const StC_InputFile *inp, int num_mesh_pts, char *fiel
 
 /* Validates the deck, sets the parameters, the initial continuous states (x: per mesh point) and
  * the other states (per mesh point), and reports node positions (node T exists when an inertance
- * is non-zero on an enabled axis).  p keeps a pointer to inp->F_TBL: that table must outlive p. */
+ * is non-zero on an enabled axis).  p keeps pointers to inp->F_TBL and init->PrescribedForces:
+ * those arrays must outlive p. */
 int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_ParameterType *p,
              StC_ContinuousStateType *x, StC_OtherStateType *other, StC_InitOutputType *initout,
              char *msg);

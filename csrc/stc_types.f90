@@ -105,6 +105,8 @@ module stc_types
       real(c_double) :: Gravity(3)  ! Gravitational acceleration, global frame (m/s^2)
       real(c_double) :: InitRefPos(3,16)  ! Reference position of each mesh point's origin, global (m)
       real(c_double) :: InitRefOrient(3,3,16)  ! Reference orientation (DCM) of each mesh point (-)
+      integer(c_int) :: NumPrescribed(16)  ! Rows of each mesh point's prescribed force series (StC_DOF_MODE 6) (-)
+      type(c_ptr) :: PrescribedForces  ! Prescribed force series of every mesh point, one after another: rows t FX FY FZ MX MY MZ (caller-owned, outlives the parameters) (s),(N),(N-m)
    end type StC_InitInputType
 
    type, bind(C) :: StC_InitOutputType
@@ -141,6 +143,22 @@ module stc_types
       type(c_ptr) :: F_TBL  ! Spring force table (caller-owned, outlives the parameters) (-)
       integer(c_int) :: StC_CChan(16)  ! Control channel per mesh point (-)
       real(c_double) :: X0(6)  ! Initial states (x, xd, y, yd, z, zd) (-)
+      real(c_double) :: L_X  ! X TLCD total length (m)
+      real(c_double) :: B_X  ! X TLCD horizontal length (m)
+      real(c_double) :: area_X  ! X TLCD cross-sectional area of vertical column (m^2)
+      real(c_double) :: area_ratio_X  ! X TLCD cross-sectional area ratio (vertical/horizontal) (-)
+      real(c_double) :: headLossCoeff_X  ! X TLCD head loss coeff (-)
+      real(c_double) :: rho_X  ! X TLCD liquid density (kg/m^3)
+      real(c_double) :: L_Y  ! Y TLCD total length (m)
+      real(c_double) :: B_Y  ! Y TLCD horizontal length (m)
+      real(c_double) :: area_Y  ! Y TLCD cross-sectional area of vertical column (m^2)
+      real(c_double) :: area_ratio_Y  ! Y TLCD cross-sectional area ratio (vertical/horizontal) (-)
+      real(c_double) :: headLossCoeff_Y  ! Y TLCD head loss coeff (-)
+      real(c_double) :: rho_Y  ! Y TLCD liquid density (kg/m^3)
+      integer(c_int) :: PrescribedForcesCoordSys  ! Prescribed forces coordinate system {1: global; 2: local} (-)
+      integer(c_int) :: NumPrescribed(16)  ! Rows of each mesh point's prescribed force series (-)
+      integer(c_int) :: PrescribedStart(16)  ! First row of each mesh point's series in PrescribedForces (-)
+      type(c_ptr) :: PrescribedForces  ! Prescribed force series (the init input's; caller-owned, outlives the parameters) (s),(N),(N-m)
    end type StC_ParameterType
 
    type, bind(C) :: StC_NodeMotionType
@@ -158,8 +176,8 @@ module stc_types
       real(c_double) :: CmdStiff(3)  ! Commanded stiffness (active control) (N/m)
       real(c_double) :: CmdDamp(3)  ! Commanded damping (active control) (N/(m/s))
       real(c_double) :: CmdBrake(3)  ! Commanded brake damping (active control) (N/(m/s))
-      real(c_double) :: CmdForce(3)  ! Commanded external force on the mass, local frame (N)
-      real(c_double) :: CmdMoment(3)  ! Commanded moment (mode 7), local frame (N-m)
+      real(c_double) :: CmdForce(3)  ! Commanded force: on the mass, local frame (modes 1-3); at P, global (mode 7) (N)
+      real(c_double) :: CmdMoment(3)  ! Commanded moment at P, global (mode 7 only) (N-m)
    end type StC_InputType
 
    type, bind(C) :: StC_ContinuousStateType
@@ -197,6 +215,8 @@ module stc_types
       real(c_double) :: K(3)  ! Stiffness in use (N/m)
       real(c_double) :: C_ctrl(3)  ! Damping in use (N/(m/s))
       real(c_double) :: C_Brake(3)  ! Brake damping in use (N/(m/s))
+      real(c_double) :: F_fr(3)  ! Semi-active friction force on the mass (StC_SA_MODE 4) (N)
+      real(c_double) :: F_k(3)  ! Omni modes: direction factors q / |q| of the table spring force (-)
    end type StC_MiscVarType
 
    type, bind(C) :: StC_InputSeriesType

@@ -102,6 +102,8 @@ typedef struct StC_InitInputType {
     double Gravity[3]; /* Gravitational acceleration, global frame (m/s^2) */
     double InitRefPos[16][3]; /* Reference position of each mesh point's origin, global (m) */
     double InitRefOrient[16][3][3]; /* Reference orientation (DCM) of each mesh point (-) */
+    int NumPrescribed[16]; /* Rows of each mesh point's prescribed force series (StC_DOF_MODE 6) (-) */
+    const double *PrescribedForces; /* Prescribed force series of every mesh point, one after another: rows t FX FY FZ MX MY MZ (caller-owned, outlives the parameters) (s),(N),(N-m) */
 } StC_InitInputType;
 
 typedef struct StC_InitOutputType {
@@ -138,6 +140,22 @@ typedef struct StC_ParameterType {
     const double *F_TBL; /* Spring force table (caller-owned, outlives the parameters) (-) */
     int StC_CChan[16]; /* Control channel per mesh point (-) */
     double X0[6]; /* Initial states (x, xd, y, yd, z, zd) (-) */
+    double L_X; /* X TLCD total length (m) */
+    double B_X; /* X TLCD horizontal length (m) */
+    double area_X; /* X TLCD cross-sectional area of vertical column (m^2) */
+    double area_ratio_X; /* X TLCD cross-sectional area ratio (vertical/horizontal) (-) */
+    double headLossCoeff_X; /* X TLCD head loss coeff (-) */
+    double rho_X; /* X TLCD liquid density (kg/m^3) */
+    double L_Y; /* Y TLCD total length (m) */
+    double B_Y; /* Y TLCD horizontal length (m) */
+    double area_Y; /* Y TLCD cross-sectional area of vertical column (m^2) */
+    double area_ratio_Y; /* Y TLCD cross-sectional area ratio (vertical/horizontal) (-) */
+    double headLossCoeff_Y; /* Y TLCD head loss coeff (-) */
+    double rho_Y; /* Y TLCD liquid density (kg/m^3) */
+    int PrescribedForcesCoordSys; /* Prescribed forces coordinate system {1: global; 2: local} (-) */
+    int NumPrescribed[16]; /* Rows of each mesh point's prescribed force series (-) */
+    int PrescribedStart[16]; /* First row of each mesh point's series in PrescribedForces (-) */
+    const double *PrescribedForces; /* Prescribed force series (the init input's; caller-owned, outlives the parameters) (s),(N),(N-m) */
 } StC_ParameterType;
 
 typedef struct StC_NodeMotionType {
@@ -155,8 +173,8 @@ typedef struct StC_InputType {
     double CmdStiff[3]; /* Commanded stiffness (active control) (N/m) */
     double CmdDamp[3]; /* Commanded damping (active control) (N/(m/s)) */
     double CmdBrake[3]; /* Commanded brake damping (active control) (N/(m/s)) */
-    double CmdForce[3]; /* Commanded external force on the mass, local frame (N) */
-    double CmdMoment[3]; /* Commanded moment (mode 7), local frame (N-m) */
+    double CmdForce[3]; /* Commanded force: on the mass, local frame (modes 1-3); at P, global (mode 7) (N) */
+    double CmdMoment[3]; /* Commanded moment at P, global (mode 7 only) (N-m) */
 } StC_InputType;
 
 typedef struct StC_ContinuousStateType {
@@ -194,6 +212,8 @@ typedef struct StC_MiscVarType {
     double K[3]; /* Stiffness in use (N/m) */
     double C_ctrl[3]; /* Damping in use (N/(m/s)) */
     double C_Brake[3]; /* Brake damping in use (N/(m/s)) */
+    double F_fr[3]; /* Semi-active friction force on the mass (StC_SA_MODE 4) (N) */
+    double F_k[3]; /* Omni modes: direction factors q / |q| of the table spring force (-) */
 } StC_MiscVarType;
 
 typedef struct StC_InputSeriesType {

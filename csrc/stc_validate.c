@@ -196,6 +196,32 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
         if (dm == DOFMode_OmniXYZ && !(in->StC_Z_K > 0.0))
             return bad(field, msg, "StC_Z_K", "stiffness %g N/m; expected > 0", in->StC_Z_K);
     }
+    if (dm == DOFMode_TLCD) {
+        /* OpenFAST's StC_ValidatePrimaryData has no TLCD rule yet ("FIXME: add some sanity checks");
+         * its equations divide by rho A, by the area ratio and by rho A (L - B + r B), and use
+         * (L - B) / 2 as the liquid length of each vertical column, so both TLCDs need these. */
+        const double L[2] = {in->L_X, in->L_Y}, B[2] = {in->B_X, in->B_Y};
+        const double area[2] = {in->area_X, in->area_Y}, ratio[2] = {in->area_ratio_X, in->area_ratio_Y};
+        const double loss[2] = {in->headLossCoeff_X, in->headLossCoeff_Y}, rho[2] = {in->rho_X, in->rho_Y};
+        static const char *const names[2][6] = {
+            {"L_X", "B_X", "area_X", "area_ratio_X", "headLossCoeff_X", "rho_X"},
+            {"L_Y", "B_Y", "area_Y", "area_ratio_Y", "headLossCoeff_Y", "rho_Y"}};
+        for (int k = 0; k < 2; ++k) {
+            if (!(B[k] >= 0.0))
+                return bad(field, msg, names[k][1], "horizontal length %g m; expected >= 0", B[k]);
+            if (!(L[k] > B[k]))
+                return bad(field, msg, names[k][0], "total length %g m; expected more than the "
+                           "horizontal length %g m (vertical columns of (L - B) / 2)", L[k], B[k]);
+            if (!(area[k] > 0.0))
+                return bad(field, msg, names[k][2], "column area %g m^2; expected > 0", area[k]);
+            if (!(ratio[k] > 0.0))
+                return bad(field, msg, names[k][3], "area ratio %g; expected > 0", ratio[k]);
+            if (!(loss[k] >= 0.0))
+                return bad(field, msg, names[k][4], "head loss coefficient %g; expected >= 0", loss[k]);
+            if (!(rho[k] > 0.0))
+                return bad(field, msg, names[k][5], "liquid density %g kg/m^3; expected > 0", rho[k]);
+        }
+    }
     if (in->Use_F_TBL && (dm == DOFMode_Indept || dm == DOFMode_Omni || dm == DOFMode_OmniXYZ)) {
         if (in->NKInpSt < 2)
             return bad(field, msg, "NKInpSt", "%d spring force stations; expected at least 2 with "

@@ -8,6 +8,7 @@ import sys
 
 from .motion import motion_help
 from .run import run_deck
+from .summary import device_name
 
 HELP = "run a deck on a prescribed motion; writes .out/.outb, .sum (and .ech)"
 
@@ -49,7 +50,7 @@ def run(args):
               file=sys.stderr)
         return 130
     if not args.quiet:
-        kind = "TMDI" if r.model.is_tmdi else "TMD"
+        kind = device_name(r.model, r.deck)
         print(f"{r.deck.path}: {kind}, {r.n_steps} steps of {r.dt:.6g} s in {r.wall:.2f} s "
               f"({(r.t_end - r.t0) / max(r.wall, 1e-9):.0f} x real time)")
         print(f"  wrote {r.out_path} ({r.rows} rows x {r.channels} channels), {r.sum_path}"

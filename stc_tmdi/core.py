@@ -24,6 +24,11 @@ DEFAULTS = {"StC_Z_PreLdC": "none", "PrescribedForcesCoordSys": 1, "StC_SA_MODE"
 
 _INPUT_FILE = {f[0]: f for f in TYPES["InputFile"]}
 
+# The key of a parameter dict that carries the prescribed-force series of StC_DOF_MODE 6 (a deck
+# only names its file, PrescribedForcesFile; a Deck reads it: Deck.prescribed_forces).  The series
+# reach the C core through the init input (StC_InitInputType PrescribedForces), not the deck struct.
+SERIES_KEY = "PrescribedForces"
+
 
 def _check_layout():
     """The numpy dtypes must be the C structs byte for byte (they are views, not copies)."""
@@ -67,6 +72,8 @@ def pack_input_file(params):
     keep = []
     values = dict(DEFAULTS)
     for key, value in fields.items():
+        if key == SERIES_KEY:
+            continue  # the series go to the init input (pack_prescribed_forces)
         name = ALIASES.get(key, key)
         if name not in _INPUT_FILE:
             raise StcError(f"unknown StC field {key!r}; fields are: {', '.join(_INPUT_FILE)}",
@@ -100,6 +107,50 @@ def pack_input_file(params):
     if "F_TBL" in values and "NKInpSt" not in fields:
         rec[0]["NKInpSt"] = len(keep[0]) if keep else 0
     return rec, keep
+
+
+def pack_prescribed_forces(params, n_points=1):
+    """Prescribed force series for StC_InitInputType: (rows per mesh point, one (sum rows, 7) array).
+
+    Only for StC_DOF_MODE 6; otherwise (zeros, None).  The series come from a Deck
+    (``Deck.prescribed_forces``) or from ``params["PrescribedForces"]``: one (n, 7) array of time
+    (s), FX, FY, FZ (N), MX, MY, MZ (N-m) for every mesh point, or a list of one per mesh point.
+    The returned array must stay alive as long as the parameters (the core keeps a pointer).
+    """
+    counts = np.zeros(MAX_POINTS, dtype=np.int32)
+    fields = _as_fields(params)
+    if fields.get("StC_DOF_MODE") != 6:
+        return counts, None
+    if hasattr(params, "prescribed_forces") and not isinstance(params, dict):
+        series = params.prescribed_forces
+    else:
+        series = fields.get(SERIES_KEY)
+    if series is None or (isinstance(series, (list, tuple)) and not len(series)):
+        raise StcError("StC_DOF_MODE 6 (prescribed force) needs its time series: pass a Deck (its "
+                       "PrescribedForcesFile is read) or params['PrescribedForces'] = an (n, 7) array "
+                       "(time, FX, FY, FZ, MX, MY, MZ) or a list of one per mesh point",
+                       field="PrescribedForcesFile")
+    if isinstance(series, np.ndarray) and series.ndim == 2:
+        series = [series]
+    series = list(series)
+    if len(series) == 1:
+        series = series * n_points
+    if len(series) != n_points:
+        raise StcError(f"PrescribedForcesFile: {len(series)} prescribed force series for {n_points} "
+                       "mesh points; expected 1 or one per mesh point", field="PrescribedForcesFile")
+    rows = []
+    for i, s in enumerate(series):
+        try:
+            a = np.asarray(s, dtype=np.float64)
+        except (TypeError, ValueError) as exc:
+            raise StcError(f"PrescribedForcesFile: series of mesh point {i + 1} is not numbers ({exc})",
+                           field="PrescribedForcesFile") from None
+        if a.ndim != 2 or a.shape[1] != 7 or len(a) < 1:
+            raise StcError(f"PrescribedForcesFile: series of mesh point {i + 1} has shape {a.shape}; "
+                           "expected (n, 7): time, FX, FY, FZ, MX, MY, MZ", field="PrescribedForcesFile")
+        counts[i] = len(a)
+        rows.append(a)
+    return counts, np.ascontiguousarray(np.concatenate(rows))
 
 
 def validate_fields(params, n_points=1):

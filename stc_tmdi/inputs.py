@@ -29,8 +29,8 @@ FIELDS = {
     "cmd_stiff": (None, "CmdStiff", (3,), "N/m", "commanded stiffness"),
     "cmd_damp": (None, "CmdDamp", (3,), "N/(m/s)", "commanded damping"),
     "cmd_brake": (None, "CmdBrake", (3,), "N/(m/s)", "commanded brake damping"),
-    "cmd_force": (None, "CmdForce", (3,), "N", "commanded force on the mass, local"),
-    "cmd_moment": (None, "CmdMoment", (3,), "N-m", "commanded moment, local"),
+    "cmd_force": (None, "CmdForce", (3,), "N", "commanded force: on the mass, local (modes 1-3); at P, global (mode 7)"),
+    "cmd_moment": (None, "CmdMoment", (3,), "N-m", "commanded moment at P, global (mode 7)"),
 }
 
 

@@ -96,7 +96,7 @@ def read_elastodyn_values(path):
     with open(path, "r", encoding="utf-8", errors="replace") as f:
         for line in f:
             parts = line.split()
-            if len(parts) >= 2 and not line.lstrip().startswith(("-", "!", "#")):
+            if len(parts) >= 2 and not line.lstrip().startswith(("---", "!", "#")):
                 values.setdefault(parts[1], parts[0])
     return values
 

@@ -58,6 +58,9 @@ class Model:
     ----------
     params : dict or Deck
         Deck fields by name (``StC_X_M``, ``StC_X_b``, ...; current mode codes), or a Deck.
+        For StC_DOF_MODE 6 a dict gives the series as ``PrescribedForces``: an (n, 7) array of
+        time (s), FX, FY, FZ (N), MX, MY, MZ (N-m), or a list of one per mesh point (a Deck reads
+        its PrescribedForcesFile).
     n_points : int
         Mesh points (1, or one per blade), at most ``STC_MAX_POINTS``.
     gravity : 3 floats
@@ -82,6 +85,12 @@ class Model:
             init[0]["InitRefPos"][:n_points] = np.asarray(ref_pos, float).reshape(n_points, 3)
         if ref_orient is not None:
             init[0]["InitRefOrient"][:n_points] = np.asarray(ref_orient, float).reshape(n_points, 3, 3)
+        # StC_DOF_MODE 6: the prescribed force series, kept alive with the deck's arrays
+        counts, series = core.pack_prescribed_forces(params, n_points)
+        init[0]["NumPrescribed"] = counts
+        if series is not None:
+            self._keep.append(series)
+            init[0]["PrescribedForces"] = int(ffi.cast("uintptr_t", ffi.from_buffer(series)))
         self._inp = inp
         self.p = np.zeros(1, dtype=dtype("ParameterType"))
         self.x0 = np.zeros((n_points, 6))

@@ -7,6 +7,13 @@ import numpy as np
 from . import __version__
 
 AXES = "XYZ"
+DEVICES = {0: "no StC", 1: "TMD", 2: "omni-directional XY TMD", 3: "omni-directional XYZ TMD",
+           5: "TLCD", 6: "prescribed force and moment", 7: "external force (controller)"}
+
+
+def device_name(model, deck):
+    """What the deck is: TMDI (two nodes), or the StC of its DOF mode."""
+    return "TMDI" if model.is_tmdi else DEVICES.get(deck.dof_mode, f"mode {deck.dof_mode}")
 
 
 def axis_table(model):
@@ -27,7 +34,8 @@ def write_summary(path, r):
     now = datetime.datetime.now().strftime("%d-%b-%Y at %H:%M:%S")
     L = [f"stc-tmdi {__version__} summary file, written on {now}", ""]
     L.append(f"Deck:        {deck.path}  (layout {deck.layout}, {deck.codes} mode codes)")
-    L.append(f"Device:      {'TMDI (two-node mesh: P and T)' if model.is_tmdi else 'TMD (node P only)'}, "
+    nodes = "two-node mesh: P and T" if model.is_tmdi else "node P only"
+    L.append(f"Device:      {device_name(model, deck)} ({nodes}), "
              f"StC_DOF_MODE {deck.dof_mode}, StC_CMODE {deck.cmode}")
     L.append(f"Motion:      {r.motion}  ({r.n_points} mesh point{'s' if r.n_points > 1 else ''})")
     L.append(f"Component:   {r.component}, instance {r.instance}")

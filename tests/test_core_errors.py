@@ -2,6 +2,7 @@
 import os
 import subprocess
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -49,11 +50,29 @@ def test_validation_warnings():
     assert any("share control channel 2" in w for w in warnings)
 
 
-def test_modes_without_equations_are_refused_at_init_with_a_reason():
-    params = dict(GOOD, StC_DOF_MODE=2, StC_Omni_M=100.0, StC_Y_K=1e3)
-    st.validate_fields(params)  # validates (raises nothing) ...
-    with pytest.raises(st.StcError, match="not in this core yet"):
-        st.Model(params)  # ... but has no equations here yet
+@pytest.mark.parametrize("change", [
+    dict(StC_DOF_MODE=2, StC_Omni_M=100.0, StC_Y_K=1e3),
+    dict(StC_DOF_MODE=3, StC_Omni_M=100.0, StC_Y_K=1e3, StC_Z_K=1e3),
+    dict(StC_DOF_MODE=5, L_X=2.0, B_X=1.0, area_X=0.5, area_ratio_X=1.0, rho_X=1000.0,
+         L_Y=2.0, B_Y=1.0, area_Y=0.5, area_ratio_Y=1.0, rho_Y=1000.0),
+    dict(StC_DOF_MODE=6, PrescribedForces=np.zeros((2, 7)) + [[0.0] * 7, [1.0] * 7]),
+    dict(StC_DOF_MODE=7, StC_CMODE=5, StC_CChan=[1]),
+    dict(StC_CMODE=1, StC_SA_MODE=4),
+])
+def test_every_mode_that_validates_has_its_equations(change):
+    params = dict(GOOD, **change)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", st.StcWarning)  # inertance outside mode 1
+        st.validate_fields(params)
+        model = st.Model(params)
+    d = model.deriv(np.zeros((1, 6)), st.Inputs(1))
+    assert np.all(np.isfinite(d))
+
+
+def test_prescribed_mode_without_its_series_is_refused_with_a_reason():
+    with pytest.raises(st.StcError, match="needs its time series") as exc:
+        st.Model(dict(GOOD, StC_DOF_MODE=6))
+    assert exc.value.field == "PrescribedForcesFile"
 
 
 def test_unknown_field_and_bad_types():

@@ -147,14 +147,8 @@ def test_simulate_equals_the_per_step_routines():
         np.testing.assert_allclose(x, res.x[-1], rtol=1e-13, atol=1e-15)
 
 
-def test_rotating_orientation_is_interpolated_as_a_rotation():
-    """A blade frame spinning at constant rate: the inputs between samples stay rotations."""
-    p = dict(StC_DOF_MODE=1, StC_Z_DOF=True, StC_Z_M=6.84, StC_Z_K=7.518e4, StC_Z_C=5.65e3,
-             StC_Z_b=6.84e3)  # the paper's blade TMDI along the span
-    model = st.Model(p)
-    spin = 0.79
-    dt = 0.05
-    t = np.arange(0, 20 + dt / 2, dt)
+def spinning(t, spin):
+    """A frame spinning at a constant rate about x: orientation and rotational velocity."""
     u = st.Inputs(1, n_times=len(t))
     c, s = np.cos(spin * t), np.sin(spin * t)
     R = np.zeros((len(t), 1, 3, 3))
@@ -162,17 +156,19 @@ def test_rotating_orientation_is_interpolated_as_a_rotation():
     R[:, 0, 1, 1], R[:, 0, 1, 2], R[:, 0, 2, 1], R[:, 0, 2, 2] = c, s, -s, c
     u.orient_p = R
     u.omega_p = np.broadcast_to([spin, 0, 0], (len(t), 1, 3)).copy()
-    lin = model.simulate(t, u, interp_order=1)
-    # reference with samples at the half steps (no interpolation at all)
-    th = np.arange(0, 20 + dt / 4, dt / 2)
-    uh = st.Inputs(1, n_times=len(th))
-    c, s = np.cos(spin * th), np.sin(spin * th)
-    Rh = np.zeros((len(th), 1, 3, 3))
-    Rh[:, 0, 0, 0] = 1
-    Rh[:, 0, 1, 1], Rh[:, 0, 1, 2], Rh[:, 0, 2, 1], Rh[:, 0, 2, 2] = c, s, -s, c
-    uh.orient_p = Rh
-    uh.omega_p = np.broadcast_to([spin, 0, 0], (len(th), 1, 3)).copy()
-    exact = model.simulate(th, uh, samples_per_step=2)
+    return u
+
+
+def test_rotating_orientation_is_interpolated_as_a_rotation():
+    """A blade frame spinning at constant rate: the inputs between samples stay rotations."""
+    p = dict(StC_DOF_MODE=1, StC_Z_DOF=True, StC_Z_M=6.84, StC_Z_K=7.518e4, StC_Z_C=5.65e3,
+             StC_Z_b=6.84e3)  # the paper's blade TMDI along the span
+    model = st.Model(p)
+    spin, dt = 0.79, 0.05
+    t = np.arange(0, 20 + dt / 2, dt)
+    lin = model.simulate(t, spinning(t, spin), interp_order=1)
+    th = np.arange(0, 20 + dt / 4, dt / 2)  # reference: samples at the half steps, no interpolation
+    exact = model.simulate(th, spinning(th, spin), samples_per_step=2)
     scale = np.abs(exact.x[:, 0, 4]).max()
     assert scale > 1e-3  # gravity swings round in the blade frame and drives the z mass
     # a rotation about a fixed axis at constant rate is interpolated exactly by the log map

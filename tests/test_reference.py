@@ -142,7 +142,6 @@ def test_gravity_start_up_and_static_offset():
 def test_rk4_is_fourth_order():
     p = TOWER
     omega = 2.0
-    exact_t = None
     errs = []
     for dt in (0.04, 0.02):
         t = np.arange(int(round(10 / dt)) + 1) * dt
@@ -150,7 +149,6 @@ def test_rk4_is_fourth_order():
         r = simulate_network(t, **p, terminal1=harmonic(0.1, omega), terminal2=harmonic(0.05j, omega),
                              um0=ss["u_m"][0], vm0=ss["v_m"][0])
         errs.append(abs(r["u_m"][-1] - ss["u_m"][-1]))
-        exact_t = t[-1] if exact_t is None else exact_t
     ratio = errs[0] / errs[1]
     assert 12.0 < ratio < 20.0, ratio
 
