@@ -44,7 +44,8 @@ static void interp_orientation(const double (*const Rk[3])[3], int n, const doub
             out[i][j] = E[i][0] * Rk[0][0][j] + E[i][1] * Rk[0][1][j] + E[i][2] * Rk[0][2][j];
 }
 
-/* Inputs of every mesh point at tau from the first `n` levels. */
+/* Inputs of every mesh point at tau from the first `n` levels; the numeric fields as flat arrays,
+ * written out for two and three levels so the compiler vectorises them. */
 static void interp_inputs(const StC_ParameterType *p, const StC_InputType *u, const double *times,
                           int n, double tau, StC_InputType *out)
 {
@@ -52,13 +53,15 @@ static void interp_inputs(const StC_ParameterType *p, const StC_InputType *u, co
     double w[3];
     lagrange(times, n, tau, w);
     for (int i = 0; i < np; ++i) {
-        const double *src[3];
-        for (int k = 0; k < n; ++k) src[k] = (const double *)&u[k * np + i];
+        const double *s0 = (const double *)&u[i], *s1 = (const double *)&u[np + i];
         double *dst = (double *)&out[i];
-        for (int e = 0; e < N_INPUT_DOUBLES; ++e) {
-            double v = w[0] * src[0][e];
-            for (int k = 1; k < n; ++k) v += w[k] * src[k][e];
-            dst[e] = v;
+        if (n == 2) {
+            for (int e = 0; e < N_INPUT_DOUBLES; ++e) dst[e] = w[0] * s0[e] + w[1] * s1[e];
+        } else if (n == 3) {
+            const double *s2 = (const double *)&u[2 * np + i];
+            for (int e = 0; e < N_INPUT_DOUBLES; ++e) dst[e] = w[0] * s0[e] + w[1] * s1[e] + w[2] * s2[e];
+        } else {
+            memcpy(dst, s0, sizeof out[i]);
         }
         const double (*RP[3])[3], (*RT[3])[3];
         for (int k = 0; k < n; ++k) {
@@ -203,6 +206,13 @@ int StC_UpdateStates(double t, double dt, const StC_InputType *u, const double *
     if (method == STC_METHOD_ABM4 && !other)
         return stc_fail(msg, STC_FATAL, "StC_UpdateStates: ABM4 needs the other states");
 
+    return stc_step(t, dt, u, u_times, interp_order, method, p, x, other, m, msg);
+}
+
+int stc_step(double t, double dt, const StC_InputType *u, const double *u_times, int interp_order,
+             int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
+             StC_OtherStateType *other, StC_MiscVarType *m, char *msg)
+{
     step_ctx c;
     c.p = p;
     c.u = u;

@@ -2,6 +2,8 @@
  * P (Eq. 23) and T (Eq. 24), per mesh point, with the errata of stc-notes.md (Eq. 13's Coriolis
  * sign; node T's acceleration taken into the local frame with P's direction cosine matrix).
  * With b = 0 these are OpenFAST's TMD equations of StrucCtrl.f90 term by term. */
+#include <stddef.h>
+
 #include "stc_internal.h"
 #include "stc_modes.h"  /* DOF modes 2, 3, 5, 6, 7 and semi-active control (OpenFAST's equations) */
 
@@ -186,12 +188,14 @@ static void output_point(const StC_ParameterType *restrict p, const StC_InputTyp
                          const double *restrict x, const StC_MiscVarType *restrict m,
                          const double *restrict qdd, StC_OutputType *restrict y)
 {
-    memset(y, 0, sizeof *y);
     for (int j = 0; j < 3; ++j) {
         y->MeasDisp[j] = x[2 * j];
         y->MeasVel[j] = x[2 * j + 1];
     }
-    if (p->StC_DOF_MODE == DOFMode_None) return;
+    if (p->StC_DOF_MODE == DOFMode_None) {
+        memset(y, 0, offsetof(StC_OutputType, MeasDisp));  /* every load and the inerter: zero */
+        return;
+    }
     const double *aG = m->a_G, *rdd = m->rddot_P, *w = m->omega_P, *al = m->alpha_P;
     const double xq = x[0], xd = x[1], yq = x[2], yd = x[3], zq = x[4], zd = x[5];
     /* Constraint reactions on each axis' mass (first index: which mass, second: component);
@@ -204,7 +208,7 @@ static void output_point(const StC_ParameterType *restrict p, const StC_InputTyp
     const double FZy = p->M[2] * (-aG[1] + rdd[1] - (al[0] - w[1] * w[2]) * zq - 2 * w[0] * zd); /* Eq. 18 */
     const double react[3] = {FYx + FZx, FXy + FZy, FXz + FYz};
 
-    double F[3], M[3], FT[3] = {0.0, 0.0, 0.0};
+    double F[3], M[3], FT[3] = {0.0, 0.0, 0.0}, rel[3] = {0.0, 0.0, 0.0};
     for (int j = 0; j < 3; ++j) {
         const double q = x[2 * j], v = x[2 * j + 1];
         /* Eq. 23, force: spring, damper, stop, actuator and the other masses' reactions; the table
@@ -213,9 +217,8 @@ static void output_point(const StC_ParameterType *restrict p, const StC_InputTyp
                - react[j] + m->F_table[j];
         if (p->StC_CMODE == CMODE_Semi) F[j] -= m->F_fr[j];  /* OpenFAST StC_CalcOutput: - F_fr */
         if (p->DOF[j] && p->B[j] > 0.0) {
-            const double rel = qdd[j] + rdd[j] - m->rddot_T[j];
-            y->InerterRelAcc[j] = rel;
-            FT[j] = p->B[j] * rel;  /* Eq. 24 */
+            rel[j] = qdd[j] + rdd[j] - m->rddot_T[j];
+            FT[j] = p->B[j] * rel[j];  /* Eq. 24 */
         }
     }
     F[2] -= p->Z_PreLd;  /* Eq. 23 */
@@ -228,6 +231,8 @@ static void output_point(const StC_ParameterType *restrict p, const StC_InputTyp
     memcpy(y->MomentPLocal, M, sizeof M);
     memcpy(y->ForceTLocal, FT, sizeof FT);
     memcpy(y->InerterForce, FT, sizeof FT);
+    memcpy(y->InerterRelAcc, rel, sizeof rel);
+    memset(y->MomentT, 0, sizeof y->MomentT);  /* Eq. 24: force only */
     stc_matTvec(R, F, y->ForceP);
     stc_matTvec(R, M, y->MomentP);
     stc_matTvec(R, FT, y->ForceT);  /* Eq. 24: rotated back with P's DCM; M_T = 0 */

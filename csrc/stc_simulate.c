@@ -81,16 +81,21 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
     if (interp_order != 1 && interp_order != 2)
         return stc_fail(msg, STC_ERROR, "StC_Simulate: interp_order %d; expected 1 or 2", interp_order);
     if (interp_order == 2 && u->n_times < 3) interp_order = 1;
+    if (method != STC_METHOD_RK4 && method != STC_METHOD_ABM4)
+        return stc_fail(msg, STC_ERROR, "StC_Simulate: method %d; expected %d (RK4) or %d (ABM4)",
+                        method, STC_METHOD_RK4, STC_METHOD_ABM4);
 
     StC_ContinuousStateType x[STC_MAX_POINTS];
     for (int i = 0; i < np; ++i) {
         if (x0) memcpy(x[i].StC_x, x0[i].StC_x, sizeof x[i].StC_x);
         else memcpy(x[i].StC_x, p->X0, sizeof p->X0);
     }
-    StC_InputType lev[3 * STC_MAX_POINTS];
+    StC_InputType lev[3 * STC_MAX_POINTS], out_lev[STC_MAX_POINTS];
     double lev_t[3];
+    int lev_first = -1;  /* the sample held in lev[0..]: levels slide along, each sampled once */
     const int n_steps = (u->n_times - 1) / samples_per_step;
     const double dt = u->dt * samples_per_step;
+    const int n_lev = interp_order + 1;
     int rec = 0;
     for (int step = 0; step <= n_steps; ++step) {
         const int k = step * samples_per_step;  /* the sample at this step's start */
@@ -99,8 +104,8 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
             if (t_out) t_out[rec] = t;
             if (x_out) memcpy(&x_out[(size_t)rec * np], x, np * sizeof x[0]);
             if (y_out) {
-                StC_SeriesSample(u, np, k, lev);
-                int s = StC_CalcOutput(t, lev, p, x, m, &y_out[(size_t)rec * np], msg);
+                StC_SeriesSample(u, np, k, out_lev);
+                int s = StC_CalcOutput(t, out_lev, p, x, m, &y_out[(size_t)rec * np], msg);
                 if (s >= STC_ERROR) return s;
             }
             ++rec;
@@ -109,12 +114,18 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
         int first;
         if (samples_per_step == 2 || interp_order == 1) first = k;
         else first = k == 0 ? 0 : k - 1;  /* quadratic through k-1, k, k+1 (k, k+1, k+2 at the start) */
-        const int n_lev = interp_order + 1;
         for (int l = 0; l < n_lev; ++l) {
-            StC_SeriesSample(u, np, first + l, &lev[l * np]);
-            lev_t[l] = u->t0 + (first + l) * u->dt;
+            const int want = first + l, have = want - lev_first;
+            if (lev_first >= 0 && have >= 0 && have < n_lev) {
+                if (have != l) memcpy(&lev[l * np], &lev[have * np], np * sizeof lev[0]);
+            } else {
+                StC_SeriesSample(u, np, want, &lev[l * np]);
+            }
+            lev_t[l] = u->t0 + want * u->dt;
         }
-        int s = StC_UpdateStates(t, dt, lev, lev_t, n_lev, interp_order, method, p, x, other, m, msg);
+        lev_first = first;
+        /* the arguments of StC_UpdateStates were checked above, once for the whole history */
+        int s = stc_step(t, dt, lev, lev_t, interp_order, method, p, x, other, m, msg);
         if (s >= STC_ERROR) return s;
     }
     return STC_OK;
