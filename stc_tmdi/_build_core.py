@@ -1,11 +1,11 @@
 """cffi (API mode) build of the C core into the extension stc_tmdi._core.
 
-The cdef is the generated types header plus the declarations between the STC_API markers of
-the public header, so Python sees exactly the C ABI that C and Fortran callers see.
+The cdef is the registry's generated cdef (stc_tmdi/_cdef_types.h, from `make regen`) plus the
+declarations between the STC_API markers of the public header, so Python sees exactly the C ABI
+that C and Fortran callers see.
 """
 import glob
 import os
-import re
 
 from cffi import FFI
 
@@ -14,10 +14,7 @@ CSRC = os.path.join(ROOT, "csrc")
 
 
 def cdef_text():
-    types = open(os.path.join(CSRC, "stc_types.h")).read()
-    # cffi's cdef takes integer #defines but no include guards.
-    types = "\n".join(l for l in types.splitlines()
-                      if not re.match(r"#(ifndef|endif)|#define STC_TYPES_H", l))
+    types = open(os.path.join(ROOT, "stc_tmdi", "_cdef_types.h")).read()
     api = open(os.path.join(CSRC, "stc_tmdi.h")).read()
     api = api.split("/* STC_API_BEGIN */")[1].split("/* STC_API_END */")[0]
     return types + "\n" + api

@@ -29,6 +29,16 @@ from .inputs import Inputs
 from .model import Model
 
 INPUTS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "inputs")
+
+
+def deck_path(name):
+    """A case deck from the checkout's inputs/ (or ./inputs when the package is installed)."""
+    for folder in (INPUTS, os.path.join(os.getcwd(), "inputs")):
+        path = os.path.join(folder, name)
+        if os.path.exists(path):
+            return path
+    raise StcError(f"verify: the case deck inputs/{name} is not here; run from the stc_tmdi "
+                   "source folder (the decks live in its inputs/)")
 WINDOWS = (("transient", 0.0, 5.0), ("transition", 5.0, 20.0), ("steady", 20.0, None))
 AXES = "xyz"
 
@@ -131,7 +141,7 @@ def run_case(name, *, duration=None, dt=None, seed=0, rotations=True, halving=Tr
     case = CASES[name]
     duration = case["duration"] if duration is None else float(duration)
     dt = case["dt"] if dt is None else float(dt)
-    deck = read_deck(os.path.join(INPUTS, case["deck"]))
+    deck = read_deck(deck_path(case["deck"]))
     rows, histories = [], {}
     plan = [(False, dt)] + ([(True, dt)] if rotations else [])
     if halving:

@@ -5,11 +5,11 @@ Reads registry/StrucCtrl_TMDI_Registry.txt (OpenFAST registry syntax) and writes
 
   csrc/stc_types.h          C structs and constants
   csrc/stc_types.f90        Fortran 2003 bind(C) types and constants
+  stc_tmdi/_cdef_types.h    the cffi cdef of the same structs and constants
   stc_tmdi/_registry.py     the same field tables for Python (deck I/O, numpy dtypes)
 
-The cffi cdef is built from csrc/stc_types.h itself (see stc_tmdi/_build_core.py), so it
-cannot drift from the C header.  `python tools/regen.py --check` exits 1 when a
-generated file differs from what this script writes.
+stc_tmdi/_build_core.py adds the function declarations of csrc/stc_tmdi.h to the cffi cdef.
+`python tools/regen.py --check` exits 1 when a generated file differs from what this script writes.
 """
 import os
 import shlex
@@ -122,6 +122,13 @@ def c_header(params, types, order):
     return "\n".join(out) + "\n"
 
 
+def cffi_cdef(params, types, order):
+    """The C header without its include guard: cffi's cdef takes integer #defines and structs."""
+    body = c_header(params, types, order).splitlines()[1:]
+    keep = [l for l in body if not l.startswith(("#ifndef STC_TYPES_H", "#define STC_TYPES_H", "#endif"))]
+    return "\n".join([f"/* {BANNER} */"] + keep) + "\n"
+
+
 def f_header(params, types, order):
     out = [f"! {BANNER}",
            "! C arrays are row-major: a C field double R[3][3] is R(3,3) here with the indices swapped,",
@@ -168,6 +175,7 @@ def outputs():
     return {
         os.path.join(ROOT, "csrc", "stc_types.h"): c_header(params, types, order),
         os.path.join(ROOT, "csrc", "stc_types.f90"): f_header(params, types, order),
+        os.path.join(ROOT, "stc_tmdi", "_cdef_types.h"): cffi_cdef(params, types, order),
         os.path.join(ROOT, "stc_tmdi", "_registry.py"): py_tables(params, types, order),
     }
 
