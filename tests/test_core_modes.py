@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 
 import stc_tmdi as st
+from helpers import random_rotation, rel_err
 
 G = np.array([0.0, 0.0, -9.80665])
 SHARED = Path(__file__).resolve().parents[2] / "shared" / "decks"
@@ -31,13 +32,6 @@ EPS = np.finfo(float).eps
 # ------------------------------------------------------------------------------------------------
 # helpers
 # ------------------------------------------------------------------------------------------------
-def random_rotation(rng):
-    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
-    q = q * np.sign(np.diag(r))
-    if np.linalg.det(q) < 0:
-        q[:, 0] *= -1
-    return q
-
 
 def random_inputs(rng, n=1, scale=1.0):
     u = st.Inputs(n)
@@ -51,9 +45,6 @@ def random_inputs(rng, n=1, scale=1.0):
     u.orient_p = np.stack([random_rotation(rng) for _ in range(n)])
     return u
 
-
-def rel_err(a, b):
-    return np.max(np.abs(np.asarray(a) - np.asarray(b))) / max(np.max(np.abs(b)), 1e-300)
 
 
 def vec(p, fmt):

@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 import stc_tmdi as st
+from helpers import random_rotation, rel_err
 
 G = np.array([0.0, 0.0, -9.80665])
 
@@ -15,15 +16,11 @@ def tmdi_params(**over):
              StC_X_b=322.2e3, StC_Y_b=1.5e5, StC_Z_b=9.0e4,
              StC_T_X=0.5, StC_T_Y=-0.3, StC_T_Z=-28.9, StC_Z_PreLd="gravity")
     p.update(over)
+    for a in "XYZ":  # no inertance on a disabled axis unless asked (it would warn)
+        if not p[f"StC_{a}_DOF"] and f"StC_{a}_b" not in over:
+            p[f"StC_{a}_b"] = 0.0
     return p
 
-
-def random_rotation(rng):
-    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
-    q = q * np.sign(np.diag(r))
-    if np.linalg.det(q) < 0:
-        q[:, 0] *= -1
-    return q
 
 
 def random_inputs(rng, n=1, scale=1.0):
@@ -65,9 +62,6 @@ def openfast_tmd(p, u, x, gravity=G):
     Mo = np.array([-FYz * x[2] + FZy * x[4], FXz * x[0] - FZx * x[4], -FXy * x[0] + FYx * x[2]])
     return d, R.T @ F, R.T @ Mo
 
-
-def rel_err(a, b):
-    return np.max(np.abs(a - b)) / max(np.max(np.abs(b)), 1e-300)
 
 
 @pytest.mark.parametrize("seed", range(8))
@@ -178,7 +172,7 @@ def test_node_t_position_from_the_local_offset():
 
 
 def test_inertance_on_a_disabled_axis_warns_and_does_nothing():
-    p = tmdi_params(StC_Y_DOF=False, StC_Z_DOF=False, StC_X_b=0.0)
+    p = tmdi_params(StC_Y_DOF=False, StC_Z_DOF=False, StC_X_b=0.0, StC_Y_b=1.5e5, StC_Z_b=9e4)
     with pytest.warns(st.StcWarning, match="StC_Y_b"):
         model = st.Model(p)
     assert model.num_nodes == 1 and np.all(model.inertance == 0)
