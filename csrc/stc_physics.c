@@ -37,21 +37,32 @@ static double table_force(const StC_ParameterType *p, int j, double q)
 double stc_stop_force(const StC_ParameterType *p, int j, double q, double v) { return stop_force(p, j, q, v); }
 double stc_table_force(const StC_ParameterType *p, int j, double q) { return table_force(p, j, q); }
 
-/* Local-frame kinematics, control and the forces on the mass (fills m). */
-static void local_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
-                        const double *restrict x, StC_MiscVarType *restrict m)
+/* Local-frame kinematics, control and the forces on the mass (fills m).  The rotational
+ * acceleration enters only the constraint reactions of the loads (Eqs. 8, 13, 18), so the
+ * derivative leaves alpha_P unset (with_alpha 0). */
+static inline void local_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                               const double *restrict x, StC_MiscVarType *restrict m, int with_alpha)
 {
     const double (*R)[3] = u->P.Orientation;
     stc_matvec(R, p->Gravity, m->a_G);
     stc_matvec(R, u->P.TranslationAcc, m->rddot_P);
     stc_matvec(R, u->P.RotationVel, m->omega_P);
-    stc_matvec(R, u->P.RotationAcc, m->alpha_P);
+    if (with_alpha) stc_matvec(R, u->P.RotationAcc, m->alpha_P);
     if (p->NumNodes == 2)
         stc_matvec(R, u->T.TranslationAcc, m->rddot_T);  /* P's DCM: stc-notes.md errata */
     else
         memset(m->rddot_T, 0, sizeof m->rddot_T);          /* no node T: never read it */
 
     const int active = p->StC_CMODE == CMODE_ActiveEXTERN || p->StC_CMODE == CMODE_ActiveDLL;
+    if (!active && !p->Use_F_TBL) {  /* the passive TMD(I): deck values, stops only */
+        for (int j = 0; j < 3; ++j) {
+            m->K[j] = p->K[j];
+            m->C_ctrl[j] = p->C[j];
+            m->C_Brake[j] = m->F_fr[j] = m->F_k[j] = m->F_ext[j] = m->F_table[j] = 0.0;
+            m->F_stop[j] = p->DOF[j] ? stop_force(p, j, x[2 * j], x[2 * j + 1]) : 0.0;
+        }
+        return;
+    }
     for (int j = 0; j < 3; ++j) {
         const double q = x[2 * j], v = x[2 * j + 1];
         m->K[j] = p->Use_F_TBL ? 0.0 : (active ? u->CmdStiff[j] : p->K[j]);
@@ -78,10 +89,11 @@ static double centripetal(const double w[3], int j)
 
 /* Local terms (into m) and the mass accelerations qdd (Eqs. 7, 12, 17) of one mesh point; restrict:
  * no store into m aliases the inputs, so they stay in registers. */
-static int point_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
-                       const double *restrict x, StC_MiscVarType *restrict m, double *restrict qdd)
+static inline int point_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                              const double *restrict x, StC_MiscVarType *restrict m,
+                              double *restrict qdd, int with_alpha)
 {
-    local_terms(p, u, x, m);
+    local_terms(p, u, x, m, with_alpha);
     const int semi = p->StC_CMODE == CMODE_Semi;
     if (semi) {
         /* StC_GroundHookDamp (stc_modes.c) replaces C_ctrl and C_Brake and adds the friction
@@ -122,7 +134,7 @@ int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const do
     }
     if (p->StC_DOF_MODE != DOFMode_Indept) return stc_modes_deriv(p, u, x, misc, dxdt);
     double qdd[3];
-    const int status = point_terms(p, u, x, misc, qdd);
+    const int status = point_terms(p, u, x, misc, qdd, 0);
     for (int j = 0; j < 3; ++j) {
         dxdt[2 * j] = p->DOF[j] ? x[2 * j + 1] : 0.0;  /* Eq. 20, rows 1, 3, 5 */
         dxdt[2 * j + 1] = qdd[j];
@@ -253,7 +265,7 @@ int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
             continue;
         }
         if (p->StC_DOF_MODE == DOFMode_None) memset(&m[i], 0, sizeof m[i]);
-        else if (point_terms(p, &u[i], x[i].StC_x, &m[i], qdd) != STC_OK)
+        else if (point_terms(p, &u[i], x[i].StC_x, &m[i], qdd, 1) != STC_OK)
             return stc_fail(msg, STC_ERROR, "StC_CalcOutput: t = %g s, mesh point %d: %s is not finite",
                             t, i + 1, first_bad(p, &u[i], x[i].StC_x));
         output_point(p, &u[i], x[i].StC_x, &m[i], qdd, &y[i]);

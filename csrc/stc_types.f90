@@ -208,7 +208,7 @@ module stc_types
       real(c_double) :: rddot_P(3)  ! Acceleration of P, local frame (m/s^2)
       real(c_double) :: rddot_T(3)  ! Acceleration of T, local frame (P's DCM) (m/s^2)
       real(c_double) :: omega_P(3)  ! Rotational velocity, local frame (rad/s)
-      real(c_double) :: alpha_P(3)  ! Rotational acceleration, local frame (rad/s^2)
+      real(c_double) :: alpha_P(3)  ! Rotational acceleration, local frame (mode 1: set by the output only) (rad/s^2)
       real(c_double) :: F_stop(3)  ! Stop spring force on the mass (N)
       real(c_double) :: F_table(3)  ! Tabulated spring force (N)
       real(c_double) :: F_ext(3)  ! External force on the mass (N)

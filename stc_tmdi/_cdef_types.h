@@ -203,7 +203,7 @@ typedef struct StC_MiscVarType {
     double rddot_P[3]; /* Acceleration of P, local frame (m/s^2) */
     double rddot_T[3]; /* Acceleration of T, local frame (P's DCM) (m/s^2) */
     double omega_P[3]; /* Rotational velocity, local frame (rad/s) */
-    double alpha_P[3]; /* Rotational acceleration, local frame (rad/s^2) */
+    double alpha_P[3]; /* Rotational acceleration, local frame (mode 1: set by the output only) (rad/s^2) */
     double F_stop[3]; /* Stop spring force on the mass (N) */
     double F_table[3]; /* Tabulated spring force (N) */
     double F_ext[3]; /* External force on the mass (N) */

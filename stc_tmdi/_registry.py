@@ -200,7 +200,7 @@ TYPES = {
         ('rddot_P', 'ReKi', [3], '-', 'Acceleration of P, local frame', 'm/s^2'),
         ('rddot_T', 'ReKi', [3], '-', "Acceleration of T, local frame (P's DCM)", 'm/s^2'),
         ('omega_P', 'ReKi', [3], '-', 'Rotational velocity, local frame', 'rad/s'),
-        ('alpha_P', 'ReKi', [3], '-', 'Rotational acceleration, local frame', 'rad/s^2'),
+        ('alpha_P', 'ReKi', [3], '-', 'Rotational acceleration, local frame (mode 1: set by the output only)', 'rad/s^2'),
         ('F_stop', 'ReKi', [3], '-', 'Stop spring force on the mass', 'N'),
         ('F_table', 'ReKi', [3], '-', 'Tabulated spring force', 'N'),
         ('F_ext', 'ReKi', [3], '-', 'External force on the mass', 'N'),
