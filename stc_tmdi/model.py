@@ -4,14 +4,13 @@ Per-step calls mirror OpenFAST's framework routines; ``simulate`` runs a whole p
 in C.  All arrays are numpy float64 and go to C without copies when they already have the C
 layout (C-contiguous, float64).
 """
-import warnings
 
 import numpy as np
 
 from . import core
 from ._core import ffi, lib
-from .errors import StcError, StcWarning
-from .inputs import FIELDS, Inputs
+from .errors import StcError
+from .inputs import Inputs
 from .structs import MAX_POINTS, dtype
 
 METHODS = {"rk4": lib.STC_METHOD_RK4, "abm4": lib.STC_METHOD_ABM4}

@@ -247,7 +247,6 @@ def plot_case(result, out_dir, rotations=True):
     keys = [k for k in result["histories"] if k[0] == rotations and k[1] == 0]
     if not keys:
         keys = [k for k in result["histories"] if k[1] == 0]
-    labels = [k[2] for k in keys]
     fig, axes = plt.subplots(len(keys), 3, figsize=(14, 3.2 * len(keys)), squeeze=False)
     for row, key in enumerate(keys):
         t, f_mod, f_ref = result["histories"][key]

@@ -75,7 +75,7 @@ def main():
     check = model.simulate(t[: n_loop + 1], _head(u, n_loop + 1))
     agree = np.abs(check.x[-1, 0, :4].reshape(2, 2) - x_np).max() / np.abs(x_np).max()
 
-    print(f"simulate, 500 s at dt = 5e-4 (1,000,001 samples, TMDI x and y, every 10th kept):")
+    print("simulate, 500 s at dt = 5e-4 (1,000,001 samples, TMDI x and y, every 10th kept):")
     print(f"  RK4  {best:.3f} s   (target <= 0.5 s)")
     print(f"  ABM4 {abm4:.3f} s")
     print(f"  numpy loop of the same equations: {loop:.1f} s (from {n_loop} steps; states agree to "

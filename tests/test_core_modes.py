@@ -550,7 +550,7 @@ def test_semi_active_cases_are_all_reached():
             model = st.Model(p)
             model.deriv(x, u)
             m = model.misc[0]
-            hi, lo = vec(p, "StC_{}_C_HIGH"), vec(p, "StC_{}_C_LOW")
+            hi = vec(p, "StC_{}_C_HIGH")
             for j in range(3):
                 seen.add((sa, "high" if m["C_ctrl"][j] == hi[j] or abs(m["F_fr"][j]) == hi[j] else "low"))
                 if m["C_Brake"][j] > 0:

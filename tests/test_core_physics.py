@@ -173,8 +173,11 @@ def test_node_t_position_from_the_local_offset():
 
 def test_inertance_on_a_disabled_axis_warns_and_does_nothing():
     p = tmdi_params(StC_Y_DOF=False, StC_Z_DOF=False, StC_X_b=0.0, StC_Y_b=1.5e5, StC_Z_b=9e4)
-    with pytest.warns(st.StcWarning, match="StC_Y_b"):
+    with pytest.warns(st.StcWarning) as record:
         model = st.Model(p)
+    messages = [str(w.message) for w in record]
+    assert any("StC_Y_b" in m and "no effect" in m for m in messages)
+    assert any("StC_Z_b" in m and "no effect" in m for m in messages)
     assert model.num_nodes == 1 and np.all(model.inertance == 0)
 
 

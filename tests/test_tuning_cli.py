@@ -3,7 +3,6 @@ import json
 import os
 import re
 
-import numpy as np
 import pytest
 
 from stc_tmdi import tuning as T

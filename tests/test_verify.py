@@ -1,5 +1,4 @@
 """Module against the independent Eq. 25 reference (paper Section 3), shortened cases."""
-import os
 
 import numpy as np
 import pytest
