@@ -54,17 +54,30 @@ int main(void)
     memset(u, 0, sizeof u);
     for (int i = 0; i < 3; ++i) u[0].P.Orientation[i][i] = u[0].T.Orientation[i][i] = 1.0;
 
-    const int n_calls = 5000000;
-    double sink = 0.0, t0 = now();
-    for (int k = 0; k < n_calls; ++k) {
-        u[0].P.TranslationAcc[0] = 1e-3 * (k & 1023);
-        u[0].T.TranslationAcc[0] = 5e-4 * (k & 511);
-        x[0].StC_x[0] = 1e-4 * (k & 255);
-        StC_CalcContStateDeriv(0.0, u, &p, x, m, dxdt, msg);
-        StC_CalcOutput(0.0, u, &p, x, m, y, msg);
-        sink += dxdt[0].StC_x[1] + y[0].ForceP[0];
+    /* best of five rounds: the machine is shared, the minimum is the cost of the code */
+    const int n_calls = 2000000;
+    double sink = 0.0, per_call = 1e30, per_deriv = 1e30, t0;
+    for (int round = 0; round < 5; ++round) {
+        t0 = now();
+        for (int k = 0; k < n_calls; ++k) {
+            u[0].P.TranslationAcc[0] = 1e-3 * (k & 1023);
+            u[0].T.TranslationAcc[0] = 5e-4 * (k & 511);
+            x[0].StC_x[0] = 1e-4 * (k & 255);
+            StC_CalcContStateDeriv(0.0, u, &p, x, m, dxdt, msg);
+            StC_CalcOutput(0.0, u, &p, x, m, y, msg);
+            sink += dxdt[0].StC_x[1] + y[0].ForceP[0];
+        }
+        const double pair = (now() - t0) / n_calls * 1e9;
+        if (pair < per_call) per_call = pair;
+        t0 = now();
+        for (int k = 0; k < n_calls; ++k) {
+            x[0].StC_x[0] = 1e-4 * (k & 255);
+            StC_CalcContStateDeriv(0.0, u, &p, x, m, dxdt, msg);
+            sink += dxdt[0].StC_x[1];
+        }
+        const double one = (now() - t0) / n_calls * 1e9;
+        if (one < per_deriv) per_deriv = one;
     }
-    const double per_call = (now() - t0) / n_calls * 1e9;
 
     const int n = 1000001, every = 10;
     double *acc_p = calloc((size_t)n * 3, sizeof(double)), *acc_t = calloc((size_t)n * 3, sizeof(double));
@@ -97,7 +110,8 @@ int main(void)
             double el = now() - t0;
             if (el < best[method - 1]) best[method - 1] = el;
         }
-    printf("C core: %.1f ns per derivative + output call per mesh point (TMDI, two axes; target <= 100)\n", per_call);
+    printf("C core: %.1f ns per derivative + output call per mesh point (TMDI, two axes; target <= 100), "
+           "of which the derivative alone %.1f ns\n", per_call, per_deriv);
     printf("C core: StC_Simulate 500 s at dt = 5e-4 (1,000,001 samples, every 10th kept): RK4 %.3f s, ABM4 %.3f s\n",
            best[0], best[1]);
     printf("(checksum %g, peak inerter force %.6g N)\n", sink, y_out[nk / 2].InerterForce[0]);
