@@ -8,6 +8,7 @@ module stc_tmdi_shim
    implicit none
    private
    public :: StC_Init, StC_CalcContStateDeriv, StC_CalcOutput, StC_UpdateStates, StC_End
+   public :: StC_Simulate, StC_NumKept, StC_SeriesSample
    public :: StC_ValidateInputFile, stc_set_orientation, stc_get_orientation, stc_message
    public :: stc_set_string
 
@@ -68,6 +69,36 @@ module stc_tmdi_shim
          type(StC_OtherStateType), intent(inout) :: other(*)
          type(StC_MiscVarType), intent(inout) :: m(*)
          character(kind=c_char), intent(out) :: msg(*)
+      end function
+
+      integer(c_int) function StC_NumKept(n_times, samples_per_step, every) bind(C, name="StC_NumKept")
+         import :: c_int
+         integer(c_int), value :: n_times, samples_per_step, every
+      end function
+
+      !> A whole prescribed history in C: the series' fields are c_loc() of arrays laid out
+      !> (3, n_points, n_times) in Fortran (C's [n_times][n_points][3]), c_null_ptr for zeros.
+      integer(c_int) function StC_Simulate(p, u, x0, method, interp_order, samples_per_step, every, &
+                                           t_out, x_out, y_out, other, m, msg) bind(C, name="StC_Simulate")
+         import :: c_int, c_char, c_double, c_ptr, StC_ParameterType, StC_InputSeriesType, &
+                   StC_ContinuousStateType, StC_OutputType, StC_OtherStateType, StC_MiscVarType
+         type(StC_ParameterType), intent(in) :: p
+         type(StC_InputSeriesType), intent(in) :: u
+         type(c_ptr), value :: x0
+         integer(c_int), value :: method, interp_order, samples_per_step, every
+         real(c_double), intent(out) :: t_out(*)
+         type(StC_ContinuousStateType), intent(out) :: x_out(*)
+         type(StC_OutputType), intent(out) :: y_out(*)
+         type(StC_OtherStateType), intent(inout) :: other(*)
+         type(StC_MiscVarType), intent(inout) :: m(*)
+         character(kind=c_char), intent(out) :: msg(*)
+      end function
+
+      integer(c_int) function StC_SeriesSample(u, num_mesh_pts, k, out) bind(C, name="StC_SeriesSample")
+         import :: c_int, StC_InputSeriesType, StC_InputType
+         type(StC_InputSeriesType), intent(in) :: u
+         integer(c_int), value :: num_mesh_pts, k
+         type(StC_InputType), intent(out) :: out(*)
       end function
 
       integer(c_int) function StC_End(p, msg) bind(C, name="StC_End")

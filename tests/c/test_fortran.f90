@@ -17,7 +17,12 @@ program test_fortran
    type(StC_OutputType) :: y(1)
    character(kind=c_char) :: msg(STC_MSG_LEN)
    real(c_double) :: r(3, 3), expected, mx, bx, kx, cx, ang
-   integer :: passed, failed, status
+   integer :: passed, failed, status, crossings, k
+   integer, parameter :: nt = 2001
+   type(StC_InputSeriesType) :: series
+   real(c_double), target :: t_out(nt)
+   type(StC_ContinuousStateType) :: x_out(nt)
+   type(StC_OutputType) :: y_out(nt)
 
    passed = 0; failed = 0
    mx = 322.2d0; bx = 322.2d3; kx = 399.04d3; cx = 42.225d3
@@ -67,6 +72,30 @@ program test_fortran
    call check(abs(y(1)%InerterForce(1) - expected) < 1d-9 * abs(expected), "Eq. 24 through Fortran")
    call check(abs(y(1)%ForceT(1) - cos(ang) * expected) < 1d-9 * abs(expected), "load at T, global x")
    call check(abs(y(1)%ForceT(2) - sin(ang) * expected) < 1d-9 * abs(expected), "load at T, global y")
+
+   ! a free decay through StC_Simulate: P and T fixed (every series field NULL), from x0 = 0.5 m
+   series%n_times = nt
+   series%t0 = 0d0
+   series%dt = 0.01d0
+   series%disp_p = c_null_ptr; series%orient_p = c_null_ptr; series%vel_p = c_null_ptr
+   series%omega_p = c_null_ptr; series%acc_p = c_null_ptr; series%alpha_p = c_null_ptr
+   series%disp_t = c_null_ptr; series%orient_t = c_null_ptr; series%vel_t = c_null_ptr
+   series%omega_t = c_null_ptr; series%acc_t = c_null_ptr; series%alpha_t = c_null_ptr
+   series%cmd_stiff = c_null_ptr; series%cmd_damp = c_null_ptr; series%cmd_brake = c_null_ptr
+   series%cmd_force = c_null_ptr; series%cmd_moment = c_null_ptr
+   inp%StC_X_DSP = 0.5d0
+   status = StC_Init(inp, init, p, x, other, initout, msg)
+   call check(StC_NumKept(nt, 1, 1) == nt, "StC_NumKept")
+   status = StC_Simulate(p, series, c_null_ptr, STC_METHOD_RK4, 1, 1, 1, t_out, x_out, y_out, other, m, msg)
+   call check(status == STC_OK, "StC_Simulate: "//trim(stc_message(msg)))
+   crossings = 0
+   do k = 2, nt
+      if ((x_out(k - 1)%StC_x(1) > 0d0) .neqv. (x_out(k)%StC_x(1) > 0d0)) crossings = crossings + 1
+   end do
+   ! two zero crossings per period of sqrt(k/(m+b)): 20 s at 0.177 Hz
+   call check(abs(crossings - nint(2d0 * sqrt(kx / (mx + bx)) / (2d0 * acos(-1d0)) * 20d0)) <= 1, &
+              "decay frequency through StC_Simulate")
+   call check(abs(t_out(nt) - 20d0) < 1d-12, "record times")
 
    inp%StC_X_b = -1d0
    status = StC_Init(inp, init, p, x, other, initout, msg)
