@@ -35,8 +35,9 @@ def summary(deck):
     """The one-line summary of a deck that read without error."""
     mode = deck.dof_mode
     axes = _axes(deck)
-    head = [f"mode {mode} ({DOF_MODES[mode]})", "axes " + (" ".join(a for a, *_ in axes) or "none"),
-            "TMDI" if deck.is_tmdi else "TMD"]
+    head = [f"mode {mode} ({DOF_MODES[mode]})", "axes " + (" ".join(a for a, *_ in axes) or "none")]
+    if mode in (1, 2, 3):  # the tuned-mass modes: a TMD, or with an inerter a TMDI
+        head.append("TMDI" if deck.is_tmdi else "TMD")
     if deck.codes == "old":
         head.append("older OpenFAST codes")
     parts = [", ".join(head)]

@@ -43,7 +43,7 @@ def test_validate_a_tmd_and_modes_without_mass(tmp_path, capsys):
     a, b = _lines(capsys)
     assert "mode 1 (independent), axes Z, TMD; Z: m 2000 kg, b 0 kg" in a
     assert f"omega {math.sqrt(2800 / 2000):.6g} rad/s" in a
-    assert b == f"OK    {tlcd}: mode 5 (TLCD), axes none, TMD"
+    assert b == f"OK    {tlcd}: mode 5 (TLCD), axes none"
 
 
 def test_validate_reports_errors_and_exits_non_zero(tmp_path, capsys):
