@@ -1,5 +1,7 @@
 /* StC_UpdateStates: one step of classical RK4 or ABM4, with the inputs interpolated between the
  * glue code's input time levels (OpenFAST's StC_RK4 / StC_ABM4 and StC_Input_ExtrapInterp). */
+#include <stddef.h>
+
 #include "stc_internal.h"
 
 /* The input struct is all doubles, so its numeric fields interpolate as one flat array. */
@@ -44,25 +46,34 @@ static void interp_orientation(const double (*const Rk[3])[3], int n, const doub
             out[i][j] = E[i][0] * Rk[0][0][j] + E[i][1] * Rk[0][1][j] + E[i][2] * Rk[0][2][j];
 }
 
-/* Inputs of every mesh point at tau from the first `n` levels; the numeric fields as flat arrays,
- * written out for two and three levels so the compiler vectorises them. */
+/* dst[a..b) = sum_k w_k src_k[a..b) over n = 2 or 3 levels, written out so it vectorises. */
+static void blend(double *dst, const double *s0, const double *s1, const double *s2, const double w[3],
+                  int n, int a, int b)
+{
+    if (n == 2)
+        for (int e = a; e < b; ++e) dst[e] = w[0] * s0[e] + w[1] * s1[e];
+    else
+        for (int e = a; e < b; ++e) dst[e] = w[0] * s0[e] + w[1] * s1[e] + w[2] * s2[e];
+}
+
+/* Inputs of every mesh point at tau from the first `n` levels (2 or 3); the numeric fields as flat
+ * arrays.  Without node T its fields are neither read nor interpolated (they are zeroed). */
 static void interp_inputs(const StC_ParameterType *p, const StC_InputType *u, const double *times,
                           int n, double tau, StC_InputType *out)
 {
     const int np = p->NumMeshPts;
+    const int t0 = (int)(offsetof(StC_InputType, T) / sizeof(double));
+    const int t1 = t0 + (int)(sizeof(StC_NodeMotionType) / sizeof(double));
     double w[3];
     lagrange(times, n, tau, w);
     for (int i = 0; i < np; ++i) {
         const double *s0 = (const double *)&u[i], *s1 = (const double *)&u[np + i];
+        const double *s2 = n == 3 ? (const double *)&u[2 * np + i] : s1;
         double *dst = (double *)&out[i];
-        if (n == 2) {
-            for (int e = 0; e < N_INPUT_DOUBLES; ++e) dst[e] = w[0] * s0[e] + w[1] * s1[e];
-        } else if (n == 3) {
-            const double *s2 = (const double *)&u[2 * np + i];
-            for (int e = 0; e < N_INPUT_DOUBLES; ++e) dst[e] = w[0] * s0[e] + w[1] * s1[e] + w[2] * s2[e];
-        } else {
-            memcpy(dst, s0, sizeof out[i]);
-        }
+        blend(dst, s0, s1, s2, w, n, 0, t0);
+        if (p->NumNodes == 2) blend(dst, s0, s1, s2, w, n, t0, t1);
+        else memset(&out[i].T, 0, sizeof out[i].T);
+        blend(dst, s0, s1, s2, w, n, t1, N_INPUT_DOUBLES);
         const double (*RP[3])[3], (*RT[3])[3];
         for (int k = 0; k < n; ++k) {
             RP[k] = (const double(*)[3])u[k * np + i].P.Orientation;

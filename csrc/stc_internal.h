@@ -11,12 +11,6 @@
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
-/* One step of StC_UpdateStates without its argument checks, for callers that made them once
- * (StC_Simulate); interp_order + 1 levels at distinct times, dt > 0 (stc_integrate.c). */
-int stc_step(double t, double dt, const StC_InputType *u, const double *u_times, int interp_order,
-             int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
-             StC_OtherStateType *other, StC_MiscVarType *m, char *msg);
-
 #endif
 
 /* Writes a formatted message into msg (STC_MSG_LEN bytes) unless msg is NULL; returns status. */

@@ -269,6 +269,12 @@ int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
             return stc_fail(msg, STC_ERROR, "StC_CalcOutput: t = %g s, mesh point %d: %s is not finite",
                             t, i + 1, first_bad(p, &u[i], x[i].StC_x));
         output_point(p, &u[i], x[i].StC_x, &m[i], qdd, &y[i]);
+        /* the rotational acceleration and the commands on locked axes enter only the loads */
+        double sum = 0.0;
+        for (int j = 0; j < 3; ++j) sum += y[i].ForceP[j] + y[i].MomentP[j] + y[i].ForceT[j];
+        if (!isfinite(sum))
+            return stc_fail(msg, STC_ERROR, "StC_CalcOutput: t = %g s, mesh point %d: %s is not finite",
+                            t, i + 1, first_bad(p, &u[i], x[i].StC_x));
     }
     stc_clear(msg);
     return STC_OK;

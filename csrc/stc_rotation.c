@@ -6,11 +6,10 @@
 void stc_dcm_logmap(const double R[3][3], double lambda[3])
 {
     const double tr = R[0][0] + R[1][1] + R[2][2];
-    double cos_t = 0.5 * (tr - 1.0);
-    if (cos_t > 1.0) cos_t = 1.0;
-    if (cos_t < -1.0) cos_t = -1.0;
-    const double theta = acos(cos_t);
     const double v[3] = {R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]};
+    /* atan2 of sin and cos keeps the angle accurate near a half turn, where acos of the trace
+     * loses it (eps / sin theta) */
+    const double theta = atan2(0.5 * sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), 0.5 * (tr - 1.0));
     if (theta < 1e-6) {  /* theta / (2 sin theta) = 1/2 + theta^2/12 + ... */
         const double f = 0.5 + theta * theta / 12.0;
         for (int i = 0; i < 3; ++i) lambda[i] = f * v[i];

@@ -41,11 +41,11 @@ static void warn(int *status, char *field, char *msg, const char *name, const ch
 
 int stc_parse_preload(const char *text, int *mode, double *value)
 {
-    char buf[64];
+    char buf[64];  /* the field is CHARACTER(64): never read past it, NUL or not */
     size_t n = 0;
-    const char *s = text;
-    while (*s && (isspace((unsigned char)*s) || *s == '"' || *s == '\'')) ++s;
-    while (*s && n + 1 < sizeof buf) buf[n++] = (char)tolower((unsigned char)*s++);
+    const char *s = text, *end = text + sizeof buf - 1;
+    while (s < end && *s && (isspace((unsigned char)*s) || *s == '"' || *s == '\'')) ++s;
+    while (s < end && *s && n + 1 < sizeof buf) buf[n++] = (char)tolower((unsigned char)*s++);
     while (n && (isspace((unsigned char)buf[n - 1]) || buf[n - 1] == '"' || buf[n - 1] == '\'')) --n;
     buf[n] = '\0';
     *value = 0.0;
@@ -144,7 +144,7 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
     int mode = 0;
     double preload = 0.0;
     if (stc_parse_preload(in->StC_Z_PreLdC, &mode, &preload) != 0)
-        return bad(field, msg, "StC_Z_PreLd", "\"%s\"; expected \"gravity\", \"none\" or a number",
+        return bad(field, msg, "StC_Z_PreLd", "\"%.63s\"; expected \"gravity\", \"none\" or a number",
                    in->StC_Z_PreLdC);
 
     if (dm == DOFMode_Indept) {
