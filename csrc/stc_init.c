@@ -51,6 +51,14 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
     for (int j = 0; j < 3; ++j)
         if (!isfinite(init->Gravity[j]))
             return stc_fail(msg, STC_ERROR, "Gravity: component %d is not finite", j + 1);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < 3; ++j) {
+            if (!isfinite(init->InitRefPos[i][j]))
+                return stc_fail(msg, STC_ERROR, "InitRefPos: mesh point %d is not finite", i + 1);
+            for (int k = 0; k < 3; ++k)
+                if (!isfinite(init->InitRefOrient[i][j][k]))
+                    return stc_fail(msg, STC_ERROR, "InitRefOrient: mesh point %d is not finite", i + 1);
+        }
     const int dm = inp->StC_DOF_MODE;
     if (dm == DOFMode_Prescribed) {
         int s = check_prescribed(init, n, msg);

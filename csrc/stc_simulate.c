@@ -55,7 +55,8 @@ int StC_NumKept(int n_times, int samples_per_step, int every)
 int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
                  const StC_ContinuousStateType *x0, int method, int interp_order,
                  int samples_per_step, int every, double *t_out, StC_ContinuousStateType *x_out,
-                 StC_OutputType *y_out, StC_OtherStateType *other, StC_MiscVarType *m, char *msg)
+                 StC_OutputType *y_out, StC_ContinuousStateType *x_last, StC_OtherStateType *other,
+                 StC_MiscVarType *m, char *msg)
 {
     stc_clear(msg);
     if (!p || !u || !other || !m)
@@ -110,7 +111,10 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
             }
             ++rec;
         }
-        if (step == n_steps) break;
+        if (step == n_steps) {
+            if (x_last) memcpy(x_last, x, np * sizeof x[0]);
+            break;
+        }
         int first;
         if (samples_per_step == 2 || interp_order == 1) first = k;
         else first = k == 0 ? 0 : k - 1;  /* quadratic through k-1, k, k+1 (k, k+1, k+2 at the start) */

@@ -68,14 +68,16 @@ int StC_NumKept(int n_times, int samples_per_step, int every);
  * k+2 on the first step).  samples_per_step 2: a step per two sample intervals, each step through
  * samples 2k, 2k+1, 2k+2 quadratically, so every RK4 stage time is a sample (interp_order is 2).
  * Keeps steps 0, every, 2 every, ...: t_out[n_keep], x_out[n_keep][NumMeshPts],
- * y_out[n_keep][NumMeshPts] (any may be NULL).  other holds the ABM4 history per mesh point and
+ * y_out[n_keep][NumMeshPts]; x_last[NumMeshPts] receives the state at the last sample, kept or
+ * not, to continue from (any of the four may be NULL).  other holds the ABM4 history per mesh point and
  * is used as given: zero it for a fresh start, keep it to continue a run in chunks (x0 = the last
  * state).  m is a per-mesh-point work array.  Memory grows with n_keep only.  On error the records
  * before the failing step are valid. */
 int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
                  const StC_ContinuousStateType *x0, int method, int interp_order,
                  int samples_per_step, int every, double *t_out, StC_ContinuousStateType *x_out,
-                 StC_OutputType *y_out, StC_OtherStateType *other, StC_MiscVarType *m, char *msg);
+                 StC_OutputType *y_out, StC_ContinuousStateType *x_last, StC_OtherStateType *other,
+                 StC_MiscVarType *m, char *msg);
 
 /* Fills one time level of per-mesh-point inputs (u[NumMeshPts]) from sample k of a series. */
 int StC_SeriesSample(const StC_InputSeriesType *u, int num_mesh_pts, int k, StC_InputType *out);

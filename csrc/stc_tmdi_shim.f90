@@ -79,7 +79,7 @@ module stc_tmdi_shim
       !> A whole prescribed history in C: the series' fields are c_loc() of arrays laid out
       !> (3, n_points, n_times) in Fortran (C's [n_times][n_points][3]), c_null_ptr for zeros.
       integer(c_int) function StC_Simulate(p, u, x0, method, interp_order, samples_per_step, every, &
-                                           t_out, x_out, y_out, other, m, msg) bind(C, name="StC_Simulate")
+                                           t_out, x_out, y_out, x_last, other, m, msg) bind(C, name="StC_Simulate")
          import :: c_int, c_char, c_double, c_ptr, StC_ParameterType, StC_InputSeriesType, &
                    StC_ContinuousStateType, StC_OutputType, StC_OtherStateType, StC_MiscVarType
          type(StC_ParameterType), intent(in) :: p
@@ -89,6 +89,7 @@ module stc_tmdi_shim
          real(c_double), intent(out) :: t_out(*)
          type(StC_ContinuousStateType), intent(out) :: x_out(*)
          type(StC_OutputType), intent(out) :: y_out(*)
+         type(StC_ContinuousStateType), intent(out) :: x_last(*)
          type(StC_OtherStateType), intent(inout) :: other(*)
          type(StC_MiscVarType), intent(inout) :: m(*)
          character(kind=c_char), intent(out) :: msg(*)

@@ -43,9 +43,9 @@ int stc_parse_preload(const char *text, int *mode, double *value)
 {
     char buf[64];  /* the field is CHARACTER(64): never read past it, NUL or not */
     size_t n = 0;
-    const char *s = text, *end = text + sizeof buf - 1;
-    while (s < end && *s && (isspace((unsigned char)*s) || *s == '"' || *s == '\'')) ++s;
-    while (s < end && *s && n + 1 < sizeof buf) buf[n++] = (char)tolower((unsigned char)*s++);
+    const char *s = text, *stop = text + sizeof buf - 1;
+    while (s < stop && *s && (isspace((unsigned char)*s) || *s == '"' || *s == '\'')) ++s;
+    while (s < stop && *s && n + 1 < sizeof buf) buf[n++] = (char)tolower((unsigned char)*s++);
     while (n && (isspace((unsigned char)buf[n - 1]) || buf[n - 1] == '"' || buf[n - 1] == '\'')) --n;
     buf[n] = '\0';
     *value = 0.0;

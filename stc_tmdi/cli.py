@@ -6,6 +6,7 @@ Each subcommand module defines HELP (one line), ``add_arguments(parser)`` and ``
 import argparse
 import importlib
 import sys
+import warnings
 
 from .errors import StcError
 
@@ -43,14 +44,26 @@ def main(argv=None):
     if not getattr(args, "_run", None):
         parser.print_help()
         return 2
+    show = warnings.showwarning
+
+    def one_line(message, category, filename, lineno, file=None, line=None):
+        print(f"stc-tmdi {args.command}: warning: {message}", file=sys.stderr)
+
+    warnings.showwarning = one_line  # a user reads "warning: ...", not our source line
     try:
         return int(args._run(args) or 0)
     except StcError as exc:
         print(f"stc-tmdi {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:  # an unwritable output, a missing folder, a full disk
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"stc-tmdi {args.command}: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f"stc-tmdi {args.command}: interrupted", file=sys.stderr)
         return 130
+    finally:
+        warnings.showwarning = show
 
 
 if __name__ == "__main__":

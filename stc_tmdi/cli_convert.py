@@ -1,6 +1,8 @@
 """Convert an StC deck to its Fortran namelist form (``--to namelist``) or a namelist (or a deck)
 to a deck (``--to deck``, with ``--layout`` to choose where the TMDI fields go).  The output goes
-next to the input with the suffix .nml or .dat unless ``-o`` names it."""
+next to the input with the suffix .nml or .dat unless ``-o`` names it; an existing file is not
+replaced without ``--force``.  A namelist must give every deck field, unless ``--template DECK``
+is given: then the fields it leaves out keep the template's values."""
 import os
 
 from .deck import read_deck, write_deck
@@ -16,6 +18,10 @@ def add_arguments(parser):
     parser.add_argument("-o", "--output", metavar="FILE", help="output file (default: DECK with .nml or .dat)")
     parser.add_argument("--layout", choices=("mainline", "inline", "trailing"), default=None,
                         help="TMDI layout of an output deck (default: mainline for a TMD, inline for a TMDI)")
+    parser.add_argument("--template", metavar="DECK",
+                        help="with a namelist and --to deck: deck whose values fill the fields the "
+                             "namelist leaves out (default: every field must be given)")
+    parser.add_argument("-f", "--force", action="store_true", help="replace an existing output file")
     parser.add_argument("--dof-codes", choices=("auto", "current", "old"), default="auto",
                         help="mode code list of an input deck (default: guess)")
 
@@ -38,10 +44,17 @@ def run(args):
     out = args.output or os.path.splitext(src)[0] + (".nml" if args.to == "namelist" else ".dat")
     if os.path.exists(out) and os.path.exists(src) and os.path.samefile(src, out):
         raise DeckError(src, None, "", "the output would overwrite the input", "another output file (-o)")
+    if os.path.exists(out) and not args.force:
+        raise DeckError(out, None, "", "the output file exists already",
+                        "--force to replace it, or another output file (-o)")
+    namelist_in = args.to == "deck" and _is_namelist(src)
+    if args.template and not namelist_in:
+        raise DeckError(src, None, "", "--template applies only to a namelist converted --to deck",
+                        "a namelist (&stc_input ... /) with --to deck")
     if args.to == "namelist":
         deck_to_namelist(read_deck(src, dof_codes=args.dof_codes), out)
-    elif _is_namelist(src):
-        write_deck(deck_from_namelist(src, layout=args.layout), out)
+    elif namelist_in:
+        write_deck(deck_from_namelist(src, template=args.template, layout=args.layout), out)
     else:
         write_deck(read_deck(src, dof_codes=args.dof_codes), out, layout=args.layout)
     print(f"wrote {out}")

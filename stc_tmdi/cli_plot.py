@@ -12,6 +12,7 @@ import os
 import numpy as np
 
 from .errors import StcError
+from .figure import check_figure
 from .outfile import read_out
 
 HELP = "plot channels of a .out/.outb file: time histories or (--psd) spectra, to a PNG"
@@ -64,7 +65,7 @@ def psd(t, x, nperseg=None):
     t = np.asarray(t, dtype=float)
     x = np.asarray(x, dtype=float)
     dt = float(np.median(np.diff(t)))
-    nper = int(nperseg) if nperseg else min(len(t), max(64, len(t) // 4))
+    nper = min(len(t), max(64, len(t) // 4)) if nperseg is None else int(nperseg)
     if not 8 <= nper <= len(t):
         raise StcError(f"--nperseg must be 8..{len(t)} (samples in the window), got {nper}")
     win = 0.5 - 0.5 * np.cos(2.0 * np.pi * np.arange(nper) / nper)   # periodic Hann
@@ -83,6 +84,10 @@ def _default_output(out, want_psd):
 
 
 def run(args):
+    png = args.output or _default_output(args.out, args.psd)
+    check_figure(png, dpi=args.dpi, option="-o")                 # before reading: fail fast
+    if args.nperseg is not None and args.nperseg < 8:
+        raise StcError(f"--nperseg must be at least 8 samples, got {args.nperseg}", field="nperseg")
     names, units, data, info = read_out(args.out, info=True)
     cols = select_channels(names, args.channels, args.out)
     t = data[:, 0]
@@ -128,7 +133,6 @@ def run(args):
         title += "\n(incomplete run)"
     axes[0].set_title(title, fontsize=9)
     fig.tight_layout()
-    png = args.output or _default_output(args.out, args.psd)
     try:
         fig.savefig(png, dpi=args.dpi)
     except OSError as exc:

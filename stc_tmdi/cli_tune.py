@@ -15,12 +15,14 @@ k (N/m), c (N s/m), objective, and more.  --write-deck writes a TMDI deck (StC_D
 the chosen axes, T at --span below P), --plot draws the FRFs like the paper's Fig. 12.
 """
 import json
+import os
 import sys
 import warnings
 
 import numpy as np
 
 from .errors import StcError, StcWarning
+from .figure import check_figure
 
 HELP = "optimal TMD/TMDI stiffness and damping for a structure's first mode (paper Sec. 4.2)"
 
@@ -288,7 +290,20 @@ def _plot_search(args, results):
     plt.close(fig)
 
 
+def _check_outputs(args):
+    """Refuse bad output paths before tuning (which may take a while)."""
+    if args.plot:
+        check_figure(args.plot, option="--plot")
+    if args.plot_search:
+        check_figure(args.plot_search, option="--plot-search")
+    if args.write_deck and args.template and os.path.exists(args.template) and \
+            os.path.realpath(args.write_deck) == os.path.realpath(args.template):
+        raise StcError(f"--write-deck {args.write_deck} is the --template deck itself; write the "
+                       f"tuned deck to another file", field="write_deck")
+
+
 def run(args):
+    _check_outputs(args)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", StcWarning)
         try:

@@ -15,8 +15,8 @@ HELP = "compare inerter forces with the Eq. 25 reference model (paper Section 3)
 def add_arguments(p):
     p.add_argument("--case", default="all", help="tower, blade, semisub, a comma list, or all")
     p.add_argument("--out", default="verify_out", help="folder for the figures and tables")
-    p.add_argument("--duration", type=float, help="run length (s) instead of each case's own")
-    p.add_argument("--seed", type=int, default=0, help="seed of the kinematics (default 0)")
+    p.add_argument("--duration", type=float, help="run length (s, 1 to 3600) instead of each case's own")
+    p.add_argument("--seed", type=int, default=0, help="seed of the kinematics, an integer >= 0 (default 0)")
     p.add_argument("-q", "--quiet", action="store_true", help="print only the checks")
 
 

@@ -83,30 +83,62 @@ def pack_input_file(params):
         ftype, dims = _INPUT_FILE[name][1], _INPUT_FILE[name][2]
         try:
             if name == "F_TBL":
-                table = np.ascontiguousarray(np.asarray(value, dtype=np.float64).reshape(-1, 6))
+                # an own copy: the core keeps a pointer, and the table is validated only once
+                table = np.array(value, dtype=np.float64, order="C").reshape(-1, 6)
                 keep.append(table)
                 rec[0]["F_TBL"] = int(ffi.cast("uintptr_t", ffi.from_buffer(table))) if table.size else 0
             elif ftype.upper().startswith("CHARACTER("):
                 rec[0][name] = str(value).encode()[: int(ftype[10:-1]) - 1]
             elif dims:
-                vals = np.atleast_1d(np.asarray(value, dtype=np.int64 if ftype in ("IntKi", "LOGICAL")
-                                                else np.float64))
-                if vals.size > dims[0]:
+                items = [_int(v) if ftype in ("IntKi", "LOGICAL") else float(v)
+                         for v in np.atleast_1d(np.asarray(value, dtype=object)).ravel()]
+                if len(items) > dims[0]:
                     raise ValueError(f"at most {dims[0]} values")
-                rec[0][name][: vals.size] = vals
+                rec[0][name][: len(items)] = items
             elif ftype == "LOGICAL":
-                rec[0][name] = 1 if bool(value) else 0
+                rec[0][name] = _flag(value)
             elif ftype == "IntKi":
-                if isinstance(value, float) and not value.is_integer():
-                    raise ValueError("not an integer")
-                rec[0][name] = int(value)
+                rec[0][name] = _int(value)
             else:
                 rec[0][name] = float(value)
-        except (TypeError, ValueError) as exc:
+        except (TypeError, ValueError, OverflowError) as exc:
             raise StcError(f"{name}: {value!r} is not a valid {ftype} ({exc})", field=name) from None
+    n_rows = len(keep[0]) if keep else 0
     if "F_TBL" in values and "NKInpSt" not in fields:
-        rec[0]["NKInpSt"] = len(keep[0]) if keep else 0
+        rec[0]["NKInpSt"] = n_rows
+    if rec[0]["Use_F_TBL"] and rec[0]["NKInpSt"] > n_rows:  # C would read past the table
+        raise StcError(f"NKInpSt: {int(rec[0]['NKInpSt'])} spring force stations, but F_TBL has "
+                       f"{n_rows} rows", field="NKInpSt")
     return rec, keep
+
+
+_TRUE = {"true", "t", "1", ".true.", "yes"}
+_FALSE = {"false", "f", "0", ".false.", "no"}
+_INT32 = (-2 ** 31, 2 ** 31 - 1)
+
+
+def _flag(value):
+    """A deck flag: a bool, 0/1, or the deck spellings (True, false, T, F); never bool("False")."""
+    if isinstance(value, (bool, np.bool_)):
+        return int(value)
+    if isinstance(value, str):
+        text = value.strip().strip("'\"").lower()
+        if text in _TRUE or text in _FALSE:
+            return int(text in _TRUE)
+        raise ValueError("expected True or False")
+    if isinstance(value, (int, np.integer)) and value in (0, 1):
+        return int(value)
+    raise ValueError("expected True or False")
+
+
+def _int(value):
+    """An integer that fits the C int (no silent wrap-around)."""
+    if isinstance(value, (float, np.floating)) and not float(value).is_integer():
+        raise ValueError("not an integer")
+    v = int(value)
+    if not _INT32[0] <= v <= _INT32[1]:
+        raise ValueError("out of the range of a C int")
+    return v
 
 
 def pack_prescribed_forces(params, n_points=1):

@@ -102,7 +102,8 @@ class Deck:
             mode = p.raw["StC_DOF_MODE"]
             warnings.warn(f"{where}: read with the older OpenFAST mode codes because {reason}: StC_DOF_MODE "
                           f"{mode} means {DOF_MODES[deck.dof_mode]} (current code {deck.dof_mode}); pass "
-                          "dof_codes='current' to read the current codes", StcWarning, stacklevel=3)
+                          "dof_codes='current' (--dof-codes current on the command line) to read the "
+                          "current codes", StcWarning, stacklevel=3)
         return deck
 
     def _reparse(self, lines):

@@ -523,6 +523,20 @@ class _Parser:
 
     # -- the whole deck -------------------------------------------------------------------
     def parse(self):
+        try:
+            return self._parse()
+        except DeckError:
+            if self.looks_like_namelist():     # the field-by-field message would only confuse
+                raise self.error(None, "", "looks like a Fortran namelist; convert it first with "
+                                 f"stc-tmdi convert {self.where} --to deck") from None
+            raise
+
+    def looks_like_namelist(self, first=5):
+        """A line starting with & among the first non-blank, non-comment lines (``&stc_input``)."""
+        heads = [ln.strip() for ln in self.lines if ln.strip() and not ln.strip().startswith("!")]
+        return any(h.startswith("&") for h in heads[:first])
+
+    def _parse(self):
         items = _LAYOUT
         for k, item in enumerate(items):
             nxt = next((it[1] for it in items[k + 1:] if len(it) == 2 and it[0] != "hdr"), "F_TBL")

@@ -45,6 +45,10 @@ class Inputs:
     same with ``_t`` for node T, and cmd_stiff, cmd_damp, cmd_brake, cmd_force, cmd_moment.
     Shapes: (n_points, 3) or (n_points, 3, 3); with a history (n_times, n_points, ...).
     Orientations start as identity matrices, everything else as zeros.
+
+    Setting a history field from a C-contiguous float64 array of exactly the field's shape keeps
+    that array (no copy, so a 1e6-sample history costs no second copy): changing the array later
+    changes the inputs.  Any other value is copied.
     """
 
     def __init__(self, n_points=1, n_times=None):
@@ -90,7 +94,10 @@ class Inputs:
         if name not in FIELDS:
             raise AttributeError(f"Inputs has no field {name!r}; fields: {', '.join(FIELDS)}")
         shape = self._shape(name)
-        value = np.asarray(value, dtype=np.float64)
+        try:
+            value = np.asarray(value, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise StcError(f"Inputs.{name}: expected numbers of shape {shape}") from None
         if self.n_times is not None and value.shape == shape and value.flags.c_contiguous:
             self._series[name] = value  # an array of the right shape is kept, not copied
             return
@@ -123,6 +130,8 @@ class Inputs:
         """Time level k of a history as a one-level Inputs (a copy)."""
         if self.n_times is None:
             raise StcError("Inputs.at: these inputs are one time level, not a history")
+        if not -self.n_times <= k < self.n_times:
+            raise StcError(f"Inputs.at({k}): the history has {self.n_times} samples")
         one = Inputs(self.n_points)
         for name, arr in self._series.items():
             setattr(one, name, arr[k])

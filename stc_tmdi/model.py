@@ -47,7 +47,8 @@ class Outputs:
 
 
 class SimResult(Outputs):
-    """Result of ``Model.simulate``: ``t`` (n_keep,), ``x`` (n_keep, n_points, 6) and the outputs."""
+    """Result of ``Model.simulate``: ``t`` (n_keep,), ``x`` (n_keep, n_points, 6), the outputs, and
+    ``x_last`` (n_points, 6), the state at the last sample (kept or not) to continue from."""
 
 
 class Model:
@@ -71,7 +72,7 @@ class Model:
 
     def __init__(self, params, n_points=1, gravity=(0.0, 0.0, -9.80665), ref_pos=None,
                  ref_orient=None):
-        n_points = int(n_points)
+        n_points = _whole(n_points, "n_points")
         if not 1 <= n_points <= MAX_POINTS:
             raise StcError(f"n_points = {n_points}; expected 1 to {MAX_POINTS}")
         self.n_points = n_points
@@ -81,9 +82,9 @@ class Model:
         init[0]["Gravity"] = _vector(gravity, "gravity")
         init[0]["InitRefOrient"][:] = np.eye(3)
         if ref_pos is not None:
-            init[0]["InitRefPos"][:n_points] = np.asarray(ref_pos, float).reshape(n_points, 3)
+            init[0]["InitRefPos"][:n_points] = _array(ref_pos, (n_points, 3), "ref_pos")
         if ref_orient is not None:
-            init[0]["InitRefOrient"][:n_points] = np.asarray(ref_orient, float).reshape(n_points, 3, 3)
+            init[0]["InitRefOrient"][:n_points] = _array(ref_orient, (n_points, 3, 3), "ref_orient")
         # StC_DOF_MODE 6: the prescribed force series, kept alive with the deck's arrays
         counts, series = core.pack_prescribed_forces(params, n_points)
         init[0]["NumPrescribed"] = counts
@@ -129,7 +130,10 @@ class Model:
 
     # -- per-step routines --------------------------------------------------------------------
     def _states(self, x, name="x"):
-        x = np.ascontiguousarray(x, dtype=np.float64)
+        try:
+            x = np.ascontiguousarray(x, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise StcError(f"{name}: expected numbers, shape ({self.n_points}, 6)") from None
         if x.shape == (6,) and self.n_points == 1:
             x = x.reshape(1, 6)
         if x.shape != (self.n_points, 6):
@@ -177,6 +181,8 @@ class Model:
         if x.dtype != np.float64 or not x.flags.c_contiguous or x.shape != (self.n_points, 6):
             raise StcError(f"x: expected a C-contiguous float64 array ({self.n_points}, 6) to update "
                            "in place")
+        if not 2 <= len(u_levels) <= 3:
+            raise StcError(f"u_levels: {len(u_levels)} input levels; expected 2 (linear) or 3 (quadratic)")
         levels = np.concatenate([self._level(u) for u in u_levels])
         times = np.ascontiguousarray(u_times, dtype=np.float64)
         if len(times) != len(u_levels):
@@ -217,12 +223,16 @@ class Model:
         every : int
             Keep every ``every``-th step (memory grows with the records kept).
         resume : bool
-            Continue the ABM4 history of the previous call (a run in chunks: pass the last
-            state as x0 and t starting at the last time); False starts afresh.
+            Continue the ABM4 history of the previous call (a run in chunks: pass the previous
+            result's ``x_last`` as x0 and t starting at its last time); False starts afresh.
 
         Returns a ``SimResult``: t, x and the outputs of ``output`` with a leading record axis.
         """
-        t = np.ascontiguousarray(t, dtype=np.float64)
+        try:
+            t = np.ascontiguousarray(t, dtype=np.float64)
+            samples_per_step, every = _whole(samples_per_step, "samples_per_step"), _whole(every, "every")
+        except (TypeError, ValueError):
+            raise StcError("t: expected an array of sample times (s)") from None
         if t.ndim != 1 or len(t) < 2:
             raise StcError(f"t: expected at least two sample times, got shape {t.shape}")
         if not np.all(np.isfinite(t)):
@@ -263,15 +273,19 @@ class Model:
             self.other[:] = 0
         t_out = np.empty(n_keep)
         x_out = np.empty((n_keep, self.n_points, 6))
+        x_last = np.empty((self.n_points, 6))
         y_out = np.zeros((n_keep, self.n_points), dtype=dtype("OutputType"))
         status = lib.StC_Simulate(self._p, series, x0p, _method(method), int(interp_order),
                                   int(samples_per_step), every, core.ptr("double *", t_out),
                                   core.ptr("StC_ContinuousStateType *", x_out),
                                   core.ptr("StC_OutputType *", y_out),
+                                  core.ptr("StC_ContinuousStateType *", x_last),
                                   core.ptr("StC_OtherStateType *", self.other),
                                   core.ptr("StC_MiscVarType *", self.misc), self._msg)
         core.check(status, self._msg, "simulate: ")
-        return SimResult(y_out, t=t_out, x=x_out)
+        res = SimResult(y_out, t=t_out, x=x_out)
+        res.x_last = x_last
+        return res
 
     def __repr__(self):
         kind = "TMDI" if self.is_tmdi else "TMD"
@@ -279,10 +293,27 @@ class Model:
 
 
 def _vector(v, name):
-    v = np.asarray(v, dtype=np.float64).reshape(-1)
-    if v.shape != (3,) or not np.all(np.isfinite(v)):
-        raise StcError(f"{name}: expected three finite numbers, got {v!r}")
-    return v
+    return _array(v, (3,), name)
+
+
+def _array(v, shape, name):
+    """A finite float array of the given shape, or StcError naming the argument."""
+    try:
+        a = np.asarray(v, dtype=np.float64).reshape(shape)
+    except (TypeError, ValueError):
+        raise StcError(f"{name}: expected finite numbers of shape {shape}, got {v!r}") from None
+    if not np.all(np.isfinite(a)):
+        raise StcError(f"{name}: expected finite numbers, got {v!r}")
+    return a
+
+
+def _whole(v, name):
+    try:
+        if isinstance(v, bool) or float(v) != int(float(v)):
+            raise ValueError
+        return int(float(v))
+    except (TypeError, ValueError, OverflowError):
+        raise StcError(f"{name}: expected a whole number, got {v!r}") from None
 
 
 def _method(method):

@@ -641,7 +641,8 @@ _SPECTRUM_KEYS = {
     "dir": "global axes moved: x, y, z, xy, xz, yz or xyz (default x), independent phases per axis",
     "nf": "number of sinusoids (default 256)",
     "fmin": "lowest frequency (Hz); default jonswap 0.5/Tp, kaimal 0.01",
-    "fmax": "highest frequency (Hz); default jonswap 4/Tp, kaimal 1; capped at 1/(4 dt)",
+    "fmax": "highest frequency (Hz), below the Nyquist frequency 1/(2 dt); default jonswap 4/Tp, "
+            "kaimal 1, lowered to 1/(4 dt) when above it",
     "seed": "random seed of the phases (integer, default 1)",
     "tr": "T's motion as a ratio of P's (default 0: T at rest)",
 }
@@ -662,7 +663,8 @@ Columns per mesh point k (1-based) and node N = P (attachment) or T (inerter ter
   R maps global to local (v_L = R v_G); angles: R = Rz(rz) Ry(ry) Rx(rx) (OpenFAST EulerConstruct).
   P needs every group; T needs TD, TV, TA (its orientation and rates default to P's).  Missing
   columns are an error that lists them, unless --fill-zeros.  Time must be uniform and match --dt.
-Generators (exact analytic velocity and acceleration; T has P's orientation and rates):
+Generators (exact analytic velocity and acceleration; T has P's orientation and rates), sampled
+at dt = 5e-4 s unless --dt is given:
   --motion harmonic:f=0.18,ax=1.0[,KEY=VALUE...]
     d_P(t) = a sin(2 pi f t + phase), a = (ax, ay, az); angles r sin(2 pi f t + phase), r = (rx, ry, rz);
     d_T = tr * d_P or (tx, ty, tz) sin(2 pi f t + phase).  Keys:

@@ -8,6 +8,11 @@ column j of the spring force table (X F_X Y F_Y Z F_Z), as OpenFAST's ``F_TBL(NK
 ``StC_CChan`` and ``PrescribedForcesFile`` hold one value per mesh point when the deck gives
 several.  File names stay as the deck writes them (relative to the deck's folder).
 
+Reading it back (``deck_from_namelist``, ``stc-tmdi convert FILE.nml --to deck``) needs the group
+``&stc_input`` and every field written here (all of InputFile; ``F_TBL`` only when ``NKInpSt > 0``),
+so that a field left out is an error rather than a silent default.  With a template deck
+(``template=``, ``--template``) fields left out keep the template's values instead.
+
 A Fortran program reads it with, for example::
 
     real(8) :: StC_X_M, ..., F_TBL(100, 6)
@@ -63,21 +68,43 @@ def deck_to_namelist(deck, path=None):
     return nml
 
 
+# the fields deck_to_namelist always writes, by the name deck_from_namelist gives them
+# (F_TBL is written only for a table of rows: _normalise checks it against NKInpSt)
+_REQUIRED = [(name, _ALIASES[name.lower()]) for name in _REGISTRY if name != "F_TBL"]
+
+
 def _group(nml, where):
-    groups = {k.lower(): v for k, v in nml.items()}
+    try:
+        groups = {str(k).lower(): v for k, v in nml.items()}
+    except AttributeError:
+        raise StcError(f"deck_from_namelist needs a file or an f90nml.Namelist, not "
+                       f"{type(nml).__name__}") from None
     if GROUP in groups:
         return groups[GROUP]
-    if len(groups) == 1:        # a lone group of another name: take it
-        return next(iter(groups.values()))
-    raise DeckError(where, None, "", f"no &{GROUP} group (groups: {', '.join(groups) or 'none'})",
-                    f"a namelist with the group &{GROUP}")
+    found = ", ".join(f"&{g}" for g in groups) or "none"
+    raise DeckError(where, None, "", f"no &{GROUP} group (groups found: {found})",
+                    f"the group &{GROUP}")
+
+
+def _check_complete(values, where):
+    """Every field deck_to_namelist writes must be there (without a template to fill them in)."""
+    missing = [name for name, key in _REQUIRED if key not in values]
+    if missing:
+        shown = ", ".join(missing[:12]) + (f", ... ({len(missing)} in all)" if len(missing) > 12 else "")
+        raise DeckError(where, None, "", f"&{GROUP} lacks {len(missing)} field"
+                        f"{'s' if len(missing) > 1 else ''}: {shown}",
+                        "every field of an StC deck (as convert --to namelist writes them), "
+                        "or a template deck (--template) to take the missing ones from")
 
 
 def deck_from_namelist(path_or_nml, template=None, layout=None):
     """A Deck from the namelist form (a file, or an f90nml.Namelist / dict of one group).
 
-    Fields the namelist leaves out keep the template's values (new_deck's built-in deck by
-    default); the layout follows new_deck (mainline without inertance, inline with).
+    The namelist must hold the group ``stc_input`` with every field ``deck_to_namelist`` writes
+    (``F_TBL`` when ``NKInpSt > 0``); a field left out raises DeckError naming the file and the
+    fields, unless ``template`` (a deck path or Deck) is given: then fields the namelist leaves
+    out keep the template's values.  The layout follows new_deck (mainline without inertance,
+    inline with) unless ``layout`` is given.
     """
     if isinstance(path_or_nml, (str, os.PathLike)):
         where = os.fspath(path_or_nml)
@@ -96,6 +123,8 @@ def deck_from_namelist(path_or_nml, template=None, layout=None):
         if name is None:
             raise DeckError(where, None, str(key), "not a field of an StC deck", "a registry InputFile name")
         values[name] = value
+    if template is None:
+        _check_complete(values, where)
     values = _normalise(values, where)
     try:
         return new_deck(template, layout=layout, **values)

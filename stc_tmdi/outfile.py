@@ -378,7 +378,7 @@ def _read_binary(path, raw):
     def take(fmt, at):
         size = struct.calcsize(fmt)
         if at + size > len(raw):
-            raise StcError(f"{path}: truncated binary header")
+            raise StcError(f"{path}: truncated: the file ends inside its header ({len(raw)} bytes)")
         return struct.unpack_from(fmt, raw, at), at + size
 
     (fid,), at = take("<h", 0)
@@ -388,11 +388,20 @@ def _read_binary(path, raw):
     if fid == FILEID_CHANLEN_IN:
         (len_name,), at = take("<h", at)
     (n, nt), at = take("<ii", at)
+    if n < 0 or nt < 0 or len_name <= 0:
+        raise StcError(f"{path}: corrupt binary header: {n} channels, {nt} rows, names of "
+                       f"{len_name} characters")
+    if at + 16 + (8 * n if fid != FILEID_NOCOMPRESS else 0) > len(raw):   # before struct sizes n
+        raise StcError(f"{path}: truncated: the file ends inside its header ({len(raw)} bytes)")
     (a, b), at = take("<dd", at)
     if fid != FILEID_NOCOMPRESS:
         scl, at = take(f"<{n}f", at)
         off, at = take(f"<{n}f", at)
     (len_desc,), at = take("<i", at)
+    if len_desc < 0:
+        raise StcError(f"{path}: corrupt binary header: description of {len_desc} characters")
+    if at + len_desc + 2 * (n + 1) * len_name > len(raw):     # description, names and units
+        raise StcError(f"{path}: truncated: the file ends inside its header ({len(raw)} bytes)")
     desc = raw[at:at + len_desc].decode("ascii", "replace").strip()
     at += len_desc
     names = [raw[at + i * len_name: at + (i + 1) * len_name].decode("ascii", "replace").strip()

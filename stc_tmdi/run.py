@@ -8,20 +8,24 @@ asks for it, an echo (``<root>.ech``).
 import os
 import sys
 import time
+import warnings
 
 import numpy as np
 
 from .channels import PREFIX, channel_data, channel_table
 from .deck import read_deck
-from .errors import StcError
+from .errors import StcError, StcWarning
 from .inputs import Inputs
-from .model import Model
+from .model import Model, SimResult
 from .motion import generate_motion, read_motion
 from .outfile import OutWriter
 from .summary import write_echo, write_summary
 
 CHUNK_STEPS = 20000  # about 20 ms of C per chunk: the granularity of progress and Ctrl-C
 GENERATORS = ("harmonic:", "spectrum:")
+DEFAULT_DT = 5e-4          # a generator's step without --dt (s)
+MAX_SAMPLES = 20_000_000   # a generated history of P and T takes 144 bytes a sample
+RK4_LIMIT = 2.5            # omega dt beyond which RK4 is near its stability limit (2.83)
 
 
 class RunResult:
@@ -32,8 +36,15 @@ class RunResult:
 
 
 def output_path(out, deck_path, fmt):
-    """The output file: ``out`` as given (root or file), else the deck's root; extension by format."""
-    root = out or os.path.splitext(deck_path)[0]
+    """The output file: ``out`` as given (root or file; a folder takes the deck's name), else the
+    deck's root; extension by format."""
+    deck_root = os.path.splitext(os.path.basename(deck_path))[0]
+    if not out:
+        root = os.path.splitext(deck_path)[0]
+    elif out.endswith(os.sep) or os.path.isdir(out):
+        root = os.path.join(out, deck_root)
+    else:
+        root = out
     base, ext = os.path.splitext(root)
     if ext.lower() in (".out", ".outb"):
         ext_fmt = ext.lower()[1:]
@@ -44,28 +55,74 @@ def output_path(out, deck_path, fmt):
     return f"{root}.{fmt}", root, fmt
 
 
+def _positive_time(value, option):
+    if value is None:
+        return None
+    if not (np.isfinite(value) and value > 0):
+        raise StcError(f"{option} {value}: expected a finite time > 0 (s)")
+    return float(value)
+
+
+def _whole_steps(tmax, dt, option="--tmax"):
+    n = tmax / dt
+    if abs(n - round(n)) > 1e-6 * max(1.0, n):
+        raise StcError(f"{option} {tmax:g} s is not a whole number of steps of {dt:g} s")
+    return int(round(n))
+
+
 def load_motion(motion, *, n_points, dt, tmax, fill_zeros, tmdi):
     """(t, Inputs) from a motion file or a generator spec."""
+    dt, tmax = _positive_time(dt, "--dt"), _positive_time(tmax, "--tmax")
     if motion.lower().startswith(GENERATORS):
         if tmax is None:
             raise StcError(f"--motion {motion}: a generator needs --tmax (s)")
-        dt = 5e-4 if dt is None else dt
-        if not (dt > 0 and tmax > 0):
-            raise StcError(f"--dt {dt} and --tmax {tmax}: expected positive times (s)")
-        n = int(round(tmax / dt)) + 1
+        dt = DEFAULT_DT if dt is None else dt
+        n = _whole_steps(tmax, dt) + 1
+        if n < 2:
+            raise StcError(f"--tmax {tmax:g} s with --dt {dt:g} s: a run needs at least one step")
+        if n > MAX_SAMPLES:
+            raise StcError(f"--tmax {tmax:g} s at --dt {dt:g} s is {n:,} samples of generated motion "
+                           f"({n * 144 / 1e9:.0f} GB); at most {MAX_SAMPLES:,}: use a larger --dt")
         t = np.arange(n) * dt
         return t, generate_motion(motion, t=t, n_points=n_points)
-    if not os.path.exists(motion):
+    if not os.path.isfile(motion):
         raise StcError(f"--motion {motion}: no such file, and not a generator "
                        f"({' or '.join(g + '...' for g in GENERATORS)})")
-    t, u = read_motion(motion, n_points=n_points, fill_zeros=fill_zeros, dt=dt,
-                       nodes="PT" if tmdi else "P")
+    t, u = read_motion(motion, n_points=n_points, fill_zeros=fill_zeros, nodes="PT" if tmdi else "P")
+    step = t[1] - t[0] if len(t) > 1 else None
+    if dt is not None and step is not None and abs(step - dt) > 1e-4 * dt:
+        raise StcError(f"--dt {dt:g} s: the motion file {motion} steps by {step:.9g} s; the file's step "
+                       "is the run's step (leave --dt out, or resample the file)")
     if tmax is not None:
         if tmax > t[-1] + 1e-9 * max(1.0, abs(t[-1])):
             raise StcError(f"--tmax {tmax} s: the motion file {motion} ends at {t[-1]:.9g} s")
-        n = int(np.searchsorted(t, tmax + 1e-9 * max(1.0, abs(tmax)), side="right"))
+        n = _whole_steps(tmax - t[0], t[1] - t[0]) + 1 if tmax > t[0] else 1
         t, u = t[:n], _head(u, n)
     return t, u
+
+
+def check_not_inputs(outputs, inputs):
+    """Refuse to write over the deck or the motion file."""
+    for out in outputs:
+        for given in inputs:
+            if given and os.path.exists(given) and os.path.exists(out) and os.path.samefile(out, given):
+                raise StcError(f"{out}: the output would overwrite the input {given}; choose another -o")
+            if given and os.path.abspath(out) == os.path.abspath(given):
+                raise StcError(f"{out}: the output would overwrite the input {given}; choose another -o")
+
+
+def stability_note(model, dt):
+    """A warning text when RK4 at dt is near its stability limit on the stiffest axis, else ''."""
+    me = model.mass + model.inertance
+    k = np.where(model.dof, model.stiffness, 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w = np.where(me > 0, np.sqrt(np.abs(k) / np.where(me > 0, me, 1.0)), 0.0)
+    wdt = float(w.max() * dt) if w.size else 0.0
+    if wdt > RK4_LIMIT:
+        return (f"dt = {dt:g} s is large for this deck: omega dt = {wdt:.2f} on its stiffest axis "
+                f"(f = {w.max() / 2 / np.pi:.4g} Hz), beyond {RK4_LIMIT} RK4 is unstable; use "
+                f"dt < {RK4_LIMIT / w.max():.3g} s")
+    return ""
 
 
 def _head(u, n, start=0):
@@ -132,8 +189,14 @@ def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, metho
         raise StcError(f"--instance {instance}: expected 1 to 4 (ServoDyn's instances per location)")
     if int(every) < 1:
         raise StcError(f"--every {every}: expected a whole number >= 1")
+    if n_points is not None and int(n_points) < 1:
+        raise StcError(f"--n-points {n_points}: expected a whole number >= 1")
+    if not os.path.isfile(deck_path):
+        raise StcError(f"{deck_path}: no such deck file")
     deck = read_deck(deck_path, dof_codes=dof_codes)
     path, root, fmt = output_path(out, deck_path, fmt)
+    check_not_inputs([path, root + ".sum", root + ".ech"],
+                     [deck_path] + ([] if motion.lower().startswith(GENERATORS) else [motion]))
     if n_points is None and motion.lower().startswith(GENERATORS):
         n_points = 3 if component == "blade" else 1
     t, u = load_motion(motion, n_points=n_points, dt=dt, tmax=tmax, fill_zeros=fill_zeros,
@@ -145,6 +208,9 @@ def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, metho
     model = Model(deck, n_points=n_points, gravity=gravity)
     if len(t) < 2:
         raise StcError(f"--motion {motion}: {len(t)} sample(s); a run needs at least two")
+    unstable = stability_note(model, t[1] - t[0])
+    if unstable:
+        warnings.warn(unstable, StcWarning, stacklevel=2)
 
     names, units = zip(*channel_table(component, instance, n_points, model.is_tmdi))
     n_steps = len(t) - 1
@@ -162,14 +228,20 @@ def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, metho
     try:
         while done < n_steps:
             steps = min(chunk, n_steps - done)
-            res = model.simulate(t[done:done + steps + 1], _head(u, steps + 1, done), x0=x0,
-                                 method=method, interp_order=interp, every=every, resume=resume)
-            _, _, data = channel_data(res, component, instance, model.is_tmdi)
-            writer.write(data if done == 0 else data[1:])
-            rows_written += len(data) if done == 0 else len(data) - 1
+            # every step is computed and its peaks taken; every `every`-th is written
+            try:
+                res = model.simulate(t[done:done + steps + 1], _head(u, steps + 1, done), x0=x0,
+                                     method=method, interp_order=interp, resume=resume)
+            except StcError as exc:
+                raise StcError(f"{exc}" + (f" ({unstable})" if unstable else "")) from None
             np.maximum(peak_stroke, np.abs(res.x[:, :, 0::2]).max(axis=0), out=peak_stroke)
             np.maximum(peak_inerter, np.abs(res.inerter_force).max(axis=0), out=peak_inerter)
-            x0, resume = res.x[-1], True
+            start = 0 if done == 0 else every  # a chunk starts on a written row, the last one's end
+            kept = SimResult(res.records[start::every], t=res.t[start::every], x=res.x[start::every])
+            _, _, data = channel_data(kept, component, instance, model.is_tmdi)
+            writer.write(data)
+            rows_written += len(data)
+            x0, resume = res.x_last, True
             done += steps
             progress.update(done, t[done])
         writer.close()

@@ -17,6 +17,7 @@ steady state (20 s to the end), per mesh point and direction: normalised RMS err
 ``rms(F_module - F_ref) / rms(F_ref)`` and peak error ``max|F_module - F_ref| / max|F_ref|``.
 """
 import csv
+import math
 import os
 import time
 
@@ -49,8 +50,11 @@ CASES = {
     "blade": dict(deck="TMDI-Bld-Flap-Edge.dat", make=kinematics.blade_case, points=(0, 1, 2),
                   axes=(0, 1), labels=("flap", "edge"), duration=100.0, dt=5e-4, tol_rot=1e-2),
     "semisub": dict(deck="TMDI-Sub-Heave-Col1.dat", make=kinematics.semisub_case, points=(0,),
-                    axes=(2,), labels=("heave",), duration=500.0, dt=1e-4, tol_rot=1e-3),
+                    axes=(2,), labels=("heave",), duration=500.0, dt=1e-4, tol_rot=1e-3,
+                    rot_note="heave only: the column kinematics have no rotations"),
 }
+DURATION_RANGE = (1.0, 3600.0)   # s: at least a few thousand steps; at most an hour of kinematics
+                                 # (the 5e-4 s steps of an hour already take minutes)
 TOL_NO_ROT = 1e-6      # module vs reference with the rotations set to zero
 MIN_HALVING = 10.0     # the discrepancy must shrink at least this much when dt halves
 # At the paper's steps the two agree to round-off (1e-14), which no step change can shrink; the
@@ -139,6 +143,7 @@ def errors(t, f_mod, f_ref):
 def run_case(name, *, duration=None, dt=None, seed=0, rotations=True, halving=True):
     """Module against reference for one case; returns a dict of histories and error rows."""
     case = CASES[name]
+    check_run(duration=duration, seed=seed)
     duration = case["duration"] if duration is None else float(duration)
     dt = case["dt"] if dt is None else float(dt)
     deck = read_deck(deck_path(case["deck"]))
@@ -203,7 +208,10 @@ def judge(result):
     if rot:
         worst = max(r["nrmse"] for r in rot)
         tol = CASES[name]["tol_rot"]
-        checks.append((f"{name}: NRMSE with the realistic rotations", worst, tol, worst <= tol))
+        what = f"{name}: NRMSE with the realistic rotations"
+        if CASES[name].get("rot_note"):      # the same run as without rotations: say so
+            what += f" ({CASES[name]['rot_note']})"
+        checks.append((what, worst, tol, worst <= tol))
     return checks
 
 
@@ -280,14 +288,28 @@ def plot_case(result, out_dir, rotations=True):
     return path
 
 
+def check_run(*, duration=None, seed=0):
+    """Raise StcError unless duration (s) is None or finite in 1..3600 and seed an integer >= 0."""
+    if duration is not None:
+        lo, hi = DURATION_RANGE
+        try:
+            d = float(duration)
+        except (TypeError, ValueError):
+            raise StcError(f"--duration {duration!r}: expected a time in seconds", field="duration") from None
+        if not (math.isfinite(d) and lo <= d <= hi):
+            raise StcError(f"--duration {d:g}: expected a finite time of {lo:g} to {hi:g} s",
+                           field="duration")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise StcError(f"--seed {seed}: expected an integer >= 0", field="seed")
+
+
 def verify(cases=("tower", "blade", "semisub"), *, out_dir="verify_out", duration=None, seed=0,
            quiet=False):
     """Run the cases, write figures and tables into out_dir; returns (results, checks)."""
     unknown = [c for c in cases if c not in CASES]
     if unknown:
         raise StcError(f"--case {', '.join(unknown)}: expected tower, blade, semisub or all")
-    if duration is not None and duration <= 0:
-        raise StcError(f"--duration {duration}: expected a positive time (s)")
+    check_run(duration=duration, seed=seed)
     os.makedirs(out_dir, exist_ok=True)
     results, checks = [], []
     for name in cases:

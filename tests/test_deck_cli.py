@@ -67,5 +67,28 @@ def test_validate_real_decks_with_the_older_codes(capsys):
     assert len(lines) == len(decks) and all(ln.startswith("OK    ") for ln in lines)
     assert any("mode 6 (prescribed force)" in ln and "older OpenFAST codes" in ln for ln in lines)
     assert "older OpenFAST mode codes" in out.err                   # the warnings, on stderr
+    assert "dof_codes='current' (--dof-codes current on the command line)" in out.err
     assert main(["validate", "--dof-codes", "current", str(SHARED / "r-test" / "StC-Bld-PrescribedForce.dat")]) == 1
     assert "unknown DOF mode 4" in capsys.readouterr().out
+
+
+def test_validate_and_run_on_a_namelist_say_convert_it_first(tmp_path, capsys):
+    from stc_tmdi.deck import read_deck
+    from stc_tmdi.errors import DeckError
+    from stc_tmdi.namelist import deck_to_namelist
+    nml = tmp_path / "tmd.nml"
+    deck_to_namelist(new_deck(StC_X_DOF=True, StC_X_M=10.0, StC_X_K=40.0), nml)
+    hint = f"looks like a Fortran namelist; convert it first with stc-tmdi convert {nml} --to deck"
+    assert main(["validate", str(nml)]) == 1
+    out = capsys.readouterr().out
+    assert hint in out and "wrong field name" not in out
+    with pytest.raises(DeckError, match="looks like a Fortran namelist"):
+        read_deck(nml)
+    short = tmp_path / "short.nml"                       # a short one: no "deck ends before Echo"
+    short.write_text("! parameters\n&stc_input\n stc_x_m = 1.0\n/\n")
+    assert main(["validate", str(short)]) == 1
+    assert "looks like a Fortran namelist" in capsys.readouterr().out
+    bad = tmp_path / "bad.dat"                           # a broken deck keeps its own message
+    bad.write_text(new_deck().text.replace("          0   StC_X_K ", "        abc   StC_X_K "))
+    with pytest.raises(DeckError, match="StC_X_K: 'abc' is not a finite number"):
+        read_deck(bad)

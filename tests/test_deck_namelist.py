@@ -72,17 +72,26 @@ def test_table_orientation_is_fortran_f_tbl_of_rows_and_columns():
     assert nml[GROUP]["nkinpst"] == 2
 
 
+def _full_namelist(path, drop=(), **changes):
+    """A complete namelist (the built-in deck's), with keys dropped or changed; returns path."""
+    nml = deck_to_namelist(new_deck())
+    for key in drop:
+        del nml[GROUP][key.lower()]
+    for key, value in changes.items():
+        nml[GROUP][key.lower()] = value
+    nml.write(str(path), force=True)
+    return path
+
+
 def test_namelist_errors(tmp_path):
-    bad = tmp_path / "bad.nml"
-    bad.write_text("&stc_input\n stc_x_m = 'heavy'\n/\n")
+    bad = _full_namelist(tmp_path / "bad.nml", StC_X_M="heavy")
     with pytest.raises(DeckError, match="StC_X_M") as err:
         deck_from_namelist(bad)
     assert err.value.path == str(bad)
-    bad.write_text("&stc_input\n stc_q_m = 1.0\n/\n")
+    _full_namelist(bad, stc_q_m=1.0)
     with pytest.raises(DeckError, match="stc_q_m"):
         deck_from_namelist(bad)
-    bad.write_text("&stc_input\n nkinpst = 3\n f_tbl(:,1) = 1, 2\n f_tbl(:,2) = 1, 2\n f_tbl(:,3) = 1, 2\n"
-                   " f_tbl(:,4) = 1, 2\n f_tbl(:,5) = 1, 2\n f_tbl(:,6) = 1, 2\n/\n")
+    _full_namelist(bad, NKInpSt=3, F_TBL=[[1, 2]] * 6)
     with pytest.raises(DeckError, match="NKInpSt = 3 but F_TBL has 2 rows"):
         deck_from_namelist(bad)
     bad.write_text("&other\n x = 1\n/\n&more\n y = 2\n/\n")
@@ -90,6 +99,64 @@ def test_namelist_errors(tmp_path):
         deck_from_namelist(bad)
     with pytest.raises(DeckError, match="cannot read"):
         deck_from_namelist(tmp_path / "missing.nml")
+
+
+def test_a_group_of_another_name_is_refused(tmp_path):
+    nml = _full_namelist(tmp_path / "other.nml")
+    nml.write_text(nml.read_text().replace("&stc_input", "&tmd_params"))
+    with pytest.raises(DeckError) as err:
+        deck_from_namelist(nml)
+    assert str(err.value).startswith(f"{nml}: no &stc_input group (groups found: &tmd_params)")
+
+
+def test_missing_fields_are_an_error_naming_the_namelist(tmp_path, capsys):
+    empty = tmp_path / "empty.nml"
+    empty.write_text("&stc_input /\n")
+    with pytest.raises(DeckError) as err:
+        deck_from_namelist(empty)
+    msg = str(err.value)
+    assert msg.startswith(f"{empty}: &stc_input lacks {len(REGISTRY) - 1} fields: Echo, StC_DOF_MODE")
+    assert "in all" in msg and "template" in msg
+    one = _full_namelist(tmp_path / "one.nml", drop=["StC_X_K"])
+    with pytest.raises(DeckError) as err:
+        deck_from_namelist(one)
+    assert str(err.value).startswith(f"{one}: &stc_input lacks 1 field: StC_X_K;")
+    assert "<new deck>" not in str(err.value)
+    assert main(["convert", str(one), "--to", "deck"]) == 2
+    assert "lacks 1 field: StC_X_K" in capsys.readouterr().err
+    assert not (tmp_path / "one.dat").exists()
+
+
+def test_a_template_fills_the_missing_fields(tmp_path, capsys):
+    tpl = tmp_path / "tpl.dat"
+    write_deck(new_deck(StC_X_DOF=True, StC_X_M=5.0, StC_X_K=7.0, StC_X_C=0.5), tpl)
+    part = tmp_path / "part.nml"
+    part.write_text("&stc_input\n stc_x_k = 9.5\n/\n")
+    d = deck_from_namelist(part, template=str(tpl))
+    assert d["StC_X_K"] == 9.5 and d["StC_X_M"] == 5.0 and d["StC_X_DOF"]
+    out = tmp_path / "part.dat"
+    assert main(["convert", str(part), "--to", "deck", "--template", str(tpl)]) == 0
+    back = _read(out)
+    assert back["StC_X_K"] == 9.5 and back["StC_X_C"] == 0.5
+    assert main(["convert", str(tpl), "--to", "namelist", "--template", str(tpl),
+                 "-o", str(tmp_path / "t.nml")]) == 2
+    assert "--template applies only to a namelist" in capsys.readouterr().err
+
+
+def test_convert_does_not_replace_an_existing_file_without_force(tmp_path, capsys):
+    nml = _full_namelist(tmp_path / "a.nml", StC_X_M=3.0)
+    existing = tmp_path / "a.dat"
+    existing.write_text("keep me\n")
+    assert main(["convert", str(nml), "--to", "deck"]) == 2
+    err = capsys.readouterr().err
+    assert f"{existing}: the output file exists already; expected --force" in err
+    assert existing.read_text() == "keep me\n"
+    assert main(["convert", str(nml), "--to", "deck", "--force"]) == 0
+    assert _read(existing)["StC_X_M"] == 3.0
+    assert main(["convert", str(existing), "--to", "namelist"]) == 2        # a.nml is there
+    assert "exists already" in capsys.readouterr().err
+    assert main(["convert", str(existing), "--to", "namelist", "-f"]) == 0
+    assert f90nml.read(nml)[GROUP]["stc_x_m"] == 3.0
 
 
 def _fortran_program(nml_file):

@@ -5,6 +5,7 @@ bit for bit; FileID 4 (int16): (max - min)/65535 + 3e-7 max|x| per channel; time
 1e-12 s.
 """
 import os
+import re
 import struct
 from types import SimpleNamespace
 
@@ -322,3 +323,46 @@ def test_read_out_reads_other_openfast_fileids(tmp_path, fid):
     np.testing.assert_allclose(d1, d2, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(d1[:, 0], t, atol=1e-6)
     np.testing.assert_allclose(d1[:, 1:], vals, atol=(vals.max(0) - vals.min(0)).max() / 65535 + 1e-9)
+
+
+@pytest.mark.parametrize("keep", [1, 20, 100, "header-1"])
+def test_read_out_of_a_file_cut_inside_its_header(tmp_path, capsys, keep):
+    names, units = _table(tmdi=False)
+    p = tmp_path / "r.outb"
+    _write(p, names, units, _record(names, nt=30), fmt="outb")
+    raw = p.read_bytes()
+    if keep == "header-1":                 # one byte short of the whole header (no rows yet)
+        _, _, _, info = read_out(p, info=True)
+        keep = len(raw) - 30 * (len(names) - 1) * (8 if info["file_id"] == 3 else 2) - 1
+        if info["file_id"] == 1:
+            keep -= 30 * 4
+    q = tmp_path / "cut.outb"
+    q.write_bytes(raw[:keep])
+    with pytest.raises(StcError) as err:
+        read_out(q)
+    msg = str(err.value)
+    assert "the file ends inside its header" in msg and not re.search(r"-\d", msg[len(str(q)):])  # no "-4 rows"
+    from stc_tmdi.cli import main
+    assert main(["plot", str(q), "TStC1_XQ"]) == 2
+    err = capsys.readouterr().err
+    assert "ends inside its header" in err and "complete rows" not in err
+
+
+def test_corrupt_binary_header_counts(tmp_path):
+    q = tmp_path / "neg.outb"
+    q.write_bytes(struct.pack("<hii", 3, -4, 10) + bytes(64))
+    with pytest.raises(StcError, match="corrupt binary header: -4 channels"):
+        read_out(q)
+
+
+def test_motion_help_states_the_fmax_limit_and_the_default_step():
+    # motion.py's help belongs to the io area; its test sits here with the other io tests
+    from stc_tmdi.motion import generate_motion, motion_help
+    text = " ".join(motion_help().split())
+    assert "capped at 1/(4 dt)" not in text
+    assert "below the Nyquist frequency 1/(2 dt)" in text and "lowered to 1/(4 dt)" in text
+    assert "dt = 5e-4 s unless --dt is given" in text
+    t = 0.05 * np.arange(400)              # 1/(4 dt) = 5 Hz < fmax = 7 Hz < 1/(2 dt) = 10 Hz: accepted
+    generate_motion("spectrum:kind=jonswap,hs=1,tp=1,fmax=7", t=t, n_points=1)
+    with pytest.raises(StcError, match="Nyquist"):
+        generate_motion("spectrum:kind=jonswap,hs=1,tp=1,fmax=10", t=t, n_points=1)

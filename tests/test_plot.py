@@ -92,3 +92,33 @@ def test_psd_equals_scipy_welch(n, nper):
     f2, p2 = welch(x, fs=20.0, nperseg=nper or max(64, n // 4))
     np.testing.assert_allclose(f, f2, atol=1e-12)
     np.testing.assert_allclose(p, p2, rtol=1e-10, atol=1e-12 * p2.max())
+
+
+@pytest.mark.parametrize("extra,message", [
+    (["-o", "p.xyz"], "unsupported image type '.xyz'"),
+    (["--dpi", "0"], "--dpi must be 10..1200"),
+    (["--dpi", "-5"], "--dpi must be 10..1200"),
+    (["--dpi", "100000"], "--dpi must be 10..1200"),
+])
+def test_bad_image_type_or_dpi_is_a_one_line_error(outfile, tmp_path, capsys, extra, message):
+    extra = [str(tmp_path / a) if a.endswith(".xyz") else a for a in extra]
+    assert main(["plot", str(outfile), "TStC1_XQ"] + extra) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not list(tmp_path.glob("*.xyz")) and not outfile.with_name("run.png").exists()
+
+
+def test_check_figure_accepts_the_agg_types(tmp_path):
+    from stc_tmdi.figure import check_figure
+    for name in ("a.png", "a.PDF", "a.svg", "noext"):
+        check_figure(tmp_path / name, dpi=120)
+    with pytest.raises(StcError, match="--plot"):
+        check_figure("a.docx", option="--plot")
+
+
+@pytest.mark.parametrize("nper", ["0", "-3", "7"])
+def test_nperseg_below_8_is_refused(outfile, capsys, nper):
+    assert main(["plot", str(outfile), "TStC1_XQ", "--psd", "--nperseg", nper]) == 2
+    assert "--nperseg must be at least 8" in capsys.readouterr().err
+    with pytest.raises(StcError, match="8.."):
+        psd(np.arange(100.0), np.zeros(100), nperseg=int(nper))

@@ -152,3 +152,56 @@ def test_failure_during_the_run_marks_the_file_incomplete(tmp_path, monkeypatch)
 def test_progress_bar_only_on_a_terminal(tmp_path, capsys):
     run_deck(TOWER, "harmonic:f=0.18,ax=0.2", tmax=5.0, dt=0.01, out=str(tmp_path / "q"), quiet=False)
     assert capsys.readouterr().err == ""  # stderr is not a terminal under pytest
+
+
+def test_run_refuses_to_overwrite_its_inputs(tmp_path, capsys):
+    motion, t, u = motion_file(tmp_path)
+    deck = tmp_path / "tw.dat"
+    deck.write_text(open(TOWER).read())
+    assert main(["run", str(deck), "--motion", motion, "-o", motion, "-q"]) == 2
+    assert "would overwrite the input" in capsys.readouterr().err
+    # the default root: a motion file named like the deck with .out
+    same = tmp_path / "tw.out"
+    same.write_text(open(motion).read())
+    assert main(["run", str(deck), "--motion", str(same), "--format", "out", "-q"]) == 2
+    assert open(same).read() == open(motion).read()
+
+
+def test_output_folder_and_unwritable_paths(tmp_path, capsys):
+    folder = tmp_path / "results"
+    folder.mkdir()
+    args = ["run", TOWER, "--motion", "harmonic:f=0.18,ax=0.2", "--tmax", "2", "--dt", "0.01", "-q"]
+    assert main(args + ["-o", str(folder) + os.sep]) == 0
+    assert (folder / "TMDI-Twr-FA-SS.outb").exists() and (folder / "TMDI-Twr-FA-SS.sum").exists()
+    assert main(args + ["-o", str(tmp_path / "nosuchdir" / "x")]) == 2
+    assert "No such file or directory" in capsys.readouterr().err
+
+
+def test_peaks_are_over_every_step_whatever_is_written(tmp_path):
+    spec = "harmonic:f=0.18,ax=0.3,ay=0.1,tr=0.6"
+    one = run_deck(TOWER, spec, tmax=20.0, dt=0.01, out=str(tmp_path / "a"), quiet=True)
+    sparse = run_deck(TOWER, spec, tmax=20.0, dt=0.01, every=1000, out=str(tmp_path / "b"), quiet=True)
+    assert sparse.rows == 3
+    np.testing.assert_array_equal(sparse.peak_stroke, one.peak_stroke)
+    np.testing.assert_array_equal(sparse.peak_inerter, one.peak_inerter)
+
+
+@pytest.mark.parametrize("extra, words", [
+    (["--tmax", "nan"], "--tmax nan: expected a finite time"),
+    (["--tmax", "0.025", "--dt", "0.01"], "not a whole number of steps"),
+    (["--tmax", "1e12", "--dt", "0.01"], "samples of generated motion"),
+    (["--tmax", "1", "--dt", "0"], "--dt 0.0: expected a finite time"),
+    (["--tmax", "1", "--n-points", "0"], "--n-points 0"),
+])
+def test_bad_times_are_named(tmp_path, capsys, extra, words):
+    rc = main(["run", TOWER, "--motion", "harmonic:f=0.18,ax=0.2", "-o", str(tmp_path / "x"), "-q"]
+              + extra)
+    assert rc == 2 and words in capsys.readouterr().err
+
+
+def test_a_step_too_large_for_rk4_is_warned_and_explained(tmp_path, capsys):
+    rc = main(["run", TOWER, "--motion", "harmonic:f=0.18,ax=1", "--tmax", "10000", "--dt", "5",
+               "-o", str(tmp_path / "x"), "-q"])
+    err = capsys.readouterr().err
+    assert "warning: dt = 5 s is large for this deck" in err
+    assert rc == 2 and "RK4 is unstable" in err.splitlines()[-1]

@@ -157,3 +157,27 @@ def test_write_deck_tmd_and_errors(tmp_path, capsys):
     assert "--mass" in capsys.readouterr().err
     assert main(BASE + ["--beta", "0.1,0.2", "--write-deck", str(out), "--span", "3"]) == 2
     assert "one" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("opt", ["--plot", "--plot-search"])
+def test_unsupported_plot_type_is_refused_before_tuning(tmp_path, capsys, opt):
+    out = tmp_path / "x.xyz"
+    assert main(BASE + ["--method", "pattern", opt, str(out)]) == 2
+    cap = capsys.readouterr()
+    assert f"{opt} {out}: unsupported image type '.xyz'" in cap.err and "Traceback" not in cap.err
+    assert cap.out == "" and not out.exists()                  # nothing computed or printed
+
+
+def test_write_deck_over_its_template_is_refused(tmp_path, capsys):
+    pytest.importorskip("stc_tmdi.deck")
+    tpl = tmp_path / "tpl.dat"
+    assert main(["tune", "--mu", "0.01", "--f1", "0.179", "--mass", "3222e3",
+                 "--write-deck", str(tpl)]) == 0
+    before = tpl.read_bytes()
+    capsys.readouterr()
+    link = tmp_path / "sub" / ".." / "tpl.dat"
+    (tmp_path / "sub").mkdir()
+    assert main(["tune", "--mu", "0.02", "--f1", "0.179", "--mass", "3222e3",
+                 "--write-deck", str(link), "--template", str(tpl)]) == 2
+    assert "is the --template deck itself" in capsys.readouterr().err
+    assert tpl.read_bytes() == before

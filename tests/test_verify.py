@@ -46,3 +46,34 @@ def test_verify_command_writes_figures_and_tables_and_fails_on_a_tolerance(tmp_p
     monkeypatch.setattr(v, "TOL_NO_ROT", 1e-30)  # a tolerance nothing meets: exit status 1
     assert main(["verify", "--case", "semisub", "--duration", "22", "--out", str(out), "-q"]) == 1
     assert main(["verify", "--case", "hub", "--out", str(out)]) == 2
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["--duration", "nan"], "--duration nan: expected a finite time of 1 to 3600 s"),
+    (["--duration", "inf"], "--duration inf: expected a finite time of 1 to 3600 s"),
+    (["--duration", "0.001"], "--duration 0.001: expected a finite time"),
+    (["--duration", "1e12"], "--duration 1e+12: expected a finite time"),
+    (["--duration", "-3"], "--duration -3"),
+    (["--seed", "-1"], "--seed -1: expected an integer >= 0"),
+])
+def test_bad_duration_or_seed_is_a_one_line_error(tmp_path, capsys, extra, message):
+    out = tmp_path / "v"
+    assert main(["verify", "--case", "semisub", "--out", str(out), "-q"] + extra) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not out.exists()                                     # refused before any work
+    with pytest.raises(v.StcError):
+        v.run_case("semisub", duration=float(extra[1]) if extra[0] == "--duration" else 2.0,
+                   seed=int(extra[1]) if extra[0] == "--seed" else 0)
+
+
+def test_semisub_rotation_check_says_it_is_heave_only():
+    rows = [dict(rotations=rot, dt=1e-4, nrmse=1e-9, whole=1e-9, point=1, direction="heave",
+                 window="steady") for rot in (False, True)]
+    for name in ("semisub", "tower"):
+        checks = v.judge(dict(name=name, rows=rows, dt=1e-4))
+        whats = [w for w, *_ in checks]
+        assert len(checks) == 2 and all(ok for *_, ok in checks)
+        heave = [w for w in whats if "heave only: the column kinematics have no rotations" in w]
+        assert len(heave) == (name == "semisub")
+        assert any("with the realistic rotations" in w for w in whats)

@@ -103,7 +103,7 @@ int main(void)
         for (int rep = 0; rep < 3; ++rep) {
             memset(other, 0, sizeof other);  /* a fresh ABM4 history */
             t0 = now();
-            if (StC_Simulate(&p, &s, NULL, method, 1, 1, every, t_out, x_out, y_out, other, m, msg) >= STC_ERROR) {
+            if (StC_Simulate(&p, &s, NULL, method, 1, 1, every, t_out, x_out, y_out, NULL, other, m, msg) >= STC_ERROR) {
                 fprintf(stderr, "%s\n", msg);
                 return 1;
             }

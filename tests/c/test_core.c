@@ -72,7 +72,7 @@ int main(void)
     CHECK(StC_CalcOutput(0, u, &p, x, m, NULL, msg) == STC_FATAL, "NULL outputs");
     CHECK(StC_UpdateStates(0, 0.01, u, NULL, 2, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_FATAL,
           "NULL input times");
-    CHECK(StC_Simulate(&p, NULL, NULL, 1, 1, 1, 1, NULL, NULL, NULL, other, m, msg) == STC_FATAL,
+    CHECK(StC_Simulate(&p, NULL, NULL, 1, 1, 1, 1, NULL, NULL, NULL, NULL, other, m, msg) == STC_FATAL,
           "NULL series");
     CHECK(StC_ValidateInputFile(NULL, 1, field, msg) == STC_FATAL, "NULL deck to validate");
     StC_ParameterType dead = p;
@@ -142,7 +142,7 @@ int main(void)
     CHECK(StC_NumKept(N, 1, 1) == N && StC_NumKept(N, 2, 10) == 101 && StC_NumKept(N - 1, 2, 1) == 0,
           "record counts");
     memset(other, 0, sizeof other);
-    CHECK(StC_Simulate(&p, &s, NULL, STC_METHOD_RK4, 2, 1, 1, t_out, x_out, y_out, other, m, msg) ==
+    CHECK(StC_Simulate(&p, &s, NULL, STC_METHOD_RK4, 2, 1, 1, t_out, x_out, y_out, NULL, other, m, msg) ==
           STC_OK, msg);
     int crossings = 0;
     for (int k = 1; k < N; ++k)
@@ -151,7 +151,7 @@ int main(void)
     CHECK(abs(crossings - (int)(2 * fn * 20.0 + 0.5)) <= 1, "zero crossings of the decay");
     CHECK(t_out[N - 1] == 20.0 && y_out[0].InerterForce[0] != 0.0, "records");
     s.dt = -1.0;
-    CHECK(StC_Simulate(&p, &s, NULL, 1, 1, 1, 1, t_out, x_out, y_out, other, m, msg) == STC_ERROR,
+    CHECK(StC_Simulate(&p, &s, NULL, 1, 1, 1, 1, t_out, x_out, y_out, NULL, other, m, msg) == STC_ERROR,
           "negative dt");
 
     /* the other DOF modes and semi-active control (stc_modes.c) through every entry point, three

@@ -23,6 +23,7 @@ program test_fortran
    real(c_double), target :: t_out(nt)
    type(StC_ContinuousStateType) :: x_out(nt)
    type(StC_OutputType) :: y_out(nt)
+   type(StC_ContinuousStateType) :: x_last(1)
 
    passed = 0; failed = 0
    mx = 322.2d0; bx = 322.2d3; kx = 399.04d3; cx = 42.225d3
@@ -86,7 +87,7 @@ program test_fortran
    inp%StC_X_DSP = 0.5d0
    status = StC_Init(inp, init, p, x, other, initout, msg)
    call check(StC_NumKept(nt, 1, 1) == nt, "StC_NumKept")
-   status = StC_Simulate(p, series, c_null_ptr, STC_METHOD_RK4, 1, 1, 1, t_out, x_out, y_out, other, m, msg)
+   status = StC_Simulate(p, series, c_null_ptr, STC_METHOD_RK4, 1, 1, 1, t_out, x_out, y_out, x_last, other, m, msg)
    call check(status == STC_OK, "StC_Simulate: "//trim(stc_message(msg)))
    crossings = 0
    do k = 2, nt
@@ -96,6 +97,7 @@ program test_fortran
    call check(abs(crossings - nint(2d0 * sqrt(kx / (mx + bx)) / (2d0 * acos(-1d0)) * 20d0)) <= 1, &
               "decay frequency through StC_Simulate")
    call check(abs(t_out(nt) - 20d0) < 1d-12, "record times")
+   call check(all(x_last(1)%StC_x == x_out(nt)%StC_x), "last state")
 
    inp%StC_X_b = -1d0
    status = StC_Init(inp, init, p, x, other, initout, msg)
