@@ -32,11 +32,15 @@ SERIES_KEY = "PrescribedForces"
 
 def _check_layout():
     """The numpy dtypes must be the C structs byte for byte (they are views, not copies)."""
-    for tname in TYPES:
-        c_size = ffi.sizeof(f"StC_{tname}")
-        if dtype(tname).itemsize != c_size:
-            raise ImportError(f"stc_tmdi: numpy layout of StC_{tname} ({dtype(tname).itemsize} bytes) "
-                              f"differs from C ({c_size} bytes); rebuild with `make`")
+    for tname, fields in TYPES.items():
+        c_name, dt = f"StC_{tname}", dtype(tname)
+        if dt.itemsize != ffi.sizeof(c_name):
+            raise ImportError(f"stc_tmdi: numpy layout of {c_name} ({dt.itemsize} bytes) differs "
+                              f"from C ({ffi.sizeof(c_name)} bytes); rebuild with `make`")
+        for name, *_ in fields:
+            if dt.fields[name][1] != ffi.offsetof(c_name, name):
+                raise ImportError(f"stc_tmdi: {c_name}.{name} sits at a different offset in numpy "
+                                  f"and C; rebuild with `make`")
 
 
 _check_layout()

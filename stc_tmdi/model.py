@@ -175,7 +175,9 @@ class Model:
         """Advance x (n_points, 6) in place from t to t + dt (s) with OpenFAST's input levels.
 
         u_levels: list of one-level Inputs at u_times (s), interpolated at interp_order 1 or 2.
-        method "abm4" keeps its derivative history in ``self.other`` (reset by ``reset_history``).
+        method "abm4" keeps its derivative history in ``self.other`` (reset by ``reset_history``):
+        every call pushes one derivative into it, so a caller that repeats a step (a glue code's
+        correction iterations) saves ``self.other.copy()`` before and restores it.
         """
         x = np.asarray(x)
         if x.dtype != np.float64 or not x.flags.c_contiguous or x.shape != (self.n_points, 6):
