@@ -7,6 +7,7 @@ import warnings
 
 from .deck import DOF_MODES, read_deck
 from .errors import StcError
+from .summary import omega_zeta
 
 HELP = "check StC decks and summarise each in one line"
 
@@ -42,10 +43,8 @@ def summary(deck):
         head.append("older OpenFAST codes")
     parts = [", ".join(head)]
     for a, m, b, k, c in axes:
-        meff = m + b
-        if meff > 0 and k > 0:
-            omega = math.sqrt(k / meff)                  # Eq. 28: sqrt(k/(m+b))
-            zeta = c / (2.0 * math.sqrt(meff * k))       # Eq. 28: xi_d = c/(2 sqrt((m+b) k))
+        omega, zeta = omega_zeta(m, b, k, c)             # Eq. 28
+        if math.isfinite(omega):
             parts.append(f"{a}: m {m:g} kg, b {b:g} kg, omega {omega:.6g} rad/s ({omega / (2 * math.pi):.6g} Hz), "
                          f"zeta {zeta:.4g}")
         else:

@@ -16,15 +16,22 @@ def device_name(model, deck):
     return "TMDI" if model.is_tmdi else DEVICES.get(deck.dof_mode, f"mode {deck.dof_mode}")
 
 
+def omega_zeta(m, b, k, c):
+    """Natural frequency sqrt(k/(m+b)) (rad/s) and damping ratio c/(2 sqrt(k (m+b))) of one axis
+    (Eq. 28); (nan, nan) when m + b or k is not positive."""
+    me = m + b
+    if not (me > 0 and k > 0):
+        return float("nan"), float("nan")
+    return math.sqrt(k / me), c / (2 * math.sqrt(k * me))
+
+
 def axis_table(model):
     """Derived quantities per axis: (axis, enabled, m, b, m+b, k, c, f (Hz), zeta)."""
     rows = []
     m, b, k, c, dof = model.mass, model.inertance, model.stiffness, model.damping, model.dof
     for j, ax in enumerate(AXES):
-        me = m[j] + b[j]
-        f = math.sqrt(k[j] / me) / (2 * math.pi) if dof[j] and me > 0 and k[j] > 0 else float("nan")
-        zeta = c[j] / (2 * math.sqrt(k[j] * me)) if dof[j] and me > 0 and k[j] > 0 else float("nan")
-        rows.append((ax, bool(dof[j]), m[j], b[j], me, k[j], c[j], f, zeta))
+        omega, zeta = omega_zeta(m[j], b[j], k[j], c[j]) if dof[j] else (float("nan"), float("nan"))
+        rows.append((ax, bool(dof[j]), m[j], b[j], m[j] + b[j], k[j], c[j], omega / (2 * math.pi), zeta))
     return rows
 
 

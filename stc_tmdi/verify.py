@@ -126,17 +126,21 @@ def reference_inerter_force(kin, point, axis, t, m, b, k, c):
     return out
 
 
+def nrmse_peak(f_mod, f_ref):
+    """(rms(F_mod - F_ref) / rms(F_ref), max|F_mod - F_ref| / max|F_ref|) of two histories."""
+    d = f_mod - f_ref
+    rms_r, max_r = np.sqrt(np.mean(f_ref * f_ref)), np.abs(f_ref).max()
+    return (np.sqrt(np.mean(d * d)) / rms_r if rms_r > 0 else np.inf,
+            np.abs(d).max() / max_r if max_r > 0 else np.inf)
+
+
 def errors(t, f_mod, f_ref):
     """{window: (nrmse, peak error)} of two histories over the paper's windows."""
     out = {}
     for name, a, b in WINDOWS:
         sel = (t >= a) & (t <= (t[-1] if b is None else b))
-        if not sel.any():
-            continue
-        d, r = f_mod[sel] - f_ref[sel], f_ref[sel]
-        rms_r, max_r = np.sqrt(np.mean(r * r)), np.abs(r).max()
-        out[name] = (np.sqrt(np.mean(d * d)) / rms_r if rms_r > 0 else np.inf,
-                     np.abs(d).max() / max_r if max_r > 0 else np.inf)
+        if sel.any():
+            out[name] = nrmse_peak(f_mod[sel], f_ref[sel])
     return out
 
 
@@ -166,8 +170,7 @@ def run_case(name, *, duration=None, dt=None, seed=0, rotations=True, halving=Tr
                 f_ref = reference_inerter_force(kin, point, axis, t, m, b, k, c)
                 t_ref = time.perf_counter() - t0
                 err = errors(t, f_mod[:, i, axis], f_ref)
-                d = f_mod[:, i, axis] - f_ref
-                total = np.sqrt(np.mean(d * d)) / np.sqrt(np.mean(f_ref * f_ref))
+                total = nrmse_peak(f_mod[:, i, axis], f_ref)[0]
                 for window, (nrmse, peak) in err.items():
                     rows.append(dict(case=name, rotations=rot, dt=step, point=point + 1,
                                      direction=label, window=window, nrmse=nrmse, peak=peak,
