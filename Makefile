@@ -5,7 +5,10 @@ CC ?= cc
 FC = gfortran
 CFLAGS ?= -O3 -std=c11 -Wall -Wextra -pedantic
 BUILD := build/c
-CSRC := $(wildcard csrc/*.c)
+# Public headers in csrc/include, the core and its internal headers in csrc/src.
+CSRC := $(wildcard csrc/src/*.c)
+CHDR := $(wildcard csrc/include/*.h csrc/src/*.h)
+INC := -Icsrc/include -Icsrc/src
 LIB := $(BUILD)/libstc_tmdi.so
 
 .PHONY: all lib python regen check-regen test test-c test-asan fortran bench clean setup
@@ -17,8 +20,8 @@ setup:
 
 lib: $(LIB)
 
-$(LIB): $(CSRC) csrc/*.h | $(BUILD)
-	$(CC) $(CFLAGS) -fPIC -shared -Icsrc $(CSRC) -lm -o $@
+$(LIB): $(CSRC) $(CHDR) | $(BUILD)
+	$(CC) $(CFLAGS) -fPIC -shared $(INC) $(CSRC) -lm -o $@
 
 $(BUILD):
 	mkdir -p $(BUILD)
@@ -34,15 +37,15 @@ check-regen:
 
 # The C test program, plain and under AddressSanitizer + UBSan.
 test-c: lib
-	$(CC) $(CFLAGS) -Icsrc tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core && $(BUILD)/test_core
+	$(CC) $(CFLAGS) $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core && $(BUILD)/test_core
 
 test-asan: | $(BUILD)
 	$(CC) -O1 -g -std=c11 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all \
-	    -Icsrc tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_asan && $(BUILD)/test_core_asan
+	    $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_asan && $(BUILD)/test_core_asan
 
 fortran: lib
-	$(FC) -O2 -J $(BUILD) -c csrc/stc_types.f90 -o $(BUILD)/stc_types.o
-	$(FC) -O2 -J $(BUILD) -c csrc/stc_tmdi_shim.f90 -o $(BUILD)/stc_tmdi_shim.o
+	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_types.f90 -o $(BUILD)/stc_types.o
+	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_tmdi_shim.f90 -o $(BUILD)/stc_tmdi_shim.o
 	$(FC) -O2 -I$(BUILD) tests/c/test_fortran.f90 $(BUILD)/stc_tmdi_shim.o $(BUILD)/stc_types.o \
 	    -L$(BUILD) -lstc_tmdi -Wl,-rpath,$(CURDIR)/$(BUILD) -o $(BUILD)/test_fortran && $(BUILD)/test_fortran
 
@@ -50,7 +53,7 @@ test:
 	$(PYTHON) -m pytest -q
 
 bench: lib
-	$(CC) -O2 -std=c11 -Icsrc tests/c/bench_core.c $(CSRC) -lm -o $(BUILD)/bench_core && $(BUILD)/bench_core
+	$(CC) -O2 -std=c11 $(INC) tests/c/bench_core.c $(CSRC) -lm -o $(BUILD)/bench_core && $(BUILD)/bench_core
 	$(PYTHON) tests/bench_simulate.py
 	$(PYTHON) tests/bench_run.py
 

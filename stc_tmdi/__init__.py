@@ -15,7 +15,7 @@ from .model import Model, Outputs, SimResult
 from .deck import Deck, new_deck, read_deck, write_deck
 from .namelist import deck_from_namelist, deck_to_namelist
 
-__version__ = "0.1.0"
+from ._version import __version__
 __all__ = ["DeckError", "StcError", "StcWarning", "INPUT_FIELDS", "Inputs", "validate_fields", "Model",
            "Outputs", "SimResult", "Deck", "new_deck", "read_deck", "write_deck", "deck_from_namelist",
            "deck_to_namelist", "__version__"]

@@ -4,6 +4,7 @@
 #include <ctype.h>
 #include <stdlib.h>
 
+#include "stc_fields.h"
 #include "stc_internal.h"
 #include "stc_validate.h"
 
@@ -66,18 +67,6 @@ static int known_dof_mode(int m)
            m == DOFMode_TLCD || m == DOFMode_Prescribed || m == DOFMode_ForceDLL;
 }
 
-/* Name and value of every real field, for the finiteness rule. */
-#define REAL_FIELDS(X) \
-    X(StC_P_X) X(StC_P_Y) X(StC_P_Z) X(StC_T_X) X(StC_T_Y) X(StC_T_Z) \
-    X(StC_X_DSP) X(StC_Y_DSP) X(StC_Z_DSP) X(StC_X_PSP) X(StC_X_NSP) X(StC_Y_PSP) X(StC_Y_NSP) \
-    X(StC_Z_PSP) X(StC_Z_NSP) X(StC_X_M) X(StC_Y_M) X(StC_Z_M) X(StC_Omni_M) \
-    X(StC_X_K) X(StC_Y_K) X(StC_Z_K) X(StC_X_C) X(StC_Y_C) X(StC_Z_C) \
-    X(StC_X_b) X(StC_Y_b) X(StC_Z_b) X(StC_X_KS) X(StC_Y_KS) X(StC_Z_KS) \
-    X(StC_X_CS) X(StC_Y_CS) X(StC_Z_CS) X(StC_X_C_HIGH) X(StC_X_C_LOW) X(StC_Y_C_HIGH) \
-    X(StC_Y_C_LOW) X(StC_Z_C_HIGH) X(StC_Z_C_LOW) X(StC_X_C_BRAKE) X(StC_Y_C_BRAKE) \
-    X(StC_Z_C_BRAKE) X(L_X) X(B_X) X(area_X) X(area_ratio_X) X(headLossCoeff_X) X(rho_X) \
-    X(L_Y) X(B_Y) X(area_Y) X(area_ratio_Y) X(headLossCoeff_Y) X(rho_Y)
-
 int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field, char *msg)
 {
     stc_clear(msg);
@@ -87,9 +76,12 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
         return bad(field, msg, "NumMeshPts", "%d mesh points; expected 1 to %d", num_mesh_pts,
                    STC_MAX_POINTS);
 
-#define CHECK_FINITE(name) \
-    if (!isfinite(in->name)) return bad(field, msg, #name, "value is not a finite number");
-    REAL_FIELDS(CHECK_FINITE)
+    /* every real field of the deck, from the registry (stc_fields.h) */
+#define CHECK_FINITE(name, rows, cols) \
+    for (int k = 0; k < (rows) * (cols); ++k) \
+        if (!isfinite(((const double *)&in->name)[k])) \
+            return bad(field, msg, #name, "value is not a finite number");
+    STC_INPUTFILE_REALS(CHECK_FINITE)
 #undef CHECK_FINITE
 
     if (!known_dof_mode(in->StC_DOF_MODE))
@@ -148,16 +140,11 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
                    in->StC_Z_PreLdC);
 
     if (dm == DOFMode_Indept) {
-        const int dof[3] = {in->StC_X_DOF, in->StC_Y_DOF, in->StC_Z_DOF};
-        const double mass[3] = {in->StC_X_M, in->StC_Y_M, in->StC_Z_M};
-        const double k[3] = {in->StC_X_K, in->StC_Y_K, in->StC_Z_K};
-        const double b[3] = {in->StC_X_b, in->StC_Y_b, in->StC_Z_b};
-        const double psp[3] = {in->StC_X_PSP, in->StC_Y_PSP, in->StC_Z_PSP};
-        const double nsp[3] = {in->StC_X_NSP, in->StC_Y_NSP, in->StC_Z_NSP};
-        static const char *const mname[3] = {"StC_X_M", "StC_Y_M", "StC_Z_M"};
-        static const char *const kname[3] = {"StC_X_K", "StC_Y_K", "StC_Z_K"};
-        static const char *const bname[3] = {"StC_X_b", "StC_Y_b", "StC_Z_b"};
-        static const char *const pname[3] = {"StC_X_PSP", "StC_Y_PSP", "StC_Z_PSP"};
+        const int dof[3] = STC_DECK_XYZ(in, DOF);
+        const double mass[3] = STC_DECK_XYZ(in, M), k[3] = STC_DECK_XYZ(in, K), b[3] = STC_DECK_XYZ(in, b);
+        const double psp[3] = STC_DECK_XYZ(in, PSP), nsp[3] = STC_DECK_XYZ(in, NSP);
+        static const char *const mname[3] = STC_DECK_XYZ_NAMES(M), *const kname[3] = STC_DECK_XYZ_NAMES(K);
+        static const char *const bname[3] = STC_DECK_XYZ_NAMES(b), *const pname[3] = STC_DECK_XYZ_NAMES(PSP);
         for (int j = 0; j < 3; ++j) {
             if (!dof[j]) {
                 if (b[j] != 0.0)
@@ -177,8 +164,8 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
                            psp[j], nsp[j]);
         }
     } else {
-        const double b[3] = {in->StC_X_b, in->StC_Y_b, in->StC_Z_b};
-        static const char *const bname[3] = {"StC_X_b", "StC_Y_b", "StC_Z_b"};
+        const double b[3] = STC_DECK_XYZ(in, b);
+        static const char *const bname[3] = STC_DECK_XYZ_NAMES(b);
         for (int j = 0; j < 3; ++j) {
             if (b[j] < 0.0) return bad(field, msg, bname[j], "inertance %g kg; expected >= 0", b[j]);
             if (b[j] != 0.0)
@@ -200,26 +187,28 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
         /* OpenFAST's StC_ValidatePrimaryData has no TLCD rule yet ("FIXME: add some sanity checks");
          * its equations divide by rho A, by the area ratio and by rho A (L - B + r B), and use
          * (L - B) / 2 as the liquid length of each vertical column, so both TLCDs need these. */
-        const double L[2] = {in->L_X, in->L_Y}, B[2] = {in->B_X, in->B_Y};
-        const double area[2] = {in->area_X, in->area_Y}, ratio[2] = {in->area_ratio_X, in->area_ratio_Y};
-        const double loss[2] = {in->headLossCoeff_X, in->headLossCoeff_Y}, rho[2] = {in->rho_X, in->rho_Y};
-        static const char *const names[2][6] = {
-            {"L_X", "B_X", "area_X", "area_ratio_X", "headLossCoeff_X", "rho_X"},
-            {"L_Y", "B_Y", "area_Y", "area_ratio_Y", "headLossCoeff_Y", "rho_Y"}};
+        const double L[2] = STC_DECK_XY(in, L), B[2] = STC_DECK_XY(in, B);
+        const double area[2] = STC_DECK_XY(in, area), ratio[2] = STC_DECK_XY(in, area_ratio);
+        const double loss[2] = STC_DECK_XY(in, headLossCoeff), rho[2] = STC_DECK_XY(in, rho);
+        static const char *const nL[2] = STC_DECK_XY_NAMES(L), *const nB[2] = STC_DECK_XY_NAMES(B);
+        static const char *const narea[2] = STC_DECK_XY_NAMES(area);
+        static const char *const nratio[2] = STC_DECK_XY_NAMES(area_ratio);
+        static const char *const nloss[2] = STC_DECK_XY_NAMES(headLossCoeff);
+        static const char *const nrho[2] = STC_DECK_XY_NAMES(rho);
         for (int k = 0; k < 2; ++k) {
             if (!(B[k] >= 0.0))
-                return bad(field, msg, names[k][1], "horizontal length %g m; expected >= 0", B[k]);
+                return bad(field, msg, nB[k], "horizontal length %g m; expected >= 0", B[k]);
             if (!(L[k] > B[k]))
-                return bad(field, msg, names[k][0], "total length %g m; expected more than the "
+                return bad(field, msg, nL[k], "total length %g m; expected more than the "
                            "horizontal length %g m (vertical columns of (L - B) / 2)", L[k], B[k]);
             if (!(area[k] > 0.0))
-                return bad(field, msg, names[k][2], "column area %g m^2; expected > 0", area[k]);
+                return bad(field, msg, narea[k], "column area %g m^2; expected > 0", area[k]);
             if (!(ratio[k] > 0.0))
-                return bad(field, msg, names[k][3], "area ratio %g; expected > 0", ratio[k]);
+                return bad(field, msg, nratio[k], "area ratio %g; expected > 0", ratio[k]);
             if (!(loss[k] >= 0.0))
-                return bad(field, msg, names[k][4], "head loss coefficient %g; expected >= 0", loss[k]);
+                return bad(field, msg, nloss[k], "head loss coefficient %g; expected >= 0", loss[k]);
             if (!(rho[k] > 0.0))
-                return bad(field, msg, names[k][5], "liquid density %g kg/m^3; expected > 0", rho[k]);
+                return bad(field, msg, nrho[k], "liquid density %g kg/m^3; expected > 0", rho[k]);
         }
     }
     if (in->Use_F_TBL && (dm == DOFMode_Indept || dm == DOFMode_Omni || dm == DOFMode_OmniXYZ)) {

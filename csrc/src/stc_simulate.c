@@ -1,20 +1,17 @@
 /* StC_Simulate: a whole prescribed-motion history in C, through the same per-step routines a glue
  * code calls (StC_UpdateStates, StC_CalcOutput), writing only the kept records. */
-#include "stc_internal.h"
+#include "stc_fields.h"
+#include "stc_integrate.h"
 
-static void copy3(double dst[3], const double *src, size_t at)
-{
-    if (src) memcpy(dst, src + 3 * at, 3 * sizeof(double));
-    else dst[0] = dst[1] = dst[2] = 0.0;
-}
-
-static void copy33(double dst[3][3], const double *src, size_t at)
+/* n doubles of sample `at` of a series field into dst; NULL means zeros, or the identity for an
+ * orientation (n = 9). */
+static void copy_sample(double *dst, const double *src, size_t at, int n)
 {
     if (src) {
-        memcpy(dst, src + 9 * at, 9 * sizeof(double));
+        memcpy(dst, src + (size_t)n * at, n * sizeof(double));
         return;
     }
-    for (int i = 0; i < 3; ++i) for (int j = 0; j < 3; ++j) dst[i][j] = i == j;
+    for (int k = 0; k < n; ++k) dst[k] = n == 9 ? (k % 4 == 0) : 0.0;
 }
 
 int StC_SeriesSample(const StC_InputSeriesType *u, int np, int k, StC_InputType *out)
@@ -23,23 +20,9 @@ int StC_SeriesSample(const StC_InputSeriesType *u, int np, int k, StC_InputType 
     for (int i = 0; i < np; ++i) {
         const size_t at = (size_t)k * np + i;
         StC_InputType *o = &out[i];
-        copy3(o->P.TranslationDisp, u->disp_p, at);
-        copy33(o->P.Orientation, u->orient_p, at);
-        copy3(o->P.TranslationVel, u->vel_p, at);
-        copy3(o->P.RotationVel, u->omega_p, at);
-        copy3(o->P.TranslationAcc, u->acc_p, at);
-        copy3(o->P.RotationAcc, u->alpha_p, at);
-        copy3(o->T.TranslationDisp, u->disp_t, at);
-        copy33(o->T.Orientation, u->orient_t, at);
-        copy3(o->T.TranslationVel, u->vel_t, at);
-        copy3(o->T.RotationVel, u->omega_t, at);
-        copy3(o->T.TranslationAcc, u->acc_t, at);
-        copy3(o->T.RotationAcc, u->alpha_t, at);
-        copy3(o->CmdStiff, u->cmd_stiff, at);
-        copy3(o->CmdDamp, u->cmd_damp, at);
-        copy3(o->CmdBrake, u->cmd_brake, at);
-        copy3(o->CmdForce, u->cmd_force, at);
-        copy3(o->CmdMoment, u->cmd_moment, at);
+#define COPY(series, field, n) copy_sample((double *)&o->field, u->series, at, n);
+        STC_INPUTSERIESTYPE_TARGETS(COPY)
+#undef COPY
     }
     return STC_OK;
 }

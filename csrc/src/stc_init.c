@@ -1,13 +1,11 @@
 /* StC_Init and StC_End: deck data to parameters, initial states and node positions
  * (OpenFAST's StC_Init, StC_SetParameters and the two-node mesh of the paper's Appendix A).
- * Every DOF mode and control mode of the current OpenFAST codes has its equations here:
- * mode 1 in stc_physics.c, the others and semi-active control in stc_modes.c. */
+ * Every DOF mode and control mode of the current OpenFAST codes has its equations in the
+ * mode files: mode 1 in stc_tmd.c, the others in stc_omni.c, stc_tlcd.c and stc_force.c, and
+ * semi-active control in stc_semi.c. */
+#include "stc_fields.h"
 #include "stc_internal.h"
 #include "stc_validate.h"
-
-#define STC_VERSION "0.1.0"
-
-const char *StC_Version(void) { return STC_VERSION; }
 
 /* The prescribed force series of StC_DOF_MODE 6 (OpenFAST reads them in StC_Init from
  * PrescribedForcesFile, one per mesh point, or takes PassedPrescribeFrcData from the init input;
@@ -67,9 +65,13 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
 
     memset(p, 0, sizeof *p);
     p->NumMeshPts = n;
-    p->StC_DOF_MODE = inp->StC_DOF_MODE;
-    p->StC_CMODE = inp->StC_CMODE;
-    p->StC_SA_MODE = inp->StC_SA_MODE;
+    /* StC_SetParameters: the fields the deck gives as they are (modes, TLCD parameters, channels,
+     * the prescribed forces' coordinate system, the spring table, checked below) */
+#define SAME(name) \
+    _Static_assert(sizeof p->name == sizeof inp->name, #name " differs in size"); \
+    memcpy(&p->name, &inp->name, sizeof p->name);
+    STC_PARAMETERTYPE_FROM_INPUTFILE(SAME)
+#undef SAME
     const int indept = dm == DOFMode_Indept;
     const int omni = dm == DOFMode_Omni || dm == DOFMode_OmniXYZ;
     /* Axes with a state equation (OpenFAST StC_CalcContStateDeriv): mode 1 the deck's; omni XY
@@ -82,17 +84,11 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
      * The omni modes have one mass, StC_Omni_M, on every axis (StC_SetParameters: M_Omni). */
     const double mass[3] = {omni ? inp->StC_Omni_M : inp->StC_X_M, omni ? inp->StC_Omni_M : inp->StC_Y_M,
                             omni ? inp->StC_Omni_M : inp->StC_Z_M};
-    const double k[3] = {inp->StC_X_K, inp->StC_Y_K, inp->StC_Z_K};
-    const double c[3] = {inp->StC_X_C, inp->StC_Y_C, inp->StC_Z_C};
-    const double b[3] = {inp->StC_X_b, inp->StC_Y_b, inp->StC_Z_b};
-    const double psp[3] = {inp->StC_X_PSP, inp->StC_Y_PSP, inp->StC_Z_PSP};
-    const double nsp[3] = {inp->StC_X_NSP, inp->StC_Y_NSP, inp->StC_Z_NSP};
-    const double ks[3] = {inp->StC_X_KS, inp->StC_Y_KS, inp->StC_Z_KS};
-    const double cs[3] = {inp->StC_X_CS, inp->StC_Y_CS, inp->StC_Z_CS};
-    const double chi[3] = {inp->StC_X_C_HIGH, inp->StC_Y_C_HIGH, inp->StC_Z_C_HIGH};
-    const double clo[3] = {inp->StC_X_C_LOW, inp->StC_Y_C_LOW, inp->StC_Z_C_LOW};
-    const double cbr[3] = {inp->StC_X_C_BRAKE, inp->StC_Y_C_BRAKE, inp->StC_Z_C_BRAKE};
-    const double dsp[3] = {inp->StC_X_DSP, inp->StC_Y_DSP, inp->StC_Z_DSP};
+    const double k[3] = STC_DECK_XYZ(inp, K), c[3] = STC_DECK_XYZ(inp, C), b[3] = STC_DECK_XYZ(inp, b);
+    const double psp[3] = STC_DECK_XYZ(inp, PSP), nsp[3] = STC_DECK_XYZ(inp, NSP);
+    const double ks[3] = STC_DECK_XYZ(inp, KS), cs[3] = STC_DECK_XYZ(inp, CS);
+    const double chi[3] = STC_DECK_XYZ(inp, C_HIGH), clo[3] = STC_DECK_XYZ(inp, C_LOW);
+    const double cbr[3] = STC_DECK_XYZ(inp, C_BRAKE), dsp[3] = STC_DECK_XYZ(inp, DSP);
     int tmdi = 0;
     for (int j = 0; j < 3; ++j) {
         p->M[j] = mass[j];
@@ -113,9 +109,8 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
         p->X0[2 * j + 1] = 0.0;
         if (p->B[j] > 0.0) tmdi = 1;
     }
-    p->T_offset[0] = inp->StC_T_X;
-    p->T_offset[1] = inp->StC_T_Y;
-    p->T_offset[2] = inp->StC_T_Z;
+    const double toffset[3] = STC_DECK_AT_XYZ(inp, T);
+    memcpy(p->T_offset, toffset, sizeof p->T_offset);
     p->NumNodes = tmdi ? 2 : 1;
 
     int preload_mode = 0;
@@ -126,26 +121,11 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
     else
         p->Z_PreLd = preload_mode == PreLd_Value && p->DOF[2] ? preload : 0.0;
 
-    p->Use_F_TBL = inp->Use_F_TBL && (indept || omni);
+    p->Use_F_TBL = inp->Use_F_TBL && (indept || omni);  /* the table of modes 1, 2 and 3 only */
     p->NKInpSt = p->Use_F_TBL ? inp->NKInpSt : 0;
     p->F_TBL = p->Use_F_TBL ? inp->F_TBL : NULL;
-    for (int i = 0; i < STC_MAX_POINTS; ++i) p->StC_CChan[i] = inp->StC_CChan[i];
 
-    /* StC_SetParameters: TLCD parameters (fore-aft X, side-side Y) */
-    p->L_X = inp->L_X;
-    p->B_X = inp->B_X;
-    p->area_X = inp->area_X;
-    p->area_ratio_X = inp->area_ratio_X;
-    p->headLossCoeff_X = inp->headLossCoeff_X;
-    p->rho_X = inp->rho_X;
-    p->L_Y = inp->L_Y;
-    p->B_Y = inp->B_Y;
-    p->area_Y = inp->area_Y;
-    p->area_ratio_Y = inp->area_ratio_Y;
-    p->headLossCoeff_Y = inp->headLossCoeff_Y;
-    p->rho_Y = inp->rho_Y;
     /* StC_SetParameters: prescribed forces (the caller's rows, kept by pointer like F_TBL) */
-    p->PrescribedForcesCoordSys = inp->PrescribedForcesCoordSys;
     if (dm == DOFMode_Prescribed) {
         p->PrescribedForces = init->PrescribedForces;
         for (int i = 0, start = 0; i < n; start += init->NumPrescribed[i], ++i) {
@@ -154,7 +134,7 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
         }
     }
 
-    const double pos[3] = {inp->StC_P_X, inp->StC_P_Y, inp->StC_P_Z};
+    const double pos[3] = STC_DECK_AT_XYZ(inp, P);
     if (initout) {
         memset(initout, 0, sizeof *initout);
         initout->NumNodes = p->NumNodes;

@@ -1,4 +1,5 @@
-/* Internal helpers shared by the C core's files; not part of the ABI. */
+/* Internal helpers shared by every file of the C core (messages, 3x3 products); not part of the
+ * ABI.  The bottom of the include graph: it includes only the public header. */
 #ifndef STC_INTERNAL_H
 #define STC_INTERNAL_H
 
@@ -42,18 +43,12 @@ static inline void stc_matTvec(const double R[3][3], const double v[3], double o
     for (int i = 0; i < 3; ++i) out[i] = R[0][i] * v[0] + R[1][i] * v[1] + R[2][i] * v[2];
 }
 
-/* Rotation-vector (logarithmic map) interpolation of direction cosine matrices (stc_rotation.c). */
-void stc_dcm_logmap(const double R[3][3], double lambda[3]);
-void stc_dcm_expmap(const double lambda[3], double R[3][3]);
-
-/* Physics of one mesh point (stc_physics.c); the entry points loop over mesh points. */
-int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
-                    StC_MiscVarType *m, double dxdt[6]);
-
-/* One step of StC_UpdateStates without its argument checks, for callers that made them once
- * (StC_Simulate); interp_order + 1 levels at distinct times, dt > 0 (stc_integrate.c). */
-int stc_step(double t, double dt, const StC_InputType *u, const double *u_times, int interp_order,
-             int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
-             StC_OtherStateType *other, StC_MiscVarType *m, char *msg);
+/* One test for n numbers: their sum is finite only when every one is (or an overflow says so). */
+static inline int stc_finite_sum(const double *v, int n)
+{
+    double s = 0.0;
+    for (int k = 0; k < n; ++k) s += v[k];
+    return isfinite(s);
+}
 
 #endif

@@ -1,7 +1,8 @@
 /*
  * stc_tmdi: OpenFAST-compatible Structural Control (StC) with the tuned mass damper inerter (TMDI).
  *
- * The C ABI.  Plain structs (generated from the registry into stc_types.h), double precision,
+ * The C ABI.  Plain structs (generated from the registry into stc_types.h, beside this header),
+ * double precision,
  * row-major matrices.  Every function returns a status (STC_OK, STC_WARNING, STC_ERROR, STC_FATAL)
  * and, where it can fail, writes a NUL-terminated message of at most STC_MSG_LEN bytes into `msg`.
  * Nothing here allocates, prints, aborts or keeps global state: one instance is its parameter
@@ -10,13 +11,20 @@
  * Arrays "per mesh point" hold p->NumMeshPts entries.  Entry points follow OpenFAST's framework
  * routines (StC_Init, StC_UpdateStates, StC_CalcOutput, StC_CalcContStateDeriv, StC_End).
  *
- * Everything between the STC_API markers is also the cffi cdef (stc_tmdi/_build_core.py reads it),
- * so it must stay plain declarations.
+ * Everything between the STC_API markers is also the cffi cdef (stc_tmdi/_build_core.py reads it,
+ * with the integer constants and structs of stc_types.h), so it must stay plain declarations.
+ * The library's internals live in csrc/src and are not part of this interface.
  */
 #ifndef STC_TMDI_H
 #define STC_TMDI_H
 
 #include "stc_types.h"
+
+/* "major.minor.patch" of the registry's STC_VERSION_MAJOR, _MINOR, _PATCH (StC_Version). */
+#define STC_STRINGIFY_(x) #x
+#define STC_STRINGIFY(x) STC_STRINGIFY_(x)
+#define STC_VERSION_STRING \
+    STC_STRINGIFY(STC_VERSION_MAJOR) "." STC_STRINGIFY(STC_VERSION_MINOR) "." STC_STRINGIFY(STC_VERSION_PATCH)
 
 #ifdef __cplusplus
 extern "C" {
@@ -85,7 +93,7 @@ int StC_SeriesSample(const StC_InputSeriesType *u, int num_mesh_pts, int k, StC_
 /* Releases nothing (the module owns no memory) and marks p unusable. */
 int StC_End(StC_ParameterType *p, char *msg);
 
-/* Library version, "major.minor.patch". */
+/* Library version, "major.minor.patch" (STC_VERSION_STRING). */
 const char *StC_Version(void);
 
 /* STC_API_END */

@@ -2,6 +2,7 @@
  * between input time levels the way OpenFAST's mesh interpolation does (rotation vectors, not
  * matrix entries, so an interpolated orientation stays a rotation). */
 #include "stc_internal.h"
+#include "stc_rotation.h"
 
 void stc_dcm_logmap(const double R[3][3], double lambda[3])
 {

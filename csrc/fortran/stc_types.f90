@@ -5,6 +5,9 @@ module stc_types
    use, intrinsic :: iso_c_binding
    implicit none
 
+   integer(c_int), parameter :: STC_VERSION_MAJOR = 0
+   integer(c_int), parameter :: STC_VERSION_MINOR = 2
+   integer(c_int), parameter :: STC_VERSION_PATCH = 0
    integer(c_int), parameter :: STC_OK = 0
    integer(c_int), parameter :: STC_WARNING = 1
    integer(c_int), parameter :: STC_ERROR = 2

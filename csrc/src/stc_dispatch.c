@@ -1,0 +1,98 @@
+/* The public per-step entry points StC_CalcContStateDeriv and StC_CalcOutput: argument checks,
+ * the loop over mesh points, and the choice of the DOF mode's equations (stc_modes.h). */
+#include "stc_diagnose.h"
+#include "stc_dispatch.h"
+#include "stc_modes.h"
+
+int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                    StC_MiscVarType *m, double dxdt[6])
+{
+    switch (p->StC_DOF_MODE) {
+    case DOFMode_None:
+        memset(m, 0, sizeof *m);
+        memset(dxdt, 0, 6 * sizeof(double));
+        return STC_OK;
+    case DOFMode_Indept:
+        return stc_tmd_deriv(p, u, x, m, dxdt);
+    case DOFMode_Omni:
+    case DOFMode_OmniXYZ:
+        return stc_omni_deriv(p, u, x, m, dxdt);
+    case DOFMode_TLCD:
+        return stc_tlcd_deriv(p, u, x, m, dxdt);
+    default:  /* DOFMode_Prescribed, DOFMode_ForceDLL (validated) */
+        return stc_force_deriv(p, u, m, dxdt);
+    }
+}
+
+/* Loads of mesh point i (0-based) at time t. */
+static int output_point(double t, int i, const StC_ParameterType *p, const StC_InputType *u,
+                        const double x[6], StC_MiscVarType *m, StC_OutputType *y)
+{
+    switch (p->StC_DOF_MODE) {
+    case DOFMode_None:  /* every load and the inerter zero; the measured motion the states */
+        memset(m, 0, sizeof *m);
+        memset(y, 0, sizeof *y);
+        for (int j = 0; j < 3; ++j) {
+            y->MeasDisp[j] = x[2 * j];
+            y->MeasVel[j] = x[2 * j + 1];
+        }
+        return STC_OK;
+    case DOFMode_Indept:
+        return stc_tmd_output(p, u, x, m, y);
+    case DOFMode_Omni:
+    case DOFMode_OmniXYZ:
+        return stc_omni_output(p, u, x, m, y);
+    case DOFMode_TLCD:
+        return stc_tlcd_output(p, u, x, m, y);
+    case DOFMode_Prescribed:
+        return stc_prescribed_output(t, i, p, u, m, y);
+    default:  /* DOFMode_ForceDLL (validated) */
+        return stc_external_output(p, u, m, y);
+    }
+}
+
+static int check_args(const StC_ParameterType *p, const void *u, const void *x, const void *m,
+                      const void *out, const char *who, char *msg)
+{
+    if (!p || !u || !x || !m || !out)
+        return stc_fail(msg, STC_FATAL, "%s: parameters, inputs, states, misc and result are required", who);
+    if (p->NumMeshPts < 1 || p->NumMeshPts > STC_MAX_POINTS)
+        return stc_fail(msg, STC_FATAL, "%s: parameters not initialised (NumMeshPts = %d)", who,
+                        p->NumMeshPts);
+    return STC_OK;
+}
+
+/* The error of mesh point i: which input or state is not finite. */
+static int not_finite(const char *who, double t, int i, const StC_ParameterType *p,
+                      const StC_InputType *u, const double x[6], char *msg)
+{
+    char name[96];
+    return stc_fail(msg, STC_ERROR, "%s: t = %g s, mesh point %d: %s is not finite", who, t, i + 1,
+                    stc_first_bad(p, u, x, name, sizeof name));
+}
+
+int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_ParameterType *p,
+                           const StC_ContinuousStateType *x, StC_MiscVarType *m,
+                           StC_ContinuousStateType *dxdt, char *msg)
+{
+    int status = check_args(p, u, x, m, dxdt, "StC_CalcContStateDeriv", msg);
+    if (status != STC_OK) return status;
+    for (int i = 0; i < p->NumMeshPts; ++i)
+        if (stc_deriv_point(p, &u[i], x[i].StC_x, &m[i], dxdt[i].StC_x) != STC_OK)
+            return not_finite("StC_CalcContStateDeriv", t, i, p, &u[i], x[i].StC_x, msg);
+    stc_clear(msg);
+    return STC_OK;
+}
+
+int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
+                   const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
+                   char *msg)
+{
+    int status = check_args(p, u, x, m, y, "StC_CalcOutput", msg);
+    if (status != STC_OK) return status;
+    for (int i = 0; i < p->NumMeshPts; ++i)
+        if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK)
+            return not_finite("StC_CalcOutput", t, i, p, &u[i], x[i].StC_x, msg);
+    stc_clear(msg);
+    return STC_OK;
+}

@@ -1,0 +1,11 @@
+/* The physics of one mesh point by DOF mode (stc_dispatch.c), for the integrators. */
+#ifndef STC_DISPATCH_H
+#define STC_DISPATCH_H
+
+#include "stc_internal.h"
+
+/* dx/dt of one mesh point (fills m); STC_ERROR when not finite. */
+int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                    StC_MiscVarType *m, double dxdt[6]);
+
+#endif

@@ -1,0 +1,88 @@
+/* What every DOF mode shares: P's motion in the local frame, the control gains, the stop and
+ * spring-table forces, and the loads taken back to the global frame.  Inline, because each sits
+ * in the hot path of every mode (one definition each, included by the mode files). */
+#ifndef STC_FORCES_H
+#define STC_FORCES_H
+
+#include "stc_internal.h"
+
+/* Gravity, acceleration, rotational velocity and (with_alpha) rotational acceleration of P in the
+ * local frame, v_L = R v_G, and node T's acceleration with P's direction cosine matrix
+ * (stc-notes.md errata; zero without node T, which is then never read). */
+static inline void stc_local_frame(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                                   StC_MiscVarType *restrict m, int with_alpha)
+{
+    const double (*R)[3] = u->P.Orientation;
+    stc_matvec(R, p->Gravity, m->a_G);
+    stc_matvec(R, u->P.TranslationAcc, m->rddot_P);
+    stc_matvec(R, u->P.RotationVel, m->omega_P);
+    if (with_alpha) stc_matvec(R, u->P.RotationAcc, m->alpha_P);
+    if (p->NumNodes == 2)
+        stc_matvec(R, u->T.TranslationAcc, m->rddot_T);  /* P's DCM: stc-notes.md errata */
+    else
+        memset(m->rddot_T, 0, sizeof m->rddot_T);
+}
+
+/* OpenFAST's modes other than 1 start each evaluation from a zeroed misc (Init_Misc). */
+static inline void stc_local_frame_fresh(const StC_ParameterType *restrict p,
+                                         const StC_InputType *restrict u, StC_MiscVarType *restrict m)
+{
+    memset(m, 0, sizeof *m);
+    stc_local_frame(p, u, m, 1);
+}
+
+static inline int stc_is_active(const StC_ParameterType *p)
+{
+    return p->StC_CMODE == CMODE_ActiveEXTERN || p->StC_CMODE == CMODE_ActiveDLL;
+}
+
+/* Stiffness, damping and brake in use on axis j (OpenFAST StC_CalcContStateDeriv: K, zero with
+ * the spring table, C_ctrl = C and C_Brake = 0 when passive; StC_ActiveCtrl_StiffDamp: the
+ * commands, per mesh point here, for CMODE 3 and 5).  Semi-active control overrides C_ctrl and
+ * C_Brake afterwards (stc_semi.c). */
+static inline void stc_gains(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                             int active, int j, StC_MiscVarType *restrict m)
+{
+    m->K[j] = p->Use_F_TBL ? 0.0 : (active ? u->CmdStiff[j] : p->K[j]);
+    m->C_ctrl[j] = active ? u->CmdDamp[j] : p->C[j];
+    m->C_Brake[j] = active ? u->CmdBrake[j] : 0.0;
+}
+
+/* Stop spring and damper (stc-notes.md): on beyond a stop, damping only while moving further out. */
+static inline double stc_stop_force(const StC_ParameterType *p, int j, double q, double v)
+{
+    double f = 0.0;
+    if (q > p->P_SP[j]) {
+        f = p->K_S[j] * (p->P_SP[j] - q);
+        if (v > 0.0) f -= p->C_S[j] * v;
+    } else if (q < p->N_SP[j]) {
+        f = p->K_S[j] * (p->N_SP[j] - q);
+        if (v < 0.0) f -= p->C_S[j] * v;
+    }
+    return f;
+}
+
+/* Tabulated spring force at q on axis j (SpringForceExtrapInterp): linear interpolation, linear
+ * extrapolation beyond the ends. */
+static inline double stc_table_force(const StC_ParameterType *p, int j, double q)
+{
+    const double *t = p->F_TBL;
+    const int n = p->NKInpSt, cx = 2 * j, cf = 2 * j + 1;
+    int r = 1;
+    while (r < n - 1 && q > t[6 * r + cx]) ++r;
+    const double x0 = t[6 * (r - 1) + cx], x1 = t[6 * r + cx];
+    const double f0 = t[6 * (r - 1) + cf], f1 = t[6 * r + cf];
+    return f0 + (f1 - f0) * (q - x0) / (x1 - x0);
+}
+
+/* The local force F and moment Mo at P into y, and both in global coordinates: R^T times them. */
+static inline void stc_loads_to_global(const double R[3][3], const double F[3], const double Mo[3],
+                                       StC_OutputType *y)
+{
+    memcpy(y->ForcePLocal, F, sizeof y->ForcePLocal);
+    memcpy(y->MomentPLocal, Mo, sizeof y->MomentPLocal);
+    stc_matTvec(R, F, y->ForceP);
+    stc_matTvec(R, Mo, y->MomentP);
+}
+
+#endif

@@ -1,0 +1,12 @@
+/* Interpolation of the inputs between time levels (stc_interp.c), for the integrators. */
+#ifndef STC_INTERP_H
+#define STC_INTERP_H
+
+#include "stc_internal.h"
+
+/* Inputs of every mesh point at tau from the first n levels (2 or 3) at distinct times; without
+ * node T its fields are neither read nor interpolated (they are zeroed). */
+void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *u, const double *times,
+                       int n, double tau, StC_InputType *out);
+
+#endif

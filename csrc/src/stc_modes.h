@@ -1,0 +1,36 @@
+/* The entry points of the DOF-mode files, per mesh point, for the dispatch (stc_dispatch.c) only.
+ * Each derivative fills m and dxdt; each output fills m and y (the derivative's terms first, as
+ * OpenFAST's StC_CalcOutput does).  All return STC_ERROR when a result is not finite. */
+#ifndef STC_MODES_H
+#define STC_MODES_H
+
+#include "stc_internal.h"
+
+/* DOF mode 1, the TMD(I) of the paper (stc_tmd.c). */
+int stc_tmd_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                  StC_MiscVarType *m, double dxdt[6]);
+int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                   StC_MiscVarType *m, StC_OutputType *y);
+
+/* DOF modes 2 and 3, omni-directional XY and XYZ (stc_omni.c). */
+int stc_omni_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                   StC_MiscVarType *m, double dxdt[6]);
+int stc_omni_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                    StC_MiscVarType *m, StC_OutputType *y);
+
+/* DOF mode 5, tuned liquid column dampers (stc_tlcd.c). */
+int stc_tlcd_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                   StC_MiscVarType *m, double dxdt[6]);
+int stc_tlcd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                    StC_MiscVarType *m, StC_OutputType *y);
+
+/* DOF modes 6 and 7, prescribed and external force: no states (stc_force.c).  The prescribed
+ * loads are those of mesh point i (0-based) at time t. */
+int stc_force_deriv(const StC_ParameterType *p, const StC_InputType *u, StC_MiscVarType *m,
+                    double dxdt[6]);
+int stc_prescribed_output(double t, int i, const StC_ParameterType *p, const StC_InputType *u,
+                          StC_MiscVarType *m, StC_OutputType *y);
+int stc_external_output(const StC_ParameterType *p, const StC_InputType *u, StC_MiscVarType *m,
+                        StC_OutputType *y);
+
+#endif

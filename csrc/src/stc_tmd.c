@@ -1,0 +1,146 @@
+/* DOF mode 1, the TMD(I) of the paper: the continuous-state derivative (Eqs. 19-22) and the loads
+ * at P (Eq. 23) and T (Eq. 24), per mesh point, with the errata of stc-notes.md (Eq. 13's Coriolis
+ * sign; node T's acceleration taken into the local frame with P's direction cosine matrix).
+ * With b = 0 these are OpenFAST's TMD equations of StrucCtrl.f90 term by term. */
+#include "stc_forces.h"
+#include "stc_modes.h"
+#include "stc_semi.h"
+
+/* Local-frame kinematics, control and the forces on the mass (fills m).  The rotational
+ * acceleration enters only the constraint reactions of the loads (Eqs. 8, 13, 18), so the
+ * derivative leaves alpha_P unset (with_alpha 0). */
+static inline void local_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                               const double *restrict x, StC_MiscVarType *restrict m, int with_alpha)
+{
+    stc_local_frame(p, u, m, with_alpha);
+    const int active = stc_is_active(p);
+    for (int j = 0; j < 3; ++j) {
+        const double q = x[2 * j], v = x[2 * j + 1];
+        stc_gains(p, u, active, j, m);
+        m->F_fr[j] = m->F_k[j] = 0.0;  /* semi-active friction (point_terms); omni factors unused */
+        if (!p->DOF[j]) {  /* a locked axis carries no spring, stop or actuator force */
+            m->F_ext[j] = m->F_stop[j] = m->F_table[j] = 0.0;
+            continue;
+        }
+        m->F_ext[j] = active ? u->CmdForce[j] : 0.0;
+        m->F_stop[j] = p->Use_F_TBL ? 0.0 : stc_stop_force(p, j, q, v);
+        m->F_table[j] = p->Use_F_TBL ? stc_table_force(p, j, q) : 0.0;
+    }
+}
+
+/* Sum of squares of the two rotation rates normal to axis j: the centripetal factor of
+ * Eq. 7 (phi_dot^2 + psi_dot^2), Eq. 12 (theta_dot^2 + psi_dot^2), Eq. 17 (theta_dot^2 + phi_dot^2). */
+static double centripetal(const double w[3], int j)
+{
+    const double a = w[(j + 1) % 3], b = w[(j + 2) % 3];
+    return a * a + b * b;
+}
+
+/* Local terms (into m) and the mass accelerations qdd (Eqs. 7, 12, 17) of one mesh point; restrict:
+ * no store into m aliases the inputs, so they stay in registers. */
+static inline int point_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                              const double *restrict x, StC_MiscVarType *restrict m,
+                              double *restrict qdd, int with_alpha)
+{
+    local_terms(p, u, x, m, with_alpha);
+    const int semi = p->StC_CMODE == CMODE_Semi;
+    if (semi) {
+        /* StC_GroundHookDamp (stc_semi.c) replaces C_ctrl and C_Brake and adds the friction
+         * force; its dxdt(1), dxdt(3), dxdt(5) are zero on locked axes, which get no friction. */
+        double qd[3];
+        for (int j = 0; j < 3; ++j) qd[j] = p->DOF[j] ? x[2 * j + 1] : 0.0;
+        stc_ground_hook(p, u, x, qd, m);
+        for (int j = 0; j < 3; ++j) if (!p->DOF[j]) m->F_fr[j] = 0.0;
+    }
+    double check = 0.0;
+    for (int j = 0; j < 3; ++j) {
+        if (!p->DOF[j]) {
+            qdd[j] = 0.0;
+            continue;
+        }
+        const double q = x[2 * j], v = x[2 * j + 1];
+        const double mj = p->M[j], bj = p->B[j];
+        double forces = m->F_ext[j] + m->F_stop[j] - m->F_table[j];
+        if (j == 2) forces += p->Z_PreLd;  /* Eq. 17: the Z pre-load */
+        if (semi) forces += m->F_fr[j];     /* OpenFAST StC_CalcContStateDeriv: + F_fr / M */
+        /* Eqs. 7, 12, 17 (rows 2, 4, 6 of Eqs. 20-22): A q + B */
+        qdd[j] = ((mj * centripetal(m->omega_P, j) - m->K[j]) * q
+                  - (m->C_ctrl[j] + m->C_Brake[j]) * v
+                  - mj * m->rddot_P[j] - bj * (m->rddot_P[j] - m->rddot_T[j])
+                  + mj * m->a_G[j] + forces) * p->InvMeff[j];
+        check += qdd[j] + v;
+    }
+    return isfinite(check) ? STC_OK : STC_ERROR;
+}
+
+/* Loads of one mesh point (Eqs. 23-24) from the states, the misc terms and the derivative. */
+static void output_point(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                         const double *restrict x, const StC_MiscVarType *restrict m,
+                         const double *restrict qdd, StC_OutputType *restrict y)
+{
+    for (int j = 0; j < 3; ++j) {
+        y->MeasDisp[j] = x[2 * j];
+        y->MeasVel[j] = x[2 * j + 1];
+    }
+    const double *aG = m->a_G, *rdd = m->rddot_P, *w = m->omega_P, *al = m->alpha_P;
+    const double xq = x[0], xd = x[1], yq = x[2], yd = x[3], zq = x[4], zd = x[5];
+    /* Constraint reactions on each axis' mass (first index: which mass, second: component);
+     * omega = (theta_dot, phi_dot, psi_dot), alpha likewise. */
+    const double FXy = p->M[0] * (-aG[1] + rdd[1] + (al[2] + w[0] * w[1]) * xq + 2 * w[2] * xd); /* Eq. 8 */
+    const double FXz = p->M[0] * (-aG[2] + rdd[2] - (al[1] - w[0] * w[2]) * xq - 2 * w[1] * xd); /* Eq. 8 */
+    const double FYx = p->M[1] * (-aG[0] + rdd[0] - (al[2] - w[0] * w[1]) * yq - 2 * w[2] * yd); /* Eq. 13, erratum */
+    const double FYz = p->M[1] * (-aG[2] + rdd[2] + (al[0] + w[1] * w[2]) * yq + 2 * w[0] * yd); /* Eq. 13 */
+    const double FZx = p->M[2] * (-aG[0] + rdd[0] + (al[1] + w[0] * w[2]) * zq + 2 * w[1] * zd); /* Eq. 18 */
+    const double FZy = p->M[2] * (-aG[1] + rdd[1] - (al[0] - w[1] * w[2]) * zq - 2 * w[0] * zd); /* Eq. 18 */
+    const double react[3] = {FYx + FZx, FXy + FZy, FXz + FYz};
+
+    double F[3], M[3], FT[3] = {0.0, 0.0, 0.0}, rel[3] = {0.0, 0.0, 0.0};
+    for (int j = 0; j < 3; ++j) {
+        const double q = x[2 * j], v = x[2 * j + 1];
+        /* Eq. 23, force: spring, damper, stop, actuator and the other masses' reactions; the table
+         * force replaces k q (OpenFAST adds both: the double count of stc-notes.md, not copied). */
+        F[j] = m->K[j] * q + (m->C_ctrl[j] + m->C_Brake[j]) * v - m->F_stop[j] - m->F_ext[j]
+               - react[j] + m->F_table[j];
+        if (p->StC_CMODE == CMODE_Semi) F[j] -= m->F_fr[j];  /* OpenFAST StC_CalcOutput: - F_fr */
+        if (p->DOF[j] && p->B[j] > 0.0) {
+            rel[j] = qdd[j] + rdd[j] - m->rddot_T[j];
+            FT[j] = p->B[j] * rel[j];  /* Eq. 24 */
+        }
+    }
+    F[2] -= p->Z_PreLd;  /* Eq. 23 */
+    M[0] = -FYz * yq + FZy * zq;  /* Eq. 23, moment */
+    M[1] = FXz * xq - FZx * zq;
+    M[2] = -FXy * xq + FYx * yq;
+
+    const double (*R)[3] = u->P.Orientation;
+    stc_loads_to_global(R, F, M, y);
+    memcpy(y->ForceTLocal, FT, sizeof FT);
+    memcpy(y->InerterForce, FT, sizeof FT);
+    memcpy(y->InerterRelAcc, rel, sizeof rel);
+    memset(y->MomentT, 0, sizeof y->MomentT);  /* Eq. 24: force only */
+    stc_matTvec(R, FT, y->ForceT);  /* Eq. 24: rotated back with P's DCM; M_T = 0 */
+}
+
+int stc_tmd_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                  StC_MiscVarType *m, double dxdt[6])
+{
+    double qdd[3];
+    const int status = point_terms(p, u, x, m, qdd, 0);
+    for (int j = 0; j < 3; ++j) {
+        dxdt[2 * j] = p->DOF[j] ? x[2 * j + 1] : 0.0;  /* Eq. 20, rows 1, 3, 5 */
+        dxdt[2 * j + 1] = qdd[j];
+    }
+    return status;
+}
+
+int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                   StC_MiscVarType *m, StC_OutputType *y)
+{
+    double qdd[3] = {0.0, 0.0, 0.0};
+    if (point_terms(p, u, x, m, qdd, 1) != STC_OK) return STC_ERROR;
+    output_point(p, u, x, m, qdd, y);
+    /* the rotational acceleration and the commands on locked axes enter only the loads */
+    double sum = 0.0;
+    for (int j = 0; j < 3; ++j) sum += y->ForceP[j] + y->MomentP[j] + y->ForceT[j];
+    return isfinite(sum) ? STC_OK : STC_ERROR;
+}

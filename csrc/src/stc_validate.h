@@ -1,0 +1,18 @@
+/* Deck helpers shared by StC_ValidateInputFile and StC_Init (not part of the ABI). */
+#ifndef STC_VALIDATE_H
+#define STC_VALIDATE_H
+
+/* The deck's per-axis fields StC_X_<stem>, StC_Y_<stem>, StC_Z_<stem> (and StC_<stem>_X, ...) as
+ * array initialisers, and their names, so the three names are written once. */
+#define STC_DECK_XYZ(in, stem) {(in)->StC_X_##stem, (in)->StC_Y_##stem, (in)->StC_Z_##stem}
+#define STC_DECK_XYZ_NAMES(stem) {"StC_X_" #stem, "StC_Y_" #stem, "StC_Z_" #stem}
+#define STC_DECK_AT_XYZ(in, stem) {(in)->StC_##stem##_X, (in)->StC_##stem##_Y, (in)->StC_##stem##_Z}
+/* The two TLCDs' fields <stem>_X and <stem>_Y, and their names. */
+#define STC_DECK_XY(in, stem) {(in)->stem##_X, (in)->stem##_Y}
+#define STC_DECK_XY_NAMES(stem) {#stem "_X", #stem "_Y"}
+
+/* Parses StC_Z_PreLd ("gravity", "none", or a number, any case, quotes allowed): sets *mode to
+ * PreLd_None, PreLd_Gravity or PreLd_Value and *value; returns 0, or -1 when it is none of them. */
+int stc_parse_preload(const char *text, int *mode, double *value);
+
+#endif
