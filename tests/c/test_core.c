@@ -154,8 +154,9 @@ int main(void)
     CHECK(StC_Simulate(&p, &s, NULL, 1, 1, 1, 1, t_out, x_out, y_out, NULL, other, m, msg) == STC_ERROR,
           "negative dt");
 
-    /* the other DOF modes and semi-active control (stc_omni.c, stc_tlcd.c, stc_force.c, stc_semi.c) through every entry point, three
-     * mesh points, moving and rotating inputs: finite results, no out-of-bounds access (ASan) */
+    /* the other DOF modes and semi-active control (stc_omni.c, stc_tlcd.c, stc_force.c,
+     * stc_semi.c) through every entry point, three mesh points, moving and rotating inputs:
+     * finite results, no out-of-bounds access (ASan) */
     {
         static const int cases[][3] = {  /* DOF mode, CMODE, SA mode */
             {2, 0, 0}, {3, 0, 0}, {5, 0, 0}, {6, 0, 0}, {7, 5, 0}, {7, 3, 0}, {2, 5, 0},
