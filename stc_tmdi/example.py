@@ -4,8 +4,8 @@ inerter force.  Run: python -m stc_tmdi.example
 """
 import numpy as np
 
-from .inputs import Inputs
-from .model import Model
+from .core.inputs import Inputs
+from .core.model import Model
 
 TOWER_TMDI = dict(StC_DOF_MODE=1, StC_X_DOF=True, StC_Y_DOF=True, StC_X_M=322.2, StC_Y_M=322.2,
                   StC_X_K=399.04e3, StC_Y_K=399.04e3, StC_X_C=42.225e3, StC_Y_C=42.225e3,

@@ -1,4 +1,4 @@
-"""stc_tmdi.deck: reading every real deck, byte-exact writing, in-place edits, layouts, codes."""
+"""stc_tmdi.io.deck: reading every real deck, byte-exact writing, in-place edits, layouts, codes."""
 import importlib.util
 import re
 import shutil
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from stc_tmdi._registry import TYPES
-from stc_tmdi.deck import DeckKeyError, new_deck, read_deck, write_deck
+from stc_tmdi.io.deck import DeckKeyError, new_deck, read_deck, write_deck
 from stc_tmdi.errors import DeckError, StcWarning
 
 ROOT = Path(__file__).resolve().parents[1]

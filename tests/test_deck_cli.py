@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from stc_tmdi.cli import main
-from stc_tmdi.deck import new_deck, write_deck
+from stc_tmdi.io.deck import new_deck, write_deck
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared" / "decks"
@@ -73,9 +73,9 @@ def test_validate_real_decks_with_the_older_codes(capsys):
 
 
 def test_validate_and_run_on_a_namelist_say_convert_it_first(tmp_path, capsys):
-    from stc_tmdi.deck import read_deck
+    from stc_tmdi.io.deck import read_deck
     from stc_tmdi.errors import DeckError
-    from stc_tmdi.namelist import deck_to_namelist
+    from stc_tmdi.io.namelist import deck_to_namelist
     nml = tmp_path / "tmd.nml"
     deck_to_namelist(new_deck(StC_X_DOF=True, StC_X_M=10.0, StC_X_K=40.0), nml)
     hint = f"looks like a Fortran namelist; convert it first with stc-tmdi convert {nml} --to deck"

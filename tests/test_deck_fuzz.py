@@ -9,7 +9,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from stc_tmdi.deck import Deck, new_deck, read_deck, write_deck
+from stc_tmdi.io.deck import Deck, new_deck, read_deck, write_deck
 from stc_tmdi.errors import DeckError, StcWarning
 
 ROOT = Path(__file__).resolve().parents[1]

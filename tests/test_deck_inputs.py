@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from stc_tmdi.deck import read_deck
+from stc_tmdi.io.deck import read_deck
 from stc_tmdi.errors import StcWarning
 
 INPUTS = Path(__file__).resolve().parents[1] / "inputs"

@@ -1,4 +1,4 @@
-"""stc_tmdi.namelist and `stc-tmdi convert`: the Fortran namelist form round-trips every value,
+"""stc_tmdi.io.namelist and `stc-tmdi convert`: the Fortran namelist form round-trips every value,
 and a Fortran program reads it with a native NAMELIST read."""
 import shutil
 import subprocess
@@ -11,9 +11,9 @@ import pytest
 
 from stc_tmdi._registry import TYPES
 from stc_tmdi.cli import main
-from stc_tmdi.deck import new_deck, read_deck, write_deck
+from stc_tmdi.io.deck import new_deck, read_deck, write_deck
 from stc_tmdi.errors import DeckError, StcWarning
-from stc_tmdi.namelist import GROUP, deck_from_namelist, deck_to_namelist
+from stc_tmdi.io.namelist import GROUP, deck_from_namelist, deck_to_namelist
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared" / "decks"

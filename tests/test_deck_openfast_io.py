@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from stc_tmdi.deck import new_deck, read_deck, write_deck
-from stc_tmdi.deck_parse import _OLD_TO_CURRENT
+from stc_tmdi.io.deck import new_deck, read_deck, write_deck
+from stc_tmdi.io.deck_parse import _OLD_TO_CURRENT
 from stc_tmdi.errors import StcWarning
 
 FAST_reader = pytest.importorskip("openfast_io.FAST_reader", reason="openfast_io (a test dependency) is absent")

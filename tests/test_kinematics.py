@@ -1,4 +1,4 @@
-"""Prescribed kinematics (stc_tmdi.kinematics): exact derivatives, frames, mode shapes, seeds."""
+"""Prescribed kinematics (stc_tmdi.cases.kinematics): exact derivatives, frames, mode shapes, seeds."""
 import math
 from pathlib import Path
 
@@ -7,11 +7,11 @@ import pytest
 
 from stc_tmdi import Inputs
 from stc_tmdi.errors import StcError
-from stc_tmdi.kinematics import (BLADE_MODE_COEFFS, G, IEA15_HUB_RAD, IEA15_TIP_RAD, IEA15_TOWER_BS_HT,
+from stc_tmdi.cases.kinematics import (BLADE_MODE_COEFFS, G, IEA15_HUB_RAD, IEA15_TIP_RAD, IEA15_TOWER_BS_HT,
                                  IEA15_TOWER_HT, KIN_FIELDS, TOWER_MASS_DEN, TOWER_MODE_COEFFS,
                                  HarmonicSum, blade_case, mode_shape, read_elastodyn_values,
                                  rotation_chain, semisub_case, tower_case, wavenumber)
-from stc_tmdi.reference import half_step_times, simulate_network
+from stc_tmdi.analysis.reference import half_step_times, simulate_network
 
 DECKS = Path(__file__).resolve().parents[2] / "shared" / "decks" / "rosco-iea15"
 ED_MAIN = DECKS / "IEA-15-240-RWT-Monopile_ElastoDyn.dat"
@@ -320,7 +320,7 @@ def test_axis_samples_and_terminals_drive_the_reference():
 
 
 def test_write_motion_round_trip(tmp_path):
-    from stc_tmdi.motion import read_motion
+    from stc_tmdi.io.motion import read_motion
     kin = blade_case()
     t = np.arange(21) * 0.01
     path = tmp_path / "blade.csv"

@@ -6,7 +6,7 @@ import pytest
 
 from stc_tmdi import Inputs
 from stc_tmdi.errors import DeckError, StcError
-from stc_tmdi.motion import (dcm_to_euler, euler_rates, euler_to_dcm, generate_motion, jonswap,
+from stc_tmdi.io.motion import (dcm_to_euler, euler_rates, euler_to_dcm, generate_motion, jonswap,
                              kaimal, motion_help, node_columns, read_motion, write_motion)
 
 MOTION_FIELDS = ["disp_p", "vel_p", "acc_p", "orient_p", "omega_p", "alpha_p",

@@ -12,9 +12,9 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from stc_tmdi.channels import channel_data, channel_table
+from stc_tmdi.driver.channels import channel_data, channel_table
 from stc_tmdi.errors import StcError
-from stc_tmdi.outfile import OutWriter, read_out
+from stc_tmdi.io.outfile import OutWriter, read_out
 
 openfast_io = pytest.importorskip("openfast_io.FAST_output_reader")
 
@@ -357,7 +357,7 @@ def test_corrupt_binary_header_counts(tmp_path):
 
 def test_motion_help_states_the_fmax_limit_and_the_default_step():
     # motion.py's help belongs to the io area; its test sits here with the other io tests
-    from stc_tmdi.motion import generate_motion, motion_help
+    from stc_tmdi.io.motion import generate_motion, motion_help
     text = " ".join(motion_help().split())
     assert "capped at 1/(4 dt)" not in text
     assert "below the Nyquist frequency 1/(2 dt)" in text and "lowered to 1/(4 dt)" in text

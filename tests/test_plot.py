@@ -2,11 +2,11 @@
 import numpy as np
 import pytest
 
-from stc_tmdi.channels import channel_table
+from stc_tmdi.driver.channels import channel_table
 from stc_tmdi.cli import main
-from stc_tmdi.cli_plot import psd, select_channels
+from stc_tmdi.cli.plot import psd, select_channels
 from stc_tmdi.errors import StcError
-from stc_tmdi.outfile import OutWriter
+from stc_tmdi.io.outfile import OutWriter
 
 F0 = 0.18
 
@@ -109,7 +109,7 @@ def test_bad_image_type_or_dpi_is_a_one_line_error(outfile, tmp_path, capsys, ex
 
 
 def test_check_figure_accepts_the_agg_types(tmp_path):
-    from stc_tmdi.figure import check_figure
+    from stc_tmdi.cli.figure import check_figure
     for name in ("a.png", "a.PDF", "a.svg", "noext"):
         check_figure(tmp_path / name, dpi=120)
     with pytest.raises(StcError, match="--plot"):

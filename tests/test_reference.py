@@ -1,11 +1,11 @@
-"""The Eq. 25 reference model (stc_tmdi.reference): closed forms, energy, order, conventions."""
+"""The Eq. 25 reference model (stc_tmdi.analysis.reference): closed forms, energy, order, conventions."""
 import math
 
 import numpy as np
 import pytest
 
 from stc_tmdi.errors import StcError
-from stc_tmdi.reference import (half_step_times, read_reference_output, simulate_network,
+from stc_tmdi.analysis.reference import (half_step_times, read_reference_output, simulate_network,
                                 simulate_network_sampled, steady_state_harmonic,
                                 write_reference_input)
 

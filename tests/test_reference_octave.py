@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 
 import stc_tmdi
-from stc_tmdi.kinematics import semisub_case, tower_case
-from stc_tmdi.reference import (CSV_RESULTS, half_step_times, read_reference_output,
+from stc_tmdi.cases.kinematics import semisub_case, tower_case
+from stc_tmdi.analysis.reference import (CSV_RESULTS, half_step_times, read_reference_output,
                                 simulate_network_sampled, write_reference_input)
 
-M_FILE = Path(stc_tmdi.__file__).resolve().parent / "tmdi_reference.m"
+M_FILE = Path(stc_tmdi.__file__).resolve().parent / "analysis" / "tmdi_reference.m"
 OCTAVE = shutil.which("octave-cli")
 needs_octave = pytest.mark.skipif(OCTAVE is None, reason="octave-cli is not on PATH (Debian package octave)")
 

@@ -6,9 +6,9 @@ import pytest
 
 import stc_tmdi as st
 from stc_tmdi.cli import main
-from stc_tmdi.motion import generate_motion, write_motion
-from stc_tmdi.outfile import read_out
-from stc_tmdi.run import run_deck
+from stc_tmdi.io.motion import generate_motion, write_motion
+from stc_tmdi.io.outfile import read_out
+from stc_tmdi.driver.run import run_deck
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TOWER = os.path.join(ROOT, "inputs", "TMDI-Twr-FA-SS.dat")
@@ -88,7 +88,7 @@ def test_ctrl_c_keeps_what_was_written_with_a_complete_header(tmp_path, monkeypa
         return real(self, *a, **kw)
 
     monkeypatch.setattr(st.Model, "simulate", interrupted)
-    monkeypatch.setattr("stc_tmdi.run.CHUNK_STEPS", 1000)
+    monkeypatch.setattr("stc_tmdi.driver.run.CHUNK_STEPS", 1000)
     out = tmp_path / "cut.outb"
     rc = main(["run", TOWER, "--motion", "harmonic:f=0.18,ax=0.2", "--tmax", "60", "--dt", "0.01",
                "-o", str(out), "-q"])
@@ -141,7 +141,7 @@ def test_failure_during_the_run_marks_the_file_incomplete(tmp_path, monkeypatch)
         return real(self, *a, **kw)
 
     monkeypatch.setattr(st.Model, "simulate", failing)
-    monkeypatch.setattr("stc_tmdi.run.CHUNK_STEPS", 500)
+    monkeypatch.setattr("stc_tmdi.driver.run.CHUNK_STEPS", 500)
     out = tmp_path / "fail.out"
     with pytest.raises(st.StcError, match="simulated failure"):
         run_deck(TOWER, "harmonic:f=0.18,ax=0.2", tmax=20.0, dt=0.01, out=str(out), quiet=True)

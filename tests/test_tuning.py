@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from stc_tmdi import tuning as T
+from stc_tmdi.analysis import tuning as T
 from stc_tmdi.errors import StcError, StcWarning
 
 M, F1, ZETA1, PHI = 3222e3, 0.179, 0.01, 0.625       # Section 4.2 (phi1(0.8 H) inferred)

@@ -5,7 +5,7 @@ import re
 
 import pytest
 
-from stc_tmdi import tuning as T
+from stc_tmdi.analysis import tuning as T
 from stc_tmdi.cli import main
 
 BASE = ["tune", "--mu", "1e-4", "--beta", "0.1", "--phi", "0.625", "--f1", "0.179",
@@ -100,7 +100,7 @@ def test_mode_shape_and_chi(capsys):
     assert main(["tune", "--mu", "1e-4", "--beta", "0.1", "--mode-shape", ED, "--chi", "115.5",
                  "--json"]) == 0
     row = json.loads(capsys.readouterr().out)
-    from stc_tmdi.modeshape import load
+    from stc_tmdi.analysis.modeshape import load
     shape = load(ED)
     assert row["phi"] == pytest.approx(shape(115.5)) and row["span"] == pytest.approx(shape.top - 115.5)
     assert main(["tune", "--mu", "1e-4", "--beta", "0.1", "--mode-shape", ED, "--chi-range",
@@ -124,7 +124,7 @@ def test_plot_writes_a_png(tmp_path, capsys):
 
 
 def test_write_deck(tmp_path, capsys):
-    deck = pytest.importorskip("stc_tmdi.deck")
+    deck = pytest.importorskip("stc_tmdi.io.deck")
     out = tmp_path / "tmdi.dat"
     assert main(BASE + ["--write-deck", str(out), "--span", "28.9", "--json"]) == 0
     row = json.loads(capsys.readouterr().out)
@@ -143,7 +143,7 @@ def test_write_deck(tmp_path, capsys):
 
 
 def test_write_deck_tmd_and_errors(tmp_path, capsys):
-    deck = pytest.importorskip("stc_tmdi.deck")
+    deck = pytest.importorskip("stc_tmdi.io.deck")
     out = tmp_path / "tmd.dat"
     assert main(["tune", "--mu", "0.01", "--f1", "0.179", "--mass", "3222e3", "--write-deck", str(out),
                  "--axes", "x"]) == 0
@@ -169,7 +169,7 @@ def test_unsupported_plot_type_is_refused_before_tuning(tmp_path, capsys, opt):
 
 
 def test_write_deck_over_its_template_is_refused(tmp_path, capsys):
-    pytest.importorskip("stc_tmdi.deck")
+    pytest.importorskip("stc_tmdi.io.deck")
     tpl = tmp_path / "tpl.dat"
     assert main(["tune", "--mu", "0.01", "--f1", "0.179", "--mass", "3222e3",
                  "--write-deck", str(tpl)]) == 0

@@ -7,8 +7,8 @@ import warnings
 import numpy as np
 import pytest
 
-from stc_tmdi import modeshape as MS
-from stc_tmdi import tuning as T
+from stc_tmdi.analysis import modeshape as MS
+from stc_tmdi.analysis import tuning as T
 from stc_tmdi.errors import DeckError, StcError, StcWarning
 
 HERE = os.path.dirname(os.path.abspath(__file__))

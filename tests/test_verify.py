@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from stc_tmdi import verify as v
+from stc_tmdi.analysis import verify as v
 from stc_tmdi.cli import main
 
 

@@ -6,9 +6,9 @@ true.  Ctrl-C stops cleanly: what was written stays readable, its header marked 
 """
 import sys
 
-from .motion import motion_help
-from .run import run_deck
-from .summary import device_name
+from ..io.motion import motion_help
+from ..driver.run import run_deck
+from ..driver.summary import device_name
 
 HELP = "run a deck on a prescribed motion; writes .out/.outb, .sum (and .ech)"
 

@@ -5,7 +5,7 @@ handed to the C core without a copy; stc_tmdi.core checks every size against cff
 """
 import numpy as np
 
-from ._registry import PARAMS, TYPES
+from .._registry import PARAMS, TYPES
 
 _SCALAR = {"LOGICAL": np.int32, "IntKi": np.int32, "ReKi": np.float64, "DbKi": np.float64,
            "R8Ki": np.float64}

@@ -8,9 +8,9 @@ import warnings
 
 import numpy as np
 
-from ._core import ffi, lib
-from ._registry import TYPES
-from .errors import StcError, StcWarning
+from .._core import ffi, lib
+from .._registry import TYPES
+from ..errors import StcError, StcWarning
 from .structs import MAX_POINTS, dtype
 
 MSG_LEN = lib.STC_MSG_LEN

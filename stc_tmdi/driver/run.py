@@ -13,12 +13,12 @@ import warnings
 import numpy as np
 
 from .channels import PREFIX, channel_data, channel_table
-from .deck import read_deck
-from .errors import StcError, StcWarning
-from .inputs import Inputs
-from .model import Model, SimResult
-from .motion import generate_motion, read_motion
-from .outfile import OutWriter
+from ..io.deck import read_deck
+from ..errors import StcError, StcWarning
+from ..core.inputs import Inputs
+from ..core.model import Model, SimResult
+from ..io.motion import generate_motion, read_motion
+from ..io.outfile import OutWriter
 from .summary import write_echo, write_summary
 
 CHUNK_STEPS = 20000  # about 20 ms of C per chunk: the granularity of progress and Ctrl-C

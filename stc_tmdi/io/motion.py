@@ -78,8 +78,8 @@ import re
 
 import numpy as np
 
-from .errors import DeckError, StcError
-from .inputs import Inputs
+from ..errors import DeckError, StcError
+from ..core.inputs import Inputs
 
 AXES = "xyz"
 _NODE_FIELDS = {  # column group -> (Inputs field stem, canonical units)

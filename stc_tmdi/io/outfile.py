@@ -43,7 +43,7 @@ import warnings
 
 import numpy as np
 
-from .errors import StcError, StcWarning
+from ..errors import StcError, StcWarning
 
 FILEID_WITH_TIME = 1
 FILEID_WITHOUT_TIME = 2
@@ -58,7 +58,7 @@ _ROWS_PER_CHUNK = 65536      # rows per block when packing FileID 4
 
 def _version():
     try:
-        from . import __version__
+        from .. import __version__
         return __version__
     except ImportError:  # pragma: no cover
         return "?"

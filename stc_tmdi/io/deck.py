@@ -25,14 +25,14 @@ import warnings
 
 import numpy as np
 
-from ._registry import TYPES
+from .._registry import TYPES
 from .deck_parse import (CMODES, DOF_MODES, KINDS, MAX_POINTS, TMDI_FIELDS, _ALIASES, _B_FIELDS, _CURRENT_CODES,
                          _CURRENT_LIST, _EXPECTED_CODES, _EXTRA_FILE_DESC, _INT32, _LAYOUT, _LAYOUTS, _OLD_LIST,
                          _OLD_TO_CURRENT, _PATH_LEN, _PRELD_LEN, _REGISTRY_TO_DECK, _T_FIELDS, _TMDI_DESC,
                          _TRAILING_HEADER, _body, _eol, _fmt_bool, _fmt_real, _format_like, _Parser, _place,
                          _row_numbers, _significant, _tokens, _unquote)
 from .deck_template import TEMPLATE as _TEMPLATE
-from .errors import DeckError, StcError, StcWarning
+from ..errors import DeckError, StcError, StcWarning
 
 __all__ = ["Deck", "DeckKeyError", "read_deck", "write_deck", "new_deck", "DOF_MODES", "CMODES", "TMDI_FIELDS"]
 
@@ -578,7 +578,7 @@ def _validate(deck):
     """The rules of stc-notes.md, checked by the C core; errors at the line of their field."""
     global _core_missing_warned
     try:
-        core = importlib.import_module("stc_tmdi.core")
+        core = importlib.import_module("stc_tmdi.core.binding")
     except ImportError:
         if not _core_missing_warned:
             _core_missing_warned = True

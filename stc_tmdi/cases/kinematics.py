@@ -29,9 +29,9 @@ import math
 
 import numpy as np
 
-from .errors import StcError
-from .inputs import Inputs
-from .motion import jonswap, kaimal
+from ..errors import StcError
+from ..core.inputs import Inputs
+from ..io.motion import jonswap, kaimal
 
 G = 9.80665
 GRAVITY = np.array([0.0, 0.0, -G])
@@ -446,7 +446,7 @@ class Kinematics:
     def write_motion(self, path, times, **kwargs):
         """Write the motion at ``times`` as a motion file (``stc_tmdi.motion.write_motion``):
         the file ``stc-tmdi run --motion`` reads."""
-        from .motion import write_motion
+        from ..io.motion import write_motion
         t = _times(times)
         kwargs.setdefault("description", self.description.splitlines()[0])
         write_motion(path, t, self.inputs(t), **kwargs)

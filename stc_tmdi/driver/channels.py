@@ -26,7 +26,7 @@ The moment at T is zero by Eq. 24 (force only), so it has no channel.
 """
 import numpy as np
 
-from .errors import StcError
+from ..errors import StcError
 
 PREFIX = {"nacelle": "NStC", "tower": "TStC", "blade": "BStC", "platform": "SStC"}
 _STATE = [("XQ", "m", 0), ("XQD", "m/s", 1), ("YQ", "m", 2), ("YQD", "m/s", 3), ("ZQ", "m", 4), ("ZQD", "m/s", 5)]

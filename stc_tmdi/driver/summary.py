@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from . import __version__
+from .. import __version__
 
 AXES = "XYZ"
 DEVICES = {0: "no StC", 1: "TMD", 2: "omni-directional XY TMD", 3: "omni-directional XYZ TMD",

@@ -11,8 +11,8 @@ import re
 
 import numpy as np
 
-from ._registry import PARAMS
-from .errors import DeckError
+from .._registry import PARAMS
+from ..errors import DeckError
 
 MAX_POINTS = PARAMS["STC_MAX_POINTS"]
 _PRELD_LEN = 63            # CHARACTER(64) in the registry, one byte for the C terminator

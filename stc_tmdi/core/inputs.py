@@ -9,7 +9,7 @@ the fields a study really prescribes.
 """
 import numpy as np
 
-from .errors import StcError
+from ..errors import StcError
 from .structs import dtype
 
 # name -> (node or None, C field, shape per point, units, what it is)

@@ -25,10 +25,10 @@ import os
 import f90nml
 import numpy as np
 
-from ._registry import TYPES
+from .._registry import TYPES
 from .deck import Deck, new_deck
 from .deck_parse import _ALIASES, _parse_real
-from .errors import DeckError, StcError
+from ..errors import DeckError, StcError
 
 GROUP = "stc_input"
 

@@ -7,7 +7,7 @@ PNG figures like the paper's Figs. 5-7, verify_errors.csv and verify_errors.md i
 Exits 1 when a tolerance fails: NRMSE <= 1e-6 without rotations, a discrepancy shrinking at
 least 10 times when dt halves, NRMSE <= 1e-3 (tower, columns) and 1e-2 (blades) with rotations.
 """
-from .verify import CASES, verify
+from ..analysis.verify import CASES, verify
 
 HELP = "compare inerter forces with the Eq. 25 reference model (paper Section 3)"
 

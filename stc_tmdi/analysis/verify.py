@@ -23,13 +23,15 @@ import time
 
 import numpy as np
 
-from . import kinematics, reference
-from .deck import read_deck
-from .errors import StcError
-from .inputs import Inputs
-from .model import Model
+from ..cases import kinematics
 
-INPUTS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "inputs")
+from . import reference
+from ..io.deck import read_deck
+from ..errors import StcError
+from ..core.inputs import Inputs
+from ..core.model import Model
+
+INPUTS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "inputs")
 
 
 def deck_path(name):

@@ -5,9 +5,9 @@ replaced without ``--force``.  A namelist must give every deck field, unless ``-
 is given: then the fields it leaves out keep the template's values."""
 import os
 
-from .deck import read_deck, write_deck
-from .errors import DeckError
-from .namelist import deck_from_namelist, deck_to_namelist
+from ..io.deck import read_deck, write_deck
+from ..errors import DeckError
+from ..io.namelist import deck_from_namelist, deck_to_namelist
 
 HELP = "convert a deck to a Fortran namelist (f90nml) or back"
 

@@ -6,7 +6,7 @@ and then raises ValueError or MemoryError: check both up front and say which opt
 import math
 import os
 
-from .errors import StcError
+from ..errors import StcError
 
 DPI_RANGE = (10, 1200)          # dots per inch: below 10 nothing is legible, above 1200 the
                                 # Agg buffer of a multi-panel figure runs to gigabytes

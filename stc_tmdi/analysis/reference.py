@@ -23,7 +23,7 @@ half steps (length 2 n - 1 for n grid times), e.g. from a motion file.
 """
 import numpy as np
 
-from .errors import StcError
+from ..errors import StcError
 
 UNIFORM_TOL = 1e-9   # max |dt_i - dt| / dt accepted for a "uniform" time grid
 

@@ -11,9 +11,9 @@ import os
 
 import numpy as np
 
-from .errors import StcError
+from ..errors import StcError
 from .figure import check_figure
-from .outfile import read_out
+from ..io.outfile import read_out
 
 HELP = "plot channels of a .out/.outb file: time histories or (--psd) spectra, to a PNG"
 

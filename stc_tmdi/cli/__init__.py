@@ -1,4 +1,4 @@
-"""The `stc-tmdi` command: one subcommand per module stc_tmdi/cli_<name>.py.
+"""The `stc-tmdi` command: one subcommand per module stc_tmdi/cli/<name>.py.
 
 Each subcommand module defines HELP (one line), ``add_arguments(parser)`` and ``run(args) -> int``
 (the exit status).  Errors of stc_tmdi (StcError, DeckError) print as one clear line, exit 2.
@@ -8,16 +8,16 @@ import importlib
 import sys
 import warnings
 
-from .errors import StcError
+from ..errors import StcError
 
 SUBCOMMANDS = ["validate", "run", "verify", "tune", "convert", "plot"]
 
 
 def _load(name):
     try:
-        return importlib.import_module(f"stc_tmdi.cli_{name}")
+        return importlib.import_module(f"stc_tmdi.cli.{name}")
     except ModuleNotFoundError as exc:
-        if exc.name == f"stc_tmdi.cli_{name}":
+        if exc.name == f"stc_tmdi.cli.{name}":
             return None
         raise
 
@@ -65,6 +65,3 @@ def main(argv=None):
     finally:
         warnings.showwarning = show
 
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -5,9 +5,9 @@ import math
 import sys
 import warnings
 
-from .deck import DOF_MODES, read_deck
-from .errors import StcError
-from .summary import omega_zeta
+from ..io.deck import DOF_MODES, read_deck
+from ..errors import StcError
+from ..driver.summary import omega_zeta
 
 HELP = "check StC decks and summarise each in one line"
 

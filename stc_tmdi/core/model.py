@@ -7,9 +7,9 @@ layout (C-contiguous, float64).
 
 import numpy as np
 
-from . import core
-from ._core import ffi, lib
-from .errors import StcError
+from . import binding as core
+from .._core import ffi, lib
+from ..errors import StcError
 from .inputs import Inputs
 from .structs import MAX_POINTS, dtype
 

@@ -21,7 +21,7 @@ import warnings
 
 import numpy as np
 
-from .errors import StcError, StcWarning
+from ..errors import StcError, StcWarning
 from .figure import check_figure
 
 HELP = "optimal TMD/TMDI stiffness and damping for a structure's first mode (paper Sec. 4.2)"
@@ -99,7 +99,7 @@ def _rows(args):
 
 
 def _tune_all(args):
-    from . import tuning
+    from ..analysis import tuning
     if args.f1 is not None and not args.f1 > 0:
         raise StcError(f"--f1 must be > 0 Hz, got {args.f1:g}", field="f1")
     if args.mass is not None and not args.mass > 0:
@@ -108,7 +108,7 @@ def _tune_all(args):
     if args.mode_shape:
         if args.phi is not None:
             raise StcError("give --phi or --mode-shape, not both", field="phi")
-        from . import modeshape
+        from ..analysis import modeshape
         shape = modeshape.load(args.mode_shape, mode=args.mode)
     elif args.chi is not None or args.chi_range is not None:
         raise StcError("--chi and --chi-range need --mode-shape", field="chi")
@@ -211,7 +211,7 @@ def _write_deck(args, results):
             values.update({f"StC_{a}_M": r.m, f"StC_{a}_K": r.k, f"StC_{a}_C": r.c,
                            f"StC_{a}_b": r.b})
     try:
-        from . import deck as deckmod                        # the decks helper's writer, lazily
+        from ..io import deck as deckmod                        # the decks helper's writer, lazily
     except ImportError as exc:
         raise StcError(f"--write-deck needs stc_tmdi.deck, which is not available: {exc}") from None
     deck = deckmod.new_deck(template=args.template, **values)
@@ -223,7 +223,7 @@ def _plot(args, results):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from . import tuning
+    from ..analysis import tuning
     lo, hi = _pair(args.g_range, "g-range")
     if not 0 <= lo < hi:
         raise StcError(f"--g-range must have 0 <= LO < HI, got {args.g_range!r}", field="g-range")

@@ -76,7 +76,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import StcError, StcWarning
+from ..errors import StcError, StcWarning
 
 __all__ = [
     "BOUNDS", "G_CUT", "TuningResult", "PatternSearchResult", "ratios", "dimensional", "frf",

@@ -20,7 +20,7 @@ import re
 
 import numpy as np
 
-from .errors import DeckError, StcError
+from ..errors import DeckError, StcError
 
 __all__ = ["ModeShape", "polynomial", "read_elastodyn_tower", "read_elastodyn",
            "from_elastodyn", "from_table", "read_table", "load", "mac", "MODES"]

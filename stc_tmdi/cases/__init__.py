@@ -1,0 +1,1 @@
+"""The verification kinematics of the paper (Section 3): tower, blade and semi-submersible."""

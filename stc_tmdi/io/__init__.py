@@ -1,0 +1,1 @@
+"""Files: StC decks (read, model, write), namelists, motion files, OpenFAST .out/.outb, ElastoDyn."""

@@ -1,0 +1,1 @@
+"""Signals: spectra (Kaimal, JONSWAP), sums of sinusoids, rotation chains, motion generators."""
