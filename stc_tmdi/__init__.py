@@ -7,6 +7,7 @@
 ``st.run``.
 """
 import importlib
+import types
 
 from .errors import DeckError, StcError, StcWarning
 from .core.inputs import FIELDS as INPUT_FIELDS, Inputs
@@ -20,15 +21,34 @@ __all__ = ["DeckError", "StcError", "StcWarning", "INPUT_FIELDS", "Inputs", "val
            "Outputs", "SimResult", "Deck", "new_deck", "read_deck", "write_deck", "deck_from_namelist",
            "deck_to_namelist", "__version__"]
 
-# The tools' names of the flat layout -> their modules (loaded on first use).
+# The tools' names of the flat layout -> the modules that hold them now (loaded on first use).
+# A name with several modules is a namespace of their public names (st.motion: the motion files
+# and the generators; st.kinematics: the cases and the signals and ElastoDyn shapes they use).
 _LAZY = {
-    "reference": ".analysis.reference", "kinematics": ".cases.kinematics", "tuning": ".analysis.tuning",
-    "modeshape": ".analysis.modeshape", "motion": ".io.motion", "channels": ".driver.channels",
-    "outfile": ".io.outfile", "run": ".driver.run", "verify": ".analysis.verify",
+    "reference": (".analysis.reference",), "tuning": (".analysis.tuning",),
+    "modeshape": (".analysis.modeshape",), "verify": (".analysis.verify",),
+    "channels": (".driver.channels",), "run": (".driver.run",), "outfile": (".io.outfile",),
+    "motion": (".io.motion", ".signals.rotations", ".signals.spectra", ".signals.generators",
+               ".signals.spec"),
+    "kinematics": (".cases", ".signals.harmonic", ".signals.rotations", ".signals.spectra",
+                   ".io.elastodyn"),
 }
+
+
+def _namespace(name, paths):
+    mods = [importlib.import_module(p, __name__) for p in paths]
+    if len(mods) == 1:
+        return mods[0]
+    ns = types.ModuleType(f"{__name__}.{name}", f"stc_tmdi.{name}: the public names of " + ", ".join(
+        m.__name__ for m in mods))
+    for m in reversed(mods):      # the first module wins a name both define
+        ns.__dict__.update({k: v for k, v in vars(m).items() if not k.startswith("_")})
+    return ns
 
 
 def __getattr__(name):
     if name in _LAZY:
-        return importlib.import_module(_LAZY[name], __name__)
+        value = _namespace(name, _LAZY[name])
+        globals()[name] = value   # built once
+        return value
     raise AttributeError(f"module 'stc_tmdi' has no attribute {name!r}")

@@ -8,7 +8,7 @@ import numpy as np
 
 import stc_tmdi as st
 from stc_tmdi.cli import main
-from stc_tmdi.io.motion import generate_motion
+from stc_tmdi.signals.spec import generate_motion
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECK = os.path.join(ROOT, "inputs", "TMDI-Twr-FA-SS.dat")

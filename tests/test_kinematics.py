@@ -7,10 +7,14 @@ import pytest
 
 from stc_tmdi import Inputs
 from stc_tmdi.errors import StcError
-from stc_tmdi.cases.kinematics import (BLADE_MODE_COEFFS, G, IEA15_HUB_RAD, IEA15_TIP_RAD, IEA15_TOWER_BS_HT,
-                                 IEA15_TOWER_HT, KIN_FIELDS, TOWER_MASS_DEN, TOWER_MODE_COEFFS,
-                                 HarmonicSum, blade_case, mode_shape, read_elastodyn_values,
-                                 rotation_chain, semisub_case, tower_case, wavenumber)
+from stc_tmdi.cases import (BLADE_MODE_COEFFS, IEA15_HUB_RAD, IEA15_TIP_RAD, IEA15_TOWER_BS_HT,
+                            IEA15_TOWER_HT, KIN_FIELDS, TOWER_MASS_DEN, TOWER_MODE_COEFFS,
+                            blade_case, semisub_case, tower_case)
+from stc_tmdi.constants import G
+from stc_tmdi.io.elastodyn import read_elastodyn_values, shape_polynomial as mode_shape
+from stc_tmdi.signals.harmonic import HarmonicSum
+from stc_tmdi.signals.rotations import rotation_chain
+from stc_tmdi.signals.spectra import wavenumber
 from stc_tmdi.analysis.reference import half_step_times, simulate_network
 
 DECKS = Path(__file__).resolve().parents[2] / "shared" / "decks" / "rosco-iea15"

@@ -6,8 +6,10 @@ import pytest
 
 from stc_tmdi import Inputs
 from stc_tmdi.errors import DeckError, StcError
-from stc_tmdi.io.motion import (dcm_to_euler, euler_rates, euler_to_dcm, generate_motion, jonswap,
-                             kaimal, motion_help, node_columns, read_motion, write_motion)
+from stc_tmdi.io.motion import node_columns, read_motion, write_motion
+from stc_tmdi.signals.rotations import dcm_to_euler, euler_rates, euler_to_dcm
+from stc_tmdi.signals.spec import generate_motion, motion_help
+from stc_tmdi.signals.spectra import jonswap, kaimal
 
 MOTION_FIELDS = ["disp_p", "vel_p", "acc_p", "orient_p", "omega_p", "alpha_p",
                  "disp_t", "vel_t", "acc_t", "orient_t", "omega_t", "alpha_t"]

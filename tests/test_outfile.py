@@ -357,7 +357,7 @@ def test_corrupt_binary_header_counts(tmp_path):
 
 def test_motion_help_states_the_fmax_limit_and_the_default_step():
     # motion.py's help belongs to the io area; its test sits here with the other io tests
-    from stc_tmdi.io.motion import generate_motion, motion_help
+    from stc_tmdi.signals.spec import generate_motion, motion_help
     text = " ".join(motion_help().split())
     assert "capped at 1/(4 dt)" not in text
     assert "below the Nyquist frequency 1/(2 dt)" in text and "lowered to 1/(4 dt)" in text

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import stc_tmdi
-from stc_tmdi.cases.kinematics import semisub_case, tower_case
+from stc_tmdi.cases import semisub_case, tower_case
 from stc_tmdi.analysis.reference import (CSV_RESULTS, half_step_times, read_reference_output,
                                 simulate_network_sampled, write_reference_input)
 

@@ -6,7 +6,8 @@ import pytest
 
 import stc_tmdi as st
 from stc_tmdi.cli import main
-from stc_tmdi.io.motion import generate_motion, write_motion
+from stc_tmdi.io.motion import write_motion
+from stc_tmdi.signals.spec import generate_motion
 from stc_tmdi.io.outfile import read_out
 from stc_tmdi.driver.run import run_deck
 

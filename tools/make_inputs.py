@@ -8,7 +8,7 @@
 """
 import os
 
-from stc_tmdi import kinematics
+from stc_tmdi import cases as kinematics
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DT = 0.02

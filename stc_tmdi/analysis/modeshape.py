@@ -16,17 +16,15 @@ Heights are those of the source (m for ElastoDyn and tables with heights in m; t
 of the tower, 0..1, for a tower file read without its main file).  `mac` is Eq. 26.
 """
 import os
-import re
 
 import numpy as np
 
 from ..errors import DeckError, StcError
+from ..io.elastodyn import (MODES, fortran_number, is_main_file, is_tower_file, read_elastodyn,  # noqa: F401
+                            read_elastodyn_tower, shape_polynomial)
 
 __all__ = ["ModeShape", "polynomial", "read_elastodyn_tower", "read_elastodyn",
            "from_elastodyn", "from_table", "read_table", "load", "mac", "MODES"]
-
-MODES = {"FA1": "TwFAM1Sh", "FA2": "TwFAM2Sh", "SS1": "TwSSM1Sh", "SS2": "TwSSM2Sh"}
-
 
 class ModeShape:
     """A mode shape phi(z) on heights base <= z <= top, with phi(top) = 1.
@@ -89,95 +87,12 @@ def polynomial(coeffs, *, base=0.0, top=1.0, normalise=True, source="", label=""
             raise StcError("mode-shape coefficients sum to zero: cannot normalise to 1 at the top",
                            field="mode_shape")
         c = c / total
-    powers = np.arange(2, 2 + c.size)
     span = float(top) - float(base)
 
     def func(z):
-        x = (np.asarray(z, dtype=float) - base) / span
-        return np.sum(c * x[..., None] ** powers, axis=-1)
+        return shape_polynomial(c, (np.asarray(z, dtype=float) - base) / span)
 
     return ModeShape(func, base, top, source=source, label=label)
-
-
-def _number(text):
-    return float(text.replace("D", "E").replace("d", "e"))
-
-
-def _scan(path, names):
-    """Values of ``VALUE NAME - description`` lines for the given names: {name: (text, line)}."""
-    try:
-        with open(path, encoding="utf-8", errors="replace") as fh:
-            lines = fh.read().splitlines()
-    except OSError as exc:
-        raise DeckError(path, None, "", f"cannot read: {exc.strerror or exc}") from None
-    found = {}
-    for i, line in enumerate(lines, 1):
-        m = re.match(r'\s*("[^"]*"|\'[^\']*\'|\S+)\s+(\S+)', line)
-        if m and m.group(2) in names and m.group(2) not in found:
-            found[m.group(2)] = (m.group(1).strip("\"'"), i)
-    return found
-
-
-def read_elastodyn_tower(path):
-    """The mode-shape coefficients of an ElastoDyn tower file.
-
-    Returns {"FA1": array of 5 (x^2..x^6), "FA2": ..., "SS1": ..., "SS2": ...} for the modes present;
-    DeckError when a mode is incomplete or a value is not a number, or no mode is found.
-    """
-    want = {f"{stem}({i})": (mode, i) for mode, stem in MODES.items() for i in range(2, 7)}
-    found = _scan(path, set(want))
-    out = {}
-    for mode, stem in MODES.items():
-        names = [f"{stem}({i})" for i in range(2, 7)]
-        have = [n for n in names if n in found]
-        if not have:
-            continue
-        if len(have) != len(names):
-            missing = [n for n in names if n not in found]
-            raise DeckError(path, None, missing[0], "missing mode-shape coefficient",
-                            expected=f"all of {names[0]} .. {names[-1]}")
-        vals = []
-        for n in names:
-            text, line = found[n]
-            try:
-                vals.append(_number(text))
-            except ValueError:
-                raise DeckError(path, line, n, f"not a number: {text!r}", expected="a real") from None
-        out[mode] = np.array(vals)
-    if not out:
-        raise DeckError(path, None, "TwFAM1Sh(2)", "no tower mode-shape coefficients found",
-                        expected="an ElastoDyn tower file")
-    return out
-
-
-def read_elastodyn(path):
-    """TowerHt, TowerBsHt (m) and the tower file (path resolved, or None) of an ElastoDyn main file.
-
-    The tower file is taken relative to the main file's folder, as ElastoDyn does; when it is
-    not there, a file of the same name next to the main file is used (decks copied flat).
-    """
-    found = _scan(path, {"TowerHt", "TowerBsHt", "TwrFile"})
-    out = {}
-    for name in ("TowerHt", "TowerBsHt"):
-        if name not in found:
-            raise DeckError(path, None, name, "missing", expected="an ElastoDyn main input file")
-        text, line = found[name]
-        try:
-            out[name] = _number(text)
-        except ValueError:
-            raise DeckError(path, line, name, f"not a number: {text!r}", expected="a real (m)") from None
-    if out["TowerHt"] <= out["TowerBsHt"]:
-        raise DeckError(path, found["TowerHt"][1], "TowerHt",
-                        f"{out['TowerHt']:g} is not above TowerBsHt = {out['TowerBsHt']:g}")
-    out["TwrFile"] = None
-    if "TwrFile" in found:
-        here = os.path.dirname(os.path.abspath(path))
-        rel = found["TwrFile"][0].replace("\\", "/")
-        for cand in (os.path.join(here, rel), os.path.join(here, os.path.basename(rel))):
-            if os.path.isfile(cand):
-                out["TwrFile"] = os.path.normpath(cand)
-                break
-    return out
 
 
 def from_elastodyn(path, *, tower_file=None, mode="FA1"):
@@ -190,7 +105,7 @@ def from_elastodyn(path, *, tower_file=None, mode="FA1"):
     mode = str(mode).upper()
     if mode not in MODES:
         raise StcError(f"mode must be one of {', '.join(MODES)}, got {mode!r}", field="mode")
-    if _is_tower_file(path):
+    if is_tower_file(path):
         tower_file, base, top = path, 0.0, 1.0
     else:
         main = read_elastodyn(path)
@@ -203,10 +118,6 @@ def from_elastodyn(path, *, tower_file=None, mode="FA1"):
     if mode not in coeffs:
         raise DeckError(tower_file, None, f"{MODES[mode]}(2)", f"mode {mode} not in the file")
     return polynomial(coeffs[mode], base=base, top=top, source=str(tower_file), label=mode)
-
-
-def _is_tower_file(path):
-    return bool(_scan(path, {"TwFAM1Sh(2)", "TwSSM1Sh(2)"}))
 
 
 # ----------------------------------------------------------------------------- tables
@@ -250,7 +161,7 @@ def read_table(path, *, label="table"):
                 if not parts or parts[0].startswith("#"):
                     continue
                 try:
-                    rows.append((_number(parts[0]), _number(parts[1])))
+                    rows.append((fortran_number(parts[0]), fortran_number(parts[1])))
                 except (ValueError, IndexError):
                     if rows:
                         raise DeckError(path, None, "", f"not two numbers: {line.strip()!r}",
@@ -277,7 +188,7 @@ def load(paths, *, mode="FA1"):
         if not os.path.isfile(p):
             raise DeckError(p, None, "", "no such file")
     if len(paths) == 2:
-        towers = [p for p in paths if _is_tower_file(p)]
+        towers = [p for p in paths if is_tower_file(p)]
         mains = [p for p in paths if p not in towers]
         if len(towers) != 1 or len(mains) != 1:
             raise StcError(f"two mode-shape files must be an ElastoDyn main file and its tower "
@@ -286,7 +197,7 @@ def load(paths, *, mode="FA1"):
     if len(paths) != 1:
         raise StcError(f"give one or two mode-shape files, got {len(paths)}", field="mode_shape")
     path = paths[0]
-    if _is_tower_file(path) or _scan(path, {"TowerHt"}):
+    if is_tower_file(path) or is_main_file(path):
         return from_elastodyn(path, mode=mode)
     return read_table(path)
 

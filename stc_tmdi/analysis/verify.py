@@ -23,35 +23,25 @@ import time
 
 import numpy as np
 
-from ..cases import kinematics
+from ..cases import blade_case, semisub_case, tower_case
 
 from . import reference
 from ..io.deck import read_deck
+from .._paths import data_file
 from ..errors import StcError
 from ..core.inputs import Inputs
 from ..core.model import Model
 
-INPUTS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "inputs")
-
-
-def deck_path(name):
-    """A case deck from the checkout's inputs/ (or ./inputs when the package is installed)."""
-    for folder in (INPUTS, os.path.join(os.getcwd(), "inputs")):
-        path = os.path.join(folder, name)
-        if os.path.exists(path):
-            return path
-    raise StcError(f"verify: the case deck inputs/{name} is not here; run from the stc_tmdi "
-                   "source folder (the decks live in its inputs/)")
 WINDOWS = (("transient", 0.0, 5.0), ("transition", 5.0, 20.0), ("steady", 20.0, None))
 AXES = "xyz"
 
 # name -> deck, kinematics, points of the kinematics, axes, duration (s), dt (s), tolerance with rotations
 CASES = {
-    "tower": dict(deck="TMDI-Twr-FA-SS.dat", make=kinematics.tower_case, points=(0,), axes=(0, 1),
+    "tower": dict(deck="TMDI-Twr-FA-SS.dat", make=tower_case, points=(0,), axes=(0, 1),
                   labels=("FA", "SS"), duration=500.0, dt=5e-4, tol_rot=1e-3),
-    "blade": dict(deck="TMDI-Bld-Flap-Edge.dat", make=kinematics.blade_case, points=(0, 1, 2),
+    "blade": dict(deck="TMDI-Bld-Flap-Edge.dat", make=blade_case, points=(0, 1, 2),
                   axes=(0, 1), labels=("flap", "edge"), duration=100.0, dt=5e-4, tol_rot=1e-2),
-    "semisub": dict(deck="TMDI-Sub-Heave-Col1.dat", make=kinematics.semisub_case, points=(0,),
+    "semisub": dict(deck="TMDI-Sub-Heave-Col1.dat", make=semisub_case, points=(0,),
                     axes=(2,), labels=("heave",), duration=500.0, dt=1e-4, tol_rot=1e-3,
                     rot_note="heave only: the column kinematics have no rotations"),
 }
@@ -152,7 +142,7 @@ def run_case(name, *, duration=None, dt=None, seed=0, rotations=True, halving=Tr
     check_run(duration=duration, seed=seed)
     duration = case["duration"] if duration is None else float(duration)
     dt = case["dt"] if dt is None else float(dt)
-    deck = read_deck(deck_path(case["deck"]))
+    deck = read_deck(data_file(case["deck"]))
     rows, histories = [], {}
     plan = [(False, dt)] + ([(True, dt)] if rotations else [])
     if halving:

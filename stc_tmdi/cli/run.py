@@ -6,7 +6,7 @@ true.  Ctrl-C stops cleanly: what was written stays readable, its header marked 
 """
 import sys
 
-from ..io.motion import motion_help
+from ..signals.spec import motion_help
 from ..driver.run import run_deck
 from ..driver.summary import device_name
 

@@ -17,7 +17,8 @@ from ..io.deck import read_deck
 from ..errors import StcError, StcWarning
 from ..core.inputs import Inputs
 from ..core.model import Model, SimResult
-from ..io.motion import generate_motion, read_motion
+from ..io.motion import read_motion
+from ..signals.spec import generate_motion
 from ..io.outfile import OutWriter
 from .summary import write_echo, write_summary
 
