@@ -24,6 +24,7 @@ half steps (length 2 n - 1 for n grid times), e.g. from a motion file.
 import numpy as np
 
 from ..errors import StcError
+from .._checks import real
 
 UNIFORM_TOL = 1e-9   # max |dt_i - dt| / dt accepted for a "uniform" time grid
 
@@ -54,13 +55,7 @@ def half_step_times(t):
 
 
 def _param(name, value, minimum=0.0):
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise StcError(f"reference: {name} must be a number, got {value!r}") from None
-    if not np.isfinite(v) or v < minimum:
-        raise StcError(f"reference: {name} must be finite and >= {minimum:g}, got {value!r}")
-    return v
+    return real(name, value, lo=minimum, where="reference: ")
 
 
 def _samples(name, value, n_half):

@@ -77,6 +77,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import StcError, StcWarning
+from .._checks import real as _real
 
 __all__ = [
     "BOUNDS", "G_CUT", "TuningResult", "PatternSearchResult", "ratios", "dimensional", "frf",
@@ -90,22 +91,6 @@ _NU_MIN = 1e-6                      # nu = 0 leaves the device unrestrained: A s
 
 
 # ----------------------------------------------------------------------------- checks
-def _real(name, value, *, lo=None, lo_open=False, hi=None):
-    """A finite float within [lo, hi] (or (lo, hi] with lo_open), else a StcError naming it."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise StcError(f"{name} must be a number, got {value!r}", field=name) from None
-    if not np.isfinite(x):
-        raise StcError(f"{name} must be finite, got {x}", field=name)
-    if lo is not None and (x < lo or (lo_open and x == lo)):
-        rel = ">" if lo_open else ">="
-        raise StcError(f"{name} must be {rel} {lo:g}, got {x:g}", field=name)
-    if hi is not None and x > hi:
-        raise StcError(f"{name} must be <= {hi:g}, got {x:g}", field=name)
-    return x
-
-
 def _check(mu, beta, phi, zeta1):
     mu = _real("mu", mu, lo=0.0)
     beta = _real("beta", beta, lo=0.0)

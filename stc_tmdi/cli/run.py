@@ -9,6 +9,7 @@ import sys
 from ..signals.spec import motion_help
 from ..driver.run import run_deck
 from ..driver.summary import device_name
+from ..constants import GRAVITY
 
 HELP = "run a deck on a prescribed motion; writes .out/.outb, .sum (and .ech)"
 
@@ -30,7 +31,7 @@ def add_arguments(p):
                    help="where the StC sits: names the channels (default tower)")
     p.add_argument("--instance", type=int, default=1, help="instance number 1-4 (default 1)")
     p.add_argument("--gravity", type=float, nargs=3, metavar=("GX", "GY", "GZ"),
-                   default=(0.0, 0.0, -9.80665), help="gravity, global (m/s^2)")
+                   default=GRAVITY, help="gravity, global (m/s^2)")
     p.add_argument("--n-points", type=int, help="mesh points (default: from the motion; blades 3)")
     p.add_argument("--fill-zeros", action="store_true", help="take missing motion columns as zeros")
     p.add_argument("--dof-codes", choices=["auto", "current", "old"], default="auto",

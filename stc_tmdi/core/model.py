@@ -9,6 +9,7 @@ import numpy as np
 
 from . import binding as core
 from .._core import ffi, lib
+from ..constants import GRAVITY
 from ..errors import StcError
 from .inputs import Inputs
 from .structs import MAX_POINTS, dtype
@@ -70,7 +71,7 @@ class Model:
         positions reported in ``ref_pos_p`` and ``ref_pos_t``.
     """
 
-    def __init__(self, params, n_points=1, gravity=(0.0, 0.0, -9.80665), ref_pos=None,
+    def __init__(self, params, n_points=1, gravity=GRAVITY, ref_pos=None,
                  ref_orient=None):
         n_points = _whole(n_points, "n_points")
         if not 1 <= n_points <= MAX_POINTS:

@@ -13,6 +13,7 @@ import warnings
 import numpy as np
 
 from .channels import PREFIX, channel_data, channel_table
+from ..constants import GRAVITY
 from ..io.deck import read_deck
 from ..errors import StcError, StcWarning
 from ..core.inputs import Inputs
@@ -159,7 +160,7 @@ class Progress:
 
 
 def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, method="rk4", interp=1,
-             every=1, component="tower", instance=1, gravity=(0.0, 0.0, -9.80665), fill_zeros=False,
+             every=1, component="tower", instance=1, gravity=GRAVITY, fill_zeros=False,
              n_points=None, quiet=False, dof_codes="auto"):
     """Run an StC deck on a prescribed motion; returns a RunResult.
 
