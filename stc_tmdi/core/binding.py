@@ -9,15 +9,11 @@ import warnings
 import numpy as np
 
 from .._core import ffi, lib
-from .._registry import TYPES
+from .._registry import ALIASES, TYPES
 from ..errors import StcError, StcWarning
 from .structs import MAX_POINTS, dtype
 
 MSG_LEN = lib.STC_MSG_LEN
-
-# Older or deck spellings of registry fields (stc-notes.md: both must be accepted).
-ALIASES = {"StC_XY_M": "StC_Omni_M", "PrescribedForcesCoord": "PrescribedForcesCoordSys",
-           "StC_Z_PreLd": "StC_Z_PreLdC"}
 
 # Defaults of fields a hand-written parameter dict leaves out (a deck gives them all).
 DEFAULTS = {"StC_Z_PreLdC": "none", "PrescribedForcesCoordSys": 1, "StC_SA_MODE": 1}
@@ -78,8 +74,8 @@ def pack_input_file(params):
     for key, value in fields.items():
         if key == SERIES_KEY:
             continue  # the series go to the init input (pack_prescribed_forces)
-        name = ALIASES.get(key, key)
-        if name not in _INPUT_FILE:
+        name = ALIASES.get(str(key).lower())   # deck names and older spellings, any case
+        if name is None:
             raise StcError(f"unknown StC field {key!r}; fields are: {', '.join(_INPUT_FILE)}",
                            field=key)
         values[name] = value

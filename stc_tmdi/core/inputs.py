@@ -9,29 +9,12 @@ the fields a study really prescribes.
 """
 import numpy as np
 
+from .._registry import INPUT_FIELDS
 from ..errors import StcError
 from .structs import dtype
 
-# name -> (node or None, C field, shape per point, units, what it is)
-FIELDS = {
-    "disp_p": ("P", "TranslationDisp", (3,), "m", "displacement of P from its reference position"),
-    "orient_p": ("P", "Orientation", (3, 3), "-", "DCM of P (v_local = R v_global)"),
-    "vel_p": ("P", "TranslationVel", (3,), "m/s", "translational velocity of P"),
-    "omega_p": ("P", "RotationVel", (3,), "rad/s", "rotational velocity of P"),
-    "acc_p": ("P", "TranslationAcc", (3,), "m/s^2", "translational acceleration of P"),
-    "alpha_p": ("P", "RotationAcc", (3,), "rad/s^2", "rotational acceleration of P"),
-    "disp_t": ("T", "TranslationDisp", (3,), "m", "displacement of T from its reference position"),
-    "orient_t": ("T", "Orientation", (3, 3), "-", "DCM of T"),
-    "vel_t": ("T", "TranslationVel", (3,), "m/s", "translational velocity of T"),
-    "omega_t": ("T", "RotationVel", (3,), "rad/s", "rotational velocity of T"),
-    "acc_t": ("T", "TranslationAcc", (3,), "m/s^2", "translational acceleration of T"),
-    "alpha_t": ("T", "RotationAcc", (3,), "rad/s^2", "rotational acceleration of T"),
-    "cmd_stiff": (None, "CmdStiff", (3,), "N/m", "commanded stiffness"),
-    "cmd_damp": (None, "CmdDamp", (3,), "N/(m/s)", "commanded damping"),
-    "cmd_brake": (None, "CmdBrake", (3,), "N/(m/s)", "commanded brake damping"),
-    "cmd_force": (None, "CmdForce", (3,), "N", "commanded force: on the mass, local (modes 1-3); at P, global (mode 7)"),
-    "cmd_moment": (None, "CmdMoment", (3,), "N-m", "commanded moment at P, global (mode 7)"),
-}
+# name -> (node or None, C field, shape per point, units, what it is), from the registry
+FIELDS = INPUT_FIELDS
 
 
 def _is_orientation(name):

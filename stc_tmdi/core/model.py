@@ -9,20 +9,13 @@ import numpy as np
 
 from . import binding as core
 from .._core import ffi, lib
+from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
 from ..errors import StcError
 from .inputs import Inputs
 from .structs import MAX_POINTS, dtype
 
 METHODS = {"rk4": lib.STC_METHOD_RK4, "abm4": lib.STC_METHOD_ABM4}
-
-# Python name -> C field of StC_OutputType
-OUTPUT_FIELDS = {
-    "force_p": "ForceP", "moment_p": "MomentP", "force_t": "ForceT", "moment_t": "MomentT",
-    "force_p_local": "ForcePLocal", "moment_p_local": "MomentPLocal", "force_t_local": "ForceTLocal",
-    "inerter_force": "InerterForce", "inerter_rel_acc": "InerterRelAcc",
-    "meas_disp": "MeasDisp", "meas_vel": "MeasVel",
-}
 
 
 class Outputs:

@@ -11,7 +11,7 @@ import re
 
 import numpy as np
 
-from .._registry import PARAMS
+from .._registry import ALIASES, DECK_NAMES, PARAMS
 from ..errors import DeckError
 
 MAX_POINTS = PARAMS["STC_MAX_POINTS"]
@@ -53,18 +53,16 @@ KINDS = {item[1]: item[0] for item in _LAYOUT if len(item) == 2 and item[0] != "
 KINDS.update({n: _R for n in TMDI_FIELDS})
 KINDS["F_TBL"] = "table"
 
-# Spellings the file may use for each field (compared case-insensitively, as OpenFAST does).
-_SPELLINGS = {n: (n,) for n in KINDS}
-_SPELLINGS["StC_Omni_M"] = ("StC_Omni_M", "StC_XY_M")
-_SPELLINGS["PrescribedForcesCoordSys"] = ("PrescribedForcesCoordSys", "PrescribedForcesCoord")
+# Spellings the file may use for each field (compared case-insensitively, as OpenFAST does),
+# from the registry's tables: deck name -> its spellings.
+_SPELLINGS = {sp[0]: sp for sp in DECK_NAMES.values()}
 _MATCH = {n: {s.lower() for s in sp} for n, sp in _SPELLINGS.items()}
 
-# Any accepted name (file spellings, the registry's C name of the pre-load string) -> deck name.
-_ALIASES = {s.lower(): n for n, sp in _SPELLINGS.items() for s in sp}
-_ALIASES["stc_z_preldc"] = "StC_Z_PreLd"
+# Any accepted name (file spellings, the registry's field names), lower case -> deck name.
+_ALIASES = {s: DECK_NAMES[field][0] for s, field in ALIASES.items()}
 
 # Registry InputFile name -> deck name (fields() uses the registry's names).
-_REGISTRY_TO_DECK = {"StC_Z_PreLdC": "StC_Z_PreLd"}
+_REGISTRY_TO_DECK = {field: sp[0] for field, sp in DECK_NAMES.items() if sp[0] != field}
 
 # ---------------------------------------------------------------------------------------------
 # Mode codes.  The API always uses the current (OpenFAST 5.0) codes; decks of OpenFAST 3.5-4.2
