@@ -7,24 +7,48 @@
 ``st.run``.
 """
 import importlib
+import types
 
 from .errors import DeckError, StcError, StcWarning
-from .inputs import FIELDS as INPUT_FIELDS, Inputs
-from .core import validate_fields
-from .model import Model, Outputs, SimResult
-from .deck import Deck, new_deck, read_deck, write_deck
-from .namelist import deck_from_namelist, deck_to_namelist
+from .core.inputs import FIELDS as INPUT_FIELDS, Inputs
+from .core.binding import validate_fields
+from .core.model import Model, Outputs, SimResult
+from .io.deck import Deck, new_deck, read_deck, write_deck
+from .io.namelist import deck_from_namelist, deck_to_namelist
 
 from ._version import __version__
 __all__ = ["DeckError", "StcError", "StcWarning", "INPUT_FIELDS", "Inputs", "validate_fields", "Model",
            "Outputs", "SimResult", "Deck", "new_deck", "read_deck", "write_deck", "deck_from_namelist",
            "deck_to_namelist", "__version__"]
 
-_LAZY = ("reference", "kinematics", "tuning", "modeshape", "motion", "channels", "outfile", "run",
-         "verify")
+# The tools' names of the flat layout -> the modules that hold them now (loaded on first use).
+# A name with several modules is a namespace of their public names (st.motion: the motion files
+# and the generators; st.kinematics: the cases and the signals and ElastoDyn shapes they use).
+_LAZY = {
+    "reference": (".analysis.reference",), "tuning": (".analysis.tuning",),
+    "modeshape": (".analysis.modeshape",), "verify": (".analysis.verify",),
+    "channels": (".driver.channels",), "run": (".driver.run",), "outfile": (".io.outfile",),
+    "motion": (".io.motion", ".signals.rotations", ".signals.spectra", ".signals.generators",
+               ".signals.spec"),
+    "kinematics": (".cases", ".signals.harmonic", ".signals.rotations", ".signals.spectra",
+                   ".io.elastodyn"),
+}
+
+
+def _namespace(name, paths):
+    mods = [importlib.import_module(p, __name__) for p in paths]
+    if len(mods) == 1:
+        return mods[0]
+    ns = types.ModuleType(f"{__name__}.{name}", f"stc_tmdi.{name}: the public names of " + ", ".join(
+        m.__name__ for m in mods))
+    for m in reversed(mods):      # the first module wins a name both define
+        ns.__dict__.update({k: v for k, v in vars(m).items() if not k.startswith("_")})
+    return ns
 
 
 def __getattr__(name):
     if name in _LAZY:
-        return importlib.import_module(f".{name}", __name__)
+        value = _namespace(name, _LAZY[name])
+        globals()[name] = value   # built once
+        return value
     raise AttributeError(f"module 'stc_tmdi' has no attribute {name!r}")
