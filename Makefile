@@ -21,7 +21,7 @@ setup:
 lib: $(LIB)
 
 $(LIB): $(CSRC) $(CHDR) | $(BUILD)
-	$(CC) $(CFLAGS) -fPIC -shared $(INC) $(CSRC) -lm -o $@
+	$(CC) $(CFLAGS) -fPIC -shared -fvisibility=hidden $(INC) $(CSRC) -lm -o $@
 
 $(BUILD):
 	mkdir -p $(BUILD)

@@ -27,6 +27,7 @@ def cdef_text():
                  if not line.startswith("#") or _INT_DEFINE.match(line)]
     with open(os.path.join(INCLUDE, "stc_tmdi.h")) as fh:
         api = fh.read().split("/* STC_API_BEGIN */")[1].split("/* STC_API_END */")[0]
+    api = re.sub(r"^STC_API ", "", api, flags=re.M)  # the export macro is not C that cffi parses
     return "\n".join(types) + "\n" + api
 
 
@@ -37,7 +38,7 @@ ffibuilder.set_source(
     '#include "stc_tmdi.h"',
     sources=sorted(os.path.relpath(p, ROOT) for p in glob.glob(os.path.join(SRC, "*.c"))),
     include_dirs=[os.path.relpath(INCLUDE, ROOT), os.path.relpath(SRC, ROOT)],
-    extra_compile_args=["-O3", "-std=c11", "-Wall", "-Wextra"],
+    extra_compile_args=["-O3", "-std=c11", "-Wall", "-Wextra", "-fvisibility=hidden"],
     libraries=["m"],
 )
 

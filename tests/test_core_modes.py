@@ -168,7 +168,7 @@ def cross(a, b):
 # transcriptions of OpenFAST's mode equations
 # ------------------------------------------------------------------------------------------------
 def openfast_indept(p, u, x, i=0, gravity=G):
-    """DOFMode_Indept (TMD, b = 0) with every control mode: (dxdt, F_P global, M_P global)."""
+    """STC_DOF_MODE_INDEPT (TMD, b = 0) with every control mode: (dxdt, F_P global, M_P global)."""
     R, aG, rdd, w, al, dP, vP = local_motion(u, i, gravity)
     DOF = [bool(p.get(f"StC_{a}_DOF")) for a in "XYZ"]
     M = vec(p, "StC_{}_M")
@@ -207,7 +207,7 @@ def openfast_indept(p, u, x, i=0, gravity=G):
 
 
 def openfast_omni(p, u, x, i=0, gravity=G):
-    """DOFMode_Omni (2) and DOFMode_Omni3 (3): (dxdt, F_P global, M_P global, F_P local)."""
+    """STC_DOF_MODE_OMNI (2) and DOFMode_Omni3 (3): (dxdt, F_P global, M_P global, F_P local)."""
     mode = int(p["StC_DOF_MODE"])
     n = 2 if mode == 2 else 3
     R, aG, rdd, w, al, dP, vP = local_motion(u, i, gravity)
@@ -258,7 +258,7 @@ def openfast_omni(p, u, x, i=0, gravity=G):
 
 
 def openfast_tlcd(p, u, x, i=0, gravity=G):
-    """DOFMode_TLCD: (dxdt, F_P global, M_P global)."""
+    """STC_DOF_MODE_TLCD: (dxdt, F_P global, M_P global)."""
     R, aG, rdd, w, al, dP, vP = local_motion(u, i, gravity)
     LX, BX, AX, rX, xiX, rhoX = (float(p[k]) for k in ("L_X", "B_X", "area_X", "area_ratio_X",
                                                          "headLossCoeff_X", "rho_X"))

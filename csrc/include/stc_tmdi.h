@@ -2,9 +2,12 @@
  * stc_tmdi: OpenFAST-compatible Structural Control (StC) with the tuned mass damper inerter (TMDI).
  *
  * The C ABI.  Plain structs (generated from the registry into stc_types.h, beside this header),
- * double precision,
- * row-major matrices.  Every function returns a status (STC_OK, STC_WARNING, STC_ERROR, STC_FATAL)
- * and, where it can fail, writes a NUL-terminated message of at most STC_MSG_LEN bytes into `msg`.
+ * double precision, row-major matrices.  Every function returns a status whose values are OpenFAST's
+ * ErrID one to one: STC_OK 0 (ErrID_None), STC_INFO 1 (ErrID_Info), STC_WARNING 2 (ErrID_Warn),
+ * STC_SEVERE 3 (ErrID_Severe: nothing computed), STC_FATAL 4 (ErrID_Fatal: inconsistent structures),
+ * so a Fortran caller passes it to SetErrStat unchanged; and, where it can fail, writes a
+ * NUL-terminated message of at most STC_MSG_LEN bytes (the terminator included) into `msg`, a
+ * caller-owned buffer of at least STC_MSG_LEN bytes.
  * Nothing here allocates, prints, aborts or keeps global state: one instance is its parameter
  * struct plus caller-owned state arrays, so any number may run in any number of threads.
  *
@@ -26,6 +29,17 @@
 #define STC_VERSION_STRING \
     STC_STRINGIFY(STC_VERSION_MAJOR) "." STC_STRINGIFY(STC_VERSION_MINOR) "." STC_STRINGIFY(STC_VERSION_PATCH)
 
+/* Marks the exported API; the library is built with -fvisibility=hidden so nothing else is exported. */
+#ifndef STC_API
+#if defined(_WIN32)
+#define STC_API __declspec(dllexport)
+#elif defined(__GNUC__)
+#define STC_API __attribute__((visibility("default")))
+#else
+#define STC_API
+#endif
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -34,25 +48,25 @@ extern "C" {
 
 /* Checks a deck's data against every rule of OpenFAST's StC_ValidatePrimaryData (current codes) plus
  * inertance >= 0 and finiteness.  On error `field` receives the offending deck field name (a buffer of
- * STC_MSG_LEN bytes; "" when no single field is to blame) and `msg` the rule.  Warnings (status 1) are
+ * STC_MSG_LEN bytes; "" when no single field is to blame) and `msg` the rule.  Warnings (STC_WARNING) are
  * joined into `msg`, one per line, with `field` naming the first. */
-int StC_ValidateInputFile(const StC_InputFile *inp, int num_mesh_pts, char *field, char *msg);
+STC_API int StC_ValidateInputFile(const StC_InputFile *inp, int num_mesh_pts, char *field, char *msg);
 
 /* Validates the deck, sets the parameters, the initial continuous states (x: per mesh point) and
  * the other states (per mesh point), and reports node positions (node T exists when an inertance
  * is non-zero on an enabled axis).  p keeps pointers to inp->F_TBL and init->PrescribedForces:
  * those arrays must outlive p. */
-int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_ParameterType *p,
+STC_API int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_ParameterType *p,
              StC_ContinuousStateType *x, StC_OtherStateType *other, StC_InitOutputType *initout,
              char *msg);
 
 /* dx/dt of Eqs. 19-22 at time t (u, x, m, dxdt: per mesh point). */
-int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_ParameterType *p,
+STC_API int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_ParameterType *p,
                            const StC_ContinuousStateType *x, StC_MiscVarType *m,
                            StC_ContinuousStateType *dxdt, char *msg);
 
 /* Loads at P (Eq. 23) and T (Eq. 24), global and local, inerter force, measured motion. */
-int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
+STC_API int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
                    const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
                    char *msg);
 
@@ -61,14 +75,14 @@ int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
  * inside the step are interpolated through the levels: interp_order 1 (linear, 2 levels) or
  * 2 (quadratic, 3 levels), like OpenFAST's InterpOrder.  method: STC_METHOD_RK4 or STC_METHOD_ABM4
  * (Adams-Bashforth predictor, Adams-Moulton corrector, RK4 for the first three steps). */
-int StC_UpdateStates(double t, double dt, const StC_InputType *u, const double *u_times, int n_levels,
+STC_API int StC_UpdateStates(double t, double dt, const StC_InputType *u, const double *u_times, int n_levels,
                      int interp_order, int method, const StC_ParameterType *p,
                      StC_ContinuousStateType *x, StC_OtherStateType *other, StC_MiscVarType *m,
                      char *msg);
 
 /* Number of output records StC_Simulate writes for n_times samples (samples_per_step per step)
  * keeping every `every`-th step; 0 when the arguments do not fit. */
-int StC_NumKept(int n_times, int samples_per_step, int every);
+STC_API int StC_NumKept(int n_times, int samples_per_step, int every);
 
 /* Runs a whole prescribed input history from x0 (per mesh point; NULL for the deck's initial
  * states).  Samples are at u->t0 + k u->dt.  samples_per_step 1: a step per sample interval,
@@ -81,20 +95,20 @@ int StC_NumKept(int n_times, int samples_per_step, int every);
  * is used as given: zero it for a fresh start, keep it to continue a run in chunks (x0 = the last
  * state).  m is a per-mesh-point work array.  Memory grows with n_keep only.  On error the records
  * before the failing step are valid. */
-int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
+STC_API int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
                  const StC_ContinuousStateType *x0, int method, int interp_order,
                  int samples_per_step, int every, double *t_out, StC_ContinuousStateType *x_out,
                  StC_OutputType *y_out, StC_ContinuousStateType *x_last, StC_OtherStateType *other,
                  StC_MiscVarType *m, char *msg);
 
 /* Fills one time level of per-mesh-point inputs (u[NumMeshPts]) from sample k of a series. */
-int StC_SeriesSample(const StC_InputSeriesType *u, int num_mesh_pts, int k, StC_InputType *out);
+STC_API int StC_SeriesSample(const StC_InputSeriesType *u, int num_mesh_pts, int k, StC_InputType *out);
 
 /* Releases nothing (the module owns no memory) and marks p unusable. */
-int StC_End(StC_ParameterType *p, char *msg);
+STC_API int StC_End(StC_ParameterType *p, char *msg);
 
 /* Library version, "major.minor.patch" (STC_VERSION_STRING). */
-const char *StC_Version(void);
+STC_API const char *StC_Version(void);
 
 /* STC_API_END */
 

@@ -8,18 +8,18 @@ int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const do
                     StC_MiscVarType *m, double dxdt[6])
 {
     switch (p->StC_DOF_MODE) {
-    case DOFMode_None:
+    case STC_DOF_MODE_NONE:
         memset(m, 0, sizeof *m);
         memset(dxdt, 0, 6 * sizeof(double));
         return STC_OK;
-    case DOFMode_Indept:
+    case STC_DOF_MODE_INDEPT:
         return stc_tmd_deriv(p, u, x, m, dxdt);
-    case DOFMode_Omni:
-    case DOFMode_OmniXYZ:
+    case STC_DOF_MODE_OMNI:
+    case STC_DOF_MODE_OMNI_XYZ:
         return stc_omni_deriv(p, u, x, m, dxdt);
-    case DOFMode_TLCD:
+    case STC_DOF_MODE_TLCD:
         return stc_tlcd_deriv(p, u, x, m, dxdt);
-    default:  /* DOFMode_Prescribed, DOFMode_ForceDLL (validated) */
+    default:  /* STC_DOF_MODE_PRESCRIBED, STC_DOF_MODE_FORCE_DLL (validated) */
         return stc_force_deriv(p, u, m, dxdt);
     }
 }
@@ -29,7 +29,7 @@ static int output_point(double t, int i, const StC_ParameterType *p, const StC_I
                         const double x[6], StC_MiscVarType *m, StC_OutputType *y)
 {
     switch (p->StC_DOF_MODE) {
-    case DOFMode_None:  /* every load and the inerter zero; the measured motion the states */
+    case STC_DOF_MODE_NONE:  /* every load and the inerter zero; the measured motion the states */
         memset(m, 0, sizeof *m);
         memset(y, 0, sizeof *y);
         for (int j = 0; j < 3; ++j) {
@@ -37,16 +37,16 @@ static int output_point(double t, int i, const StC_ParameterType *p, const StC_I
             y->MeasVel[j] = x[2 * j + 1];
         }
         return STC_OK;
-    case DOFMode_Indept:
+    case STC_DOF_MODE_INDEPT:
         return stc_tmd_output(p, u, x, m, y);
-    case DOFMode_Omni:
-    case DOFMode_OmniXYZ:
+    case STC_DOF_MODE_OMNI:
+    case STC_DOF_MODE_OMNI_XYZ:
         return stc_omni_output(p, u, x, m, y);
-    case DOFMode_TLCD:
+    case STC_DOF_MODE_TLCD:
         return stc_tlcd_output(p, u, x, m, y);
-    case DOFMode_Prescribed:
+    case STC_DOF_MODE_PRESCRIBED:
         return stc_prescribed_output(t, i, p, u, m, y);
-    default:  /* DOFMode_ForceDLL (validated) */
+    default:  /* STC_DOF_MODE_FORCE_DLL (validated) */
         return stc_external_output(p, u, m, y);
     }
 }
@@ -67,7 +67,7 @@ static int not_finite(const char *who, double t, int i, const StC_ParameterType 
                       const StC_InputType *u, const double x[6], char *msg)
 {
     char name[96];
-    return stc_fail(msg, STC_ERROR, "%s: t = %g s, mesh point %d: %s is not finite", who, t, i + 1,
+    return stc_fail(msg, STC_SEVERE, "%s: t = %g s, mesh point %d: %s is not finite", who, t, i + 1,
                     stc_first_bad(p, u, x, name, sizeof name));
 }
 

@@ -4,7 +4,7 @@
 
 #include "stc_internal.h"
 
-/* dx/dt of one mesh point (fills m); STC_ERROR when not finite. */
+/* dx/dt of one mesh point (fills m); STC_SEVERE when not finite. */
 int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                     StC_MiscVarType *m, double dxdt[6]);
 

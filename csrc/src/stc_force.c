@@ -28,7 +28,7 @@ int stc_force_deriv(const StC_ParameterType *p, const StC_InputType *u, StC_Misc
 {
     stc_local_frame_fresh(p, u, m);
     memset(dxdt, 0, 6 * sizeof(double));  /* no states to advance */
-    if (p->StC_DOF_MODE == DOFMode_ForceDLL) memcpy(m->F_ext, u->CmdForce, sizeof m->F_ext);
+    if (p->StC_DOF_MODE == STC_DOF_MODE_FORCE_DLL) memcpy(m->F_ext, u->CmdForce, sizeof m->F_ext);
     return STC_OK;
 }
 
@@ -40,7 +40,7 @@ int stc_prescribed_output(double t, int i, const StC_ParameterType *p, const StC
     memset(y, 0, sizeof *y);
     const double (*R)[3] = u->P.Orientation;
     double F[3], Mo[3];
-    /* StC_CalcOutput, DOFMode_Prescribed: InterpStp of each column at Time, the series of this
+    /* StC_CalcOutput, STC_DOF_MODE_PRESCRIBED: InterpStp of each column at Time, the series of this
      * mesh point; global coordinates as given, local ones rotated with R^T */
     const double *tbl = p->PrescribedForces + 7 * (size_t)p->PrescribedStart[i];
     const int n = p->NumPrescribed[i];
@@ -53,10 +53,10 @@ int stc_prescribed_output(double t, int i, const StC_ParameterType *p, const StC
         memcpy(y->MomentP, Mo, sizeof Mo);
         stc_matvec(R, y->ForceP, y->ForcePLocal);
         stc_matvec(R, y->MomentP, y->MomentPLocal);
-        return stc_finite_sum(&y->ForceP[0], 6) ? STC_OK : STC_ERROR;
+        return stc_finite_sum(&y->ForceP[0], 6) ? STC_OK : STC_SEVERE;
     }
     stc_loads_to_global(R, F, Mo, y);
-    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_ERROR;
+    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_SEVERE;
 }
 
 int stc_external_output(const StC_ParameterType *p, const StC_InputType *u, StC_MiscVarType *m,
@@ -65,11 +65,11 @@ int stc_external_output(const StC_ParameterType *p, const StC_InputType *u, StC_
     double dxdt[6];
     stc_force_deriv(p, u, m, dxdt);  /* StC_CalcOutput calls StC_CalcContStateDeriv first */
     memset(y, 0, sizeof *y);
-    /* DOFMode_ForceDLL: y = F_ext, M_ext, global coordinates only (validated) */
+    /* STC_DOF_MODE_FORCE_DLL: y = F_ext, M_ext, global coordinates only (validated) */
     const double (*R)[3] = u->P.Orientation;
     memcpy(y->ForceP, u->CmdForce, sizeof y->ForceP);
     memcpy(y->MomentP, u->CmdMoment, sizeof y->MomentP);
     stc_matvec(R, y->ForceP, y->ForcePLocal);
     stc_matvec(R, y->MomentP, y->MomentPLocal);
-    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_ERROR;
+    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_SEVERE;
 }

@@ -33,7 +33,7 @@ static inline void stc_local_frame_fresh(const StC_ParameterType *restrict p,
 
 static inline int stc_is_active(const StC_ParameterType *p)
 {
-    return p->StC_CMODE == CMODE_ActiveEXTERN || p->StC_CMODE == CMODE_ActiveDLL;
+    return p->StC_CMODE == STC_CMODE_ACTIVE_EXTERN || p->StC_CMODE == STC_CMODE_ACTIVE_DLL;
 }
 
 /* Stiffness, damping and brake in use on axis j (OpenFAST StC_CalcContStateDeriv: K, zero with

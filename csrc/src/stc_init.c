@@ -13,21 +13,21 @@
 static int check_prescribed(const StC_InitInputType *init, int n, char *msg)
 {
     if (!init->PrescribedForces)
-        return stc_fail(msg, STC_ERROR, "PrescribedForcesFile: StC_DOF_MODE 6 (prescribed force) needs "
+        return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: StC_DOF_MODE 6 (prescribed force) needs "
                         "the time series of every mesh point (init input PrescribedForces, NumPrescribed)");
     const double *row = init->PrescribedForces;
     for (int i = 0; i < n; ++i) {
         const int rows = init->NumPrescribed[i];
         if (rows < 1)
-            return stc_fail(msg, STC_ERROR, "PrescribedForcesFile: mesh point %d: %d rows; expected at "
+            return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: mesh point %d: %d rows; expected at "
                             "least one row of time, FX, FY, FZ, MX, MY, MZ", i + 1, rows);
         for (int r = 0; r < rows; ++r, row += 7) {
             for (int c = 0; c < 7; ++c)
                 if (!isfinite(row[c]))
-                    return stc_fail(msg, STC_ERROR, "PrescribedForcesFile: mesh point %d, row %d, column "
+                    return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: mesh point %d, row %d, column "
                                     "%d is not finite", i + 1, r + 1, c + 1);
             if (r > 0 && row[0] < row[-7])  /* InterpStp needs times that do not decrease */
-                return stc_fail(msg, STC_ERROR, "PrescribedForcesFile: mesh point %d, row %d: time %g s "
+                return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: mesh point %d, row %d: time %g s "
                                 "after %g s; expected times that do not decrease", i + 1, r + 1,
                                 row[0], row[-7]);
         }
@@ -45,20 +45,20 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
     const int n = init->NumMeshPts;
     char field[STC_MSG_LEN];
     int status = StC_ValidateInputFile(inp, n, field, msg);
-    if (status >= STC_ERROR) return status;
+    if (status >= STC_SEVERE) return status;
     for (int j = 0; j < 3; ++j)
         if (!isfinite(init->Gravity[j]))
-            return stc_fail(msg, STC_ERROR, "Gravity: component %d is not finite", j + 1);
+            return stc_fail(msg, STC_SEVERE, "Gravity: component %d is not finite", j + 1);
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < 3; ++j) {
             if (!isfinite(init->InitRefPos[i][j]))
-                return stc_fail(msg, STC_ERROR, "InitRefPos: mesh point %d is not finite", i + 1);
+                return stc_fail(msg, STC_SEVERE, "InitRefPos: mesh point %d is not finite", i + 1);
             for (int k = 0; k < 3; ++k)
                 if (!isfinite(init->InitRefOrient[i][j][k]))
-                    return stc_fail(msg, STC_ERROR, "InitRefOrient: mesh point %d is not finite", i + 1);
+                    return stc_fail(msg, STC_SEVERE, "InitRefOrient: mesh point %d is not finite", i + 1);
         }
     const int dm = inp->StC_DOF_MODE;
-    if (dm == DOFMode_Prescribed) {
+    if (dm == STC_DOF_MODE_PRESCRIBED) {
         int s = check_prescribed(init, n, msg);
         if (s != STC_OK) return s;
     }
@@ -72,13 +72,13 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
     memcpy(&p->name, &inp->name, sizeof p->name);
     STC_PARAMETERTYPE_FROM_INPUTFILE(SAME)
 #undef SAME
-    const int indept = dm == DOFMode_Indept;
-    const int omni = dm == DOFMode_Omni || dm == DOFMode_OmniXYZ;
+    const int indept = dm == STC_DOF_MODE_INDEPT;
+    const int omni = dm == STC_DOF_MODE_OMNI || dm == STC_DOF_MODE_OMNI_XYZ;
     /* Axes with a state equation (OpenFAST StC_CalcContStateDeriv): mode 1 the deck's; omni XY
      * and the TLCDs x and y; omni XYZ all three; modes 0, 6 and 7 none. */
-    p->DOF[0] = indept ? inp->StC_X_DOF != 0 : (omni || dm == DOFMode_TLCD);
-    p->DOF[1] = indept ? inp->StC_Y_DOF != 0 : (omni || dm == DOFMode_TLCD);
-    p->DOF[2] = indept ? inp->StC_Z_DOF != 0 : dm == DOFMode_OmniXYZ;
+    p->DOF[0] = indept ? inp->StC_X_DOF != 0 : (omni || dm == STC_DOF_MODE_TLCD);
+    p->DOF[1] = indept ? inp->StC_Y_DOF != 0 : (omni || dm == STC_DOF_MODE_TLCD);
+    p->DOF[2] = indept ? inp->StC_Z_DOF != 0 : dm == STC_DOF_MODE_OMNI_XYZ;
     /* The deck's masses act on every axis in the constraint reactions (Eqs. 8, 13, 18), as in
      * OpenFAST; inertance only on enabled axes (a disabled axis has no inerter, stc-notes.md).
      * The omni modes have one mass, StC_Omni_M, on every axis (StC_SetParameters: M_Omni). */
@@ -116,17 +116,17 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
     int preload_mode = 0;
     double preload = 0.0;
     stc_parse_preload(inp->StC_Z_PreLdC, &preload_mode, &preload);  /* validated above */
-    if (preload_mode == PreLd_Gravity)
+    if (preload_mode == STC_PRELD_GRAVITY)
         p->Z_PreLd = p->DOF[2] ? -p->Gravity[2] * p->M[2] : 0.0;  /* stc-notes.md: -g_z m */
     else
-        p->Z_PreLd = preload_mode == PreLd_Value && p->DOF[2] ? preload : 0.0;
+        p->Z_PreLd = preload_mode == STC_PRELD_VALUE && p->DOF[2] ? preload : 0.0;
 
     p->Use_F_TBL = inp->Use_F_TBL && (indept || omni);  /* the table of modes 1, 2 and 3 only */
     p->NKInpSt = p->Use_F_TBL ? inp->NKInpSt : 0;
     p->F_TBL = p->Use_F_TBL ? inp->F_TBL : NULL;
 
     /* StC_SetParameters: prescribed forces (the caller's rows, kept by pointer like F_TBL) */
-    if (dm == DOFMode_Prescribed) {
+    if (dm == STC_DOF_MODE_PRESCRIBED) {
         p->PrescribedForces = init->PrescribedForces;
         for (int i = 0, start = 0; i < n; start += init->NumPrescribed[i], ++i) {
             p->NumPrescribed[i] = init->NumPrescribed[i];

@@ -46,7 +46,7 @@ static int eval(const step_ctx *c, double tau, const StC_InputType *ui, const do
 {
     int bad = deriv_all(c->p, ui, x, c->m, f);
     if (bad)
-        return stc_fail(msg, STC_ERROR, "StC_UpdateStates: t = %g s, mesh point %d: the derivative is "
+        return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: t = %g s, mesh point %d: the derivative is "
                         "not finite (NaN or Inf in the inputs or states)", tau, bad);
     return STC_OK;
 }
@@ -120,24 +120,24 @@ int StC_UpdateStates(double t, double dt, const StC_InputType *u, const double *
     if (p->NumMeshPts < 1 || p->NumMeshPts > STC_MAX_POINTS)
         return stc_fail(msg, STC_FATAL, "StC_UpdateStates: parameters not initialised");
     if (!(dt > 0.0) || !isfinite(dt) || !isfinite(t))
-        return stc_fail(msg, STC_ERROR, "StC_UpdateStates: dt = %g s at t = %g s; expected a finite "
+        return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: dt = %g s at t = %g s; expected a finite "
                         "step > 0", dt, t);
     if (interp_order != 1 && interp_order != 2)
-        return stc_fail(msg, STC_ERROR, "StC_UpdateStates: interp_order %d; expected 1 (linear) or "
+        return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: interp_order %d; expected 1 (linear) or "
                         "2 (quadratic)", interp_order);
     if (n_levels < interp_order + 1)
-        return stc_fail(msg, STC_ERROR, "StC_UpdateStates: interp_order %d needs %d input levels, "
+        return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: interp_order %d needs %d input levels, "
                         "got %d", interp_order, interp_order + 1, n_levels);
     for (int k = 0; k < interp_order + 1; ++k) {
         if (!isfinite(u_times[k]))
-            return stc_fail(msg, STC_ERROR, "StC_UpdateStates: input time %d is not finite", k + 1);
+            return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: input time %d is not finite", k + 1);
         for (int l = 0; l < k; ++l)
             if (u_times[k] == u_times[l])
-                return stc_fail(msg, STC_ERROR, "StC_UpdateStates: input levels %d and %d share the "
+                return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: input levels %d and %d share the "
                                 "time %g s", l + 1, k + 1, u_times[k]);
     }
     if (method != STC_METHOD_RK4 && method != STC_METHOD_ABM4)
-        return stc_fail(msg, STC_ERROR, "StC_UpdateStates: method %d; expected %d (RK4) or %d (ABM4)",
+        return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: method %d; expected %d (RK4) or %d (ABM4)",
                         method, STC_METHOD_RK4, STC_METHOD_ABM4);
     if (method == STC_METHOD_ABM4 && !other)
         return stc_fail(msg, STC_FATAL, "StC_UpdateStates: ABM4 needs the other states");

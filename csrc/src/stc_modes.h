@@ -1,6 +1,6 @@
 /* The entry points of the DOF-mode files, per mesh point, for the dispatch (stc_dispatch.c) only.
  * Each derivative fills m and dxdt; each output fills m and y (the derivative's terms first, as
- * OpenFAST's StC_CalcOutput does).  All return STC_ERROR when a result is not finite. */
+ * OpenFAST's StC_CalcOutput does).  All return STC_SEVERE when a result is not finite. */
 #ifndef STC_MODES_H
 #define STC_MODES_H
 

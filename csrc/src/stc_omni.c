@@ -49,7 +49,7 @@ static void omni_terms(const StC_ParameterType *restrict p, const StC_InputType 
         m->F_table[j] = p->Use_F_TBL ? stc_table_force(p, j, r) : 0.0;
         m->F_k[j] = at_origin ? 0.0 : x[2 * j] / r;
     }
-    if (p->StC_CMODE == CMODE_Semi) {
+    if (p->StC_CMODE == STC_CMODE_SEMI) {
         /* StC_GroundHookDamp with dxdt(1), dxdt(3), dxdt(5): dxdt(5) = 0 in mode 2 */
         const double qd[3] = {x[1], x[3], n == 3 ? x[5] : 0.0};
         stc_ground_hook(p, u, x, qd, m);
@@ -57,7 +57,7 @@ static void omni_terms(const StC_ParameterType *restrict p, const StC_InputType 
     }
 }
 
-/* StC_CalcContStateDeriv, DOFMode_Omni ("only includes X and Y") and DOFMode_Omni3. */
+/* StC_CalcContStateDeriv, STC_DOF_MODE_OMNI ("only includes X and Y") and DOFMode_Omni3. */
 static void omni_accel(const StC_ParameterType *restrict p, const double *restrict x, int n,
                        StC_MiscVarType *restrict m, double *restrict dxdt)
 {
@@ -69,7 +69,7 @@ static void omni_accel(const StC_ParameterType *restrict p, const double *restri
         acc[j] = j < n ? -rdd[j] + aG[j] + iM * (m->F_ext[j] + m->F_stop[j] - m->F_table[j] * m->F_k[j])
                        : 0.0;
     if (n == 2) {
-        /* DOFMode_Omni: rows 2 and 4; z is off */
+        /* STC_DOF_MODE_OMNI: rows 2 and 4; z is off */
         dxdt[0] = x[1];
         dxdt[1] = (w[1] * w[1] + w[2] * w[2] - m->K[0] * iM) * x[0] - m->C_ctrl[0] * iM * x[1]
                   - m->C_Brake[0] * iM * x[1] + acc[0] + iM * m->F_fr[0]
@@ -97,7 +97,7 @@ static void omni_accel(const StC_ParameterType *restrict p, const double *restri
     }
 }
 
-/* StC_CalcOutput, DOFMode_Omni and DOFMode_Omni3: local force and moment at P. */
+/* StC_CalcOutput, STC_DOF_MODE_OMNI and DOFMode_Omni3: local force and moment at P. */
 static void omni_loads(const StC_ParameterType *restrict p, const double *restrict x, int n,
                        const StC_MiscVarType *restrict m, double *restrict F, double *restrict Mo)
 {
@@ -106,7 +106,7 @@ static void omni_loads(const StC_ParameterType *restrict p, const double *restri
         F[j] = m->K[j] * q[j] + (m->C_ctrl[j] + m->C_Brake[j]) * qd[j] - m->F_stop[j] - m->F_ext[j]
                - m->F_fr[j] + m->F_table[j] * m->F_k[j];
     if (n == 2) {
-        /* DOFMode_Omni: the z reaction of the mass held in the xy plane, F_P(3) = -F_XY_P(3) */
+        /* STC_DOF_MODE_OMNI: the z reaction of the mass held in the xy plane, F_P(3) = -F_XY_P(3) */
         const double *aG = m->a_G, *rdd = m->rddot_P, *w = m->omega_P, *al = m->alpha_P;
         const double FXY3 = -p->M[0] * (aG[2] - rdd[2] - (al[0] + w[1] * w[2]) * x[2]
                                         + (al[1] - w[0] * w[2]) * x[0] - 2 * w[0] * x[3]
@@ -120,7 +120,7 @@ static void omni_loads(const StC_ParameterType *restrict p, const double *restri
 
 static int axes(const StC_ParameterType *p)
 {
-    return p->StC_DOF_MODE == DOFMode_Omni ? 2 : 3;
+    return p->StC_DOF_MODE == STC_DOF_MODE_OMNI ? 2 : 3;
 }
 
 int stc_omni_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
@@ -129,7 +129,7 @@ int stc_omni_deriv(const StC_ParameterType *p, const StC_InputType *u, const dou
     stc_local_frame_fresh(p, u, m);
     omni_terms(p, u, x, axes(p), m);
     omni_accel(p, x, axes(p), m, dxdt);
-    return stc_finite_sum(dxdt, 6) ? STC_OK : STC_ERROR;
+    return stc_finite_sum(dxdt, 6) ? STC_OK : STC_SEVERE;
 }
 
 int stc_omni_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
@@ -137,7 +137,7 @@ int stc_omni_output(const StC_ParameterType *p, const StC_InputType *u, const do
 {
     double dxdt[6];
     /* StC_CalcOutput calls StC_CalcContStateDeriv first: it sets the terms in m */
-    if (stc_omni_deriv(p, u, x, m, dxdt) != STC_OK) return STC_ERROR;
+    if (stc_omni_deriv(p, u, x, m, dxdt) != STC_OK) return STC_SEVERE;
     memset(y, 0, sizeof *y);
     double F[3] = {0.0, 0.0, 0.0}, Mo[3] = {0.0, 0.0, 0.0};
     omni_loads(p, x, axes(p), m, F, Mo);
@@ -148,5 +148,5 @@ int stc_omni_output(const StC_ParameterType *p, const StC_InputType *u, const do
         y->MeasDisp[j] = x[2 * j];
         y->MeasVel[j] = x[2 * j + 1];
     }
-    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_ERROR;
+    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_SEVERE;
 }

@@ -16,7 +16,7 @@ static void copy_sample(double *dst, const double *src, size_t at, int n)
 
 int StC_SeriesSample(const StC_InputSeriesType *u, int np, int k, StC_InputType *out)
 {
-    if (!u || !out || np < 1 || k < 0 || k >= u->n_times) return STC_ERROR;
+    if (!u || !out || np < 1 || k < 0 || k >= u->n_times) return STC_SEVERE;
     for (int i = 0; i < np; ++i) {
         const size_t at = (size_t)k * np + i;
         StC_InputType *o = &out[i];
@@ -49,24 +49,24 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
     if (np < 1 || np > STC_MAX_POINTS)
         return stc_fail(msg, STC_FATAL, "StC_Simulate: parameters not initialised");
     if (u->n_times < 2)
-        return stc_fail(msg, STC_ERROR, "StC_Simulate: %d input samples; expected at least 2",
+        return stc_fail(msg, STC_SEVERE, "StC_Simulate: %d input samples; expected at least 2",
                         u->n_times);
     if (!(u->dt > 0.0) || !isfinite(u->dt) || !isfinite(u->t0))
-        return stc_fail(msg, STC_ERROR, "StC_Simulate: sample step dt = %g s, t0 = %g s; expected "
+        return stc_fail(msg, STC_SEVERE, "StC_Simulate: sample step dt = %g s, t0 = %g s; expected "
                         "finite values and dt > 0", u->dt, u->t0);
-    if (every < 1) return stc_fail(msg, STC_ERROR, "StC_Simulate: every = %d; expected >= 1", every);
+    if (every < 1) return stc_fail(msg, STC_SEVERE, "StC_Simulate: every = %d; expected >= 1", every);
     if (samples_per_step != 1 && samples_per_step != 2)
-        return stc_fail(msg, STC_ERROR, "StC_Simulate: samples_per_step %d; expected 1 or 2",
+        return stc_fail(msg, STC_SEVERE, "StC_Simulate: samples_per_step %d; expected 1 or 2",
                         samples_per_step);
     if (samples_per_step == 2 && u->n_times % 2 == 0)
-        return stc_fail(msg, STC_ERROR, "StC_Simulate: with two samples per step the number of "
+        return stc_fail(msg, STC_SEVERE, "StC_Simulate: with two samples per step the number of "
                         "samples must be odd (2 n_steps + 1), got %d", u->n_times);
     if (samples_per_step == 2) interp_order = 2;
     if (interp_order != 1 && interp_order != 2)
-        return stc_fail(msg, STC_ERROR, "StC_Simulate: interp_order %d; expected 1 or 2", interp_order);
+        return stc_fail(msg, STC_SEVERE, "StC_Simulate: interp_order %d; expected 1 or 2", interp_order);
     if (interp_order == 2 && u->n_times < 3) interp_order = 1;
     if (method != STC_METHOD_RK4 && method != STC_METHOD_ABM4)
-        return stc_fail(msg, STC_ERROR, "StC_Simulate: method %d; expected %d (RK4) or %d (ABM4)",
+        return stc_fail(msg, STC_SEVERE, "StC_Simulate: method %d; expected %d (RK4) or %d (ABM4)",
                         method, STC_METHOD_RK4, STC_METHOD_ABM4);
 
     StC_ContinuousStateType x[STC_MAX_POINTS];
@@ -90,7 +90,7 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
             if (y_out) {
                 StC_SeriesSample(u, np, k, out_lev);
                 int s = StC_CalcOutput(t, out_lev, p, x, m, &y_out[(size_t)rec * np], msg);
-                if (s >= STC_ERROR) return s;
+                if (s >= STC_SEVERE) return s;
             }
             ++rec;
         }
@@ -113,7 +113,7 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
         lev_first = first;
         /* the arguments of StC_UpdateStates were checked above, once for the whole history */
         int s = stc_step(t, dt, lev, lev_t, interp_order, method, p, x, other, m, msg);
-        if (s >= STC_ERROR) return s;
+        if (s >= STC_SEVERE) return s;
     }
     return STC_OK;
 }

@@ -17,7 +17,7 @@ static tlcd_t tlcd(const StC_ParameterType *p, int axis)
     return axis == 0 ? TLCD_OF(p, X) : TLCD_OF(p, Y);
 }
 
-/* StC_CalcContStateDeriv, DOFMode_TLCD: liquid acceleration of the TLCD along x (axis 0: rotation
+/* StC_CalcContStateDeriv, STC_DOF_MODE_TLCD: liquid acceleration of the TLCD along x (axis 0: rotation
  * terms about y) or y (axis 1: about x), with s the rise of the liquid in one vertical column.
  * Denominator rho A L_eff, L_eff = L - B + r B.  As written in OpenFAST; doubtful: the vertical
  * acceleration of P enters as +2 rho A s rdd_z, the opposite sign of its gravity term 2 rho A s
@@ -37,7 +37,7 @@ static double tlcd_accel(const tlcd_t *c, int axis, double s, double sd, const S
     return num / (rA * (c->L - c->B + c->r * c->B));
 }
 
-/* StC_CalcOutput, DOFMode_TLCD: the column reactions of both TLCDs and the local loads at P.
+/* StC_CalcOutput, STC_DOF_MODE_TLCD: the column reactions of both TLCDs and the local loads at P.
  * xdd, ydd: the liquid accelerations of this state (dxdt(2), dxdt(4)). */
 static void tlcd_loads(const StC_ParameterType *restrict p, const double *restrict x, double xdd,
                        double ydd, const StC_MiscVarType *restrict m, double *restrict F,
@@ -95,7 +95,7 @@ int stc_tlcd_deriv(const StC_ParameterType *p, const StC_InputType *u, const dou
     dxdt[2] = x[3];
     dxdt[3] = tlcd_accel(&Y, 1, x[2], x[3], m);
     dxdt[4] = dxdt[5] = 0.0;  /* Z is off */
-    return stc_finite_sum(dxdt, 6) ? STC_OK : STC_ERROR;
+    return stc_finite_sum(dxdt, 6) ? STC_OK : STC_SEVERE;
 }
 
 int stc_tlcd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
@@ -103,10 +103,10 @@ int stc_tlcd_output(const StC_ParameterType *p, const StC_InputType *u, const do
 {
     double dxdt[6];
     /* StC_CalcOutput calls StC_CalcContStateDeriv first: it sets the terms in m */
-    if (stc_tlcd_deriv(p, u, x, m, dxdt) != STC_OK) return STC_ERROR;
+    if (stc_tlcd_deriv(p, u, x, m, dxdt) != STC_OK) return STC_SEVERE;
     memset(y, 0, sizeof *y);
     double F[3] = {0.0, 0.0, 0.0}, Mo[3] = {0.0, 0.0, 0.0};
     tlcd_loads(p, x, dxdt[1], dxdt[3], m, F, Mo);
     stc_loads_to_global(u->P.Orientation, F, Mo, y);  /* measured motion: zero (StC_CalcOutput) */
-    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_ERROR;
+    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_SEVERE;
 }

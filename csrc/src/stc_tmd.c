@@ -43,7 +43,7 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
                               double *restrict qdd, int with_alpha)
 {
     local_terms(p, u, x, m, with_alpha);
-    const int semi = p->StC_CMODE == CMODE_Semi;
+    const int semi = p->StC_CMODE == STC_CMODE_SEMI;
     if (semi) {
         /* StC_GroundHookDamp (stc_semi.c) replaces C_ctrl and C_Brake and adds the friction
          * force; its dxdt(1), dxdt(3), dxdt(5) are zero on locked axes, which get no friction. */
@@ -70,7 +70,7 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
                   + mj * m->a_G[j] + forces) * p->InvMeff[j];
         check += qdd[j] + v;
     }
-    return isfinite(check) ? STC_OK : STC_ERROR;
+    return isfinite(check) ? STC_OK : STC_SEVERE;
 }
 
 /* Loads of one mesh point (Eqs. 23-24) from the states, the misc terms and the derivative. */
@@ -101,7 +101,7 @@ static void output_point(const StC_ParameterType *restrict p, const StC_InputTyp
          * force replaces k q (OpenFAST adds both: the double count of stc-notes.md, not copied). */
         F[j] = m->K[j] * q + (m->C_ctrl[j] + m->C_Brake[j]) * v - m->F_stop[j] - m->F_ext[j]
                - react[j] + m->F_table[j];
-        if (p->StC_CMODE == CMODE_Semi) F[j] -= m->F_fr[j];  /* OpenFAST StC_CalcOutput: - F_fr */
+        if (p->StC_CMODE == STC_CMODE_SEMI) F[j] -= m->F_fr[j];  /* OpenFAST StC_CalcOutput: - F_fr */
         if (p->DOF[j] && p->B[j] > 0.0) {
             rel[j] = qdd[j] + rdd[j] - m->rddot_T[j];
             FT[j] = p->B[j] * rel[j];  /* Eq. 24 */
@@ -137,10 +137,10 @@ int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const dou
                    StC_MiscVarType *m, StC_OutputType *y)
 {
     double qdd[3] = {0.0, 0.0, 0.0};
-    if (point_terms(p, u, x, m, qdd, 1) != STC_OK) return STC_ERROR;
+    if (point_terms(p, u, x, m, qdd, 1) != STC_OK) return STC_SEVERE;
     output_point(p, u, x, m, qdd, y);
     /* the rotational acceleration and the commands on locked axes enter only the loads */
     double sum = 0.0;
     for (int j = 0; j < 3; ++j) sum += y->ForceP[j] + y->MomentP[j] + y->ForceT[j];
-    return isfinite(sum) ? STC_OK : STC_ERROR;
+    return isfinite(sum) ? STC_OK : STC_SEVERE;
 }

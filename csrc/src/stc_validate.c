@@ -8,7 +8,7 @@
 #include "stc_internal.h"
 #include "stc_validate.h"
 
-/* Error: sets `field` and `msg`, returns STC_ERROR. */
+/* Error: sets `field` and `msg`, returns STC_SEVERE. */
 static int bad(char *field, char *msg, const char *name, const char *fmt, ...)
 {
     if (field) snprintf(field, STC_MSG_LEN, "%s", name);
@@ -19,7 +19,7 @@ static int bad(char *field, char *msg, const char *name, const char *fmt, ...)
         if (n > 0 && n < STC_MSG_LEN) vsnprintf(msg + n, STC_MSG_LEN - n, fmt, ap);
         va_end(ap);
     }
-    return STC_ERROR;
+    return STC_SEVERE;
 }
 
 /* Appends a warning line to msg (and the first warning's field to `field`). */
@@ -50,21 +50,21 @@ int stc_parse_preload(const char *text, int *mode, double *value)
     while (n && (isspace((unsigned char)buf[n - 1]) || buf[n - 1] == '"' || buf[n - 1] == '\'')) --n;
     buf[n] = '\0';
     *value = 0.0;
-    if (strcmp(buf, "gravity") == 0) { *mode = PreLd_Gravity; return 0; }
-    if (strcmp(buf, "none") == 0 || n == 0) { *mode = PreLd_None; return n == 0 ? -1 : 0; }
+    if (strcmp(buf, "gravity") == 0) { *mode = STC_PRELD_GRAVITY; return 0; }
+    if (strcmp(buf, "none") == 0 || n == 0) { *mode = STC_PRELD_NONE; return n == 0 ? -1 : 0; }
     for (size_t i = 0; i < n; ++i) if (buf[i] == 'd') buf[i] = 'e';  /* Fortran 1.0d3 */
     char *end = NULL;
     double v = strtod(buf, &end);
     if (end == buf || *end != '\0' || !isfinite(v)) return -1;
-    *mode = v == 0.0 ? PreLd_None : PreLd_Value;
+    *mode = v == 0.0 ? STC_PRELD_NONE : STC_PRELD_VALUE;
     *value = v;
     return 0;
 }
 
 static int known_dof_mode(int m)
 {
-    return m == DOFMode_None || m == DOFMode_Indept || m == DOFMode_Omni || m == DOFMode_OmniXYZ ||
-           m == DOFMode_TLCD || m == DOFMode_Prescribed || m == DOFMode_ForceDLL;
+    return m == STC_DOF_MODE_NONE || m == STC_DOF_MODE_INDEPT || m == STC_DOF_MODE_OMNI || m == STC_DOF_MODE_OMNI_XYZ ||
+           m == STC_DOF_MODE_TLCD || m == STC_DOF_MODE_PRESCRIBED || m == STC_DOF_MODE_FORCE_DLL;
 }
 
 int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field, char *msg)
@@ -92,32 +92,32 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
     const int cm = in->StC_CMODE;
     if (cm == 4)
         return bad(field, msg, "StC_CMODE", "control mode 4 (Simulink) is not available");
-    if (cm != CMODE_None && cm != CMODE_Semi && cm != CMODE_ActiveEXTERN && cm != CMODE_ActiveDLL)
+    if (cm != STC_CMODE_NONE && cm != STC_CMODE_SEMI && cm != STC_CMODE_ACTIVE_EXTERN && cm != STC_CMODE_ACTIVE_DLL)
         return bad(field, msg, "StC_CMODE",
                    "unknown control mode %d; expected 0 (none), 1 (semi-active), 3 (active, user "
                    "subroutine) or 5 (active, DLL)", cm);
-    if (cm == CMODE_Semi && (in->StC_SA_MODE < 1 || in->StC_SA_MODE > 5))
+    if (cm == STC_CMODE_SEMI && (in->StC_SA_MODE < 1 || in->StC_SA_MODE > 5))
         return bad(field, msg, "StC_SA_MODE", "semi-active mode %d; expected 1 to 5", in->StC_SA_MODE);
 
     const int dm = in->StC_DOF_MODE;
-    const int active = cm == CMODE_ActiveEXTERN || cm == CMODE_ActiveDLL;
-    if (active && !(dm == DOFMode_Indept || dm == DOFMode_Omni || dm == DOFMode_OmniXYZ ||
-                    dm == DOFMode_ForceDLL))
+    const int active = cm == STC_CMODE_ACTIVE_EXTERN || cm == STC_CMODE_ACTIVE_DLL;
+    if (active && !(dm == STC_DOF_MODE_INDEPT || dm == STC_DOF_MODE_OMNI || dm == STC_DOF_MODE_OMNI_XYZ ||
+                    dm == STC_DOF_MODE_FORCE_DLL))
         return bad(field, msg, "StC_CMODE",
                    "active control (%d) needs StC_DOF_MODE 1, 2, 3 or 7, not %d", cm, dm);
-    if (dm == DOFMode_ForceDLL && !active)
+    if (dm == STC_DOF_MODE_FORCE_DLL && !active)
         return bad(field, msg, "StC_CMODE",
                    "StC_DOF_MODE 7 (external force) needs StC_CMODE 3 or 5, not %d", cm);
-    if ((dm == DOFMode_Prescribed || dm == DOFMode_ForceDLL) &&
+    if ((dm == STC_DOF_MODE_PRESCRIBED || dm == STC_DOF_MODE_FORCE_DLL) &&
         in->PrescribedForcesCoordSys != 1 && in->PrescribedForcesCoordSys != 2)
         return bad(field, msg, "PrescribedForcesCoordSys", "%d; expected 1 (global) or 2 (local)",
                    in->PrescribedForcesCoordSys);
-    if (dm == DOFMode_ForceDLL && in->PrescribedForcesCoordSys != 1)
+    if (dm == STC_DOF_MODE_FORCE_DLL && in->PrescribedForcesCoordSys != 1)
         return bad(field, msg, "PrescribedForcesCoordSys",
                    "StC_DOF_MODE 7 (external force) needs global coordinates (1)");
 
     int status = STC_OK;
-    if (cm == CMODE_ActiveDLL) {
+    if (cm == STC_CMODE_ACTIVE_DLL) {
         for (int i = 0; i < num_mesh_pts; ++i) {
             int ch = in->StC_CChan[i];
             if (ch < 0 || ch > 10)
@@ -139,7 +139,7 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
         return bad(field, msg, "StC_Z_PreLd", "\"%.63s\"; expected \"gravity\", \"none\" or a number",
                    in->StC_Z_PreLdC);
 
-    if (dm == DOFMode_Indept) {
+    if (dm == STC_DOF_MODE_INDEPT) {
         const int dof[3] = STC_DECK_XYZ(in, DOF);
         const double mass[3] = STC_DECK_XYZ(in, M), k[3] = STC_DECK_XYZ(in, K), b[3] = STC_DECK_XYZ(in, b);
         const double psp[3] = STC_DECK_XYZ(in, PSP), nsp[3] = STC_DECK_XYZ(in, NSP);
@@ -173,17 +173,17 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
                      "inertance is used only with StC_DOF_MODE=1; ignored in mode %d", dm);
         }
     }
-    if (dm == DOFMode_Omni || dm == DOFMode_OmniXYZ) {
+    if (dm == STC_DOF_MODE_OMNI || dm == STC_DOF_MODE_OMNI_XYZ) {
         if (!(in->StC_Omni_M > 0.0))
             return bad(field, msg, "StC_Omni_M", "omni mass %g kg; expected > 0", in->StC_Omni_M);
         if (!(in->StC_X_K > 0.0))
             return bad(field, msg, "StC_X_K", "stiffness %g N/m; expected > 0", in->StC_X_K);
         if (!(in->StC_Y_K > 0.0))
             return bad(field, msg, "StC_Y_K", "stiffness %g N/m; expected > 0", in->StC_Y_K);
-        if (dm == DOFMode_OmniXYZ && !(in->StC_Z_K > 0.0))
+        if (dm == STC_DOF_MODE_OMNI_XYZ && !(in->StC_Z_K > 0.0))
             return bad(field, msg, "StC_Z_K", "stiffness %g N/m; expected > 0", in->StC_Z_K);
     }
-    if (dm == DOFMode_TLCD) {
+    if (dm == STC_DOF_MODE_TLCD) {
         /* OpenFAST's StC_ValidatePrimaryData has no TLCD rule yet ("FIXME: add some sanity checks");
          * its equations divide by rho A, by the area ratio and by rho A (L - B + r B), and use
          * (L - B) / 2 as the liquid length of each vertical column, so both TLCDs need these. */
@@ -211,7 +211,7 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
                 return bad(field, msg, nrho[k], "liquid density %g kg/m^3; expected > 0", rho[k]);
         }
     }
-    if (in->Use_F_TBL && (dm == DOFMode_Indept || dm == DOFMode_Omni || dm == DOFMode_OmniXYZ)) {
+    if (in->Use_F_TBL && (dm == STC_DOF_MODE_INDEPT || dm == STC_DOF_MODE_OMNI || dm == STC_DOF_MODE_OMNI_XYZ)) {
         if (in->NKInpSt < 2)
             return bad(field, msg, "NKInpSt", "%d spring force stations; expected at least 2 with "
                        "Use_F_TBL", in->NKInpSt);

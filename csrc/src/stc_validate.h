@@ -12,7 +12,7 @@
 #define STC_DECK_XY_NAMES(stem) {#stem "_X", #stem "_Y"}
 
 /* Parses StC_Z_PreLd ("gravity", "none", or a number, any case, quotes allowed): sets *mode to
- * PreLd_None, PreLd_Gravity or PreLd_Value and *value; returns 0, or -1 when it is none of them. */
+ * STC_PRELD_NONE, STC_PRELD_GRAVITY or STC_PRELD_VALUE and *value; returns 0, or -1 when it is none of them. */
 int stc_parse_preload(const char *text, int *mode, double *value);
 
 #endif

@@ -52,8 +52,8 @@ def message(buf):
 
 
 def check(status, buf, what=""):
-    """Raise StcError for status >= 2, warn for status 1; returns the status."""
-    if status >= lib.STC_ERROR:
+    """Raise StcError for STC_SEVERE or worse, warn for STC_WARNING; returns the status."""
+    if status >= lib.STC_SEVERE:
         raise StcError(f"{what}{message(buf)}" if what else message(buf), status=status)
     if status == lib.STC_WARNING:
         for line in message(buf).splitlines():
@@ -192,6 +192,6 @@ def validate_fields(params, n_points=1):
     msg = ffi.new("char[]", MSG_LEN)
     status = lib.StC_ValidateInputFile(ptr("StC_InputFile *", rec), int(n_points), field, msg)
     del keep
-    if status >= lib.STC_ERROR:
+    if status >= lib.STC_SEVERE:
         raise StcError(message(msg), status=status, field=message(field))
     return message(msg).splitlines() if status == lib.STC_WARNING else []

@@ -23,7 +23,7 @@ static double now(void)
 static void tower_tmdi(StC_InputFile *in)
 {
     memset(in, 0, sizeof *in);
-    in->StC_DOF_MODE = DOFMode_Indept;
+    in->StC_DOF_MODE = STC_DOF_MODE_INDEPT;
     in->StC_X_DOF = in->StC_Y_DOF = 1;
     in->StC_X_M = in->StC_Y_M = 322.2;
     in->StC_X_K = in->StC_Y_K = 399.04e3;
@@ -50,7 +50,7 @@ int main(void)
     init.NumMeshPts = 1;
     init.Gravity[2] = -9.80665;
     for (int i = 0; i < 3; ++i) init.InitRefOrient[0][i][i] = 1.0;
-    if (StC_Init(&in, &init, &p, x, other, &io, msg) >= STC_ERROR) { fprintf(stderr, "%s\n", msg); return 1; }
+    if (StC_Init(&in, &init, &p, x, other, &io, msg) >= STC_SEVERE) { fprintf(stderr, "%s\n", msg); return 1; }
     memset(u, 0, sizeof u);
     for (int i = 0; i < 3; ++i) u[0].P.Orientation[i][i] = u[0].T.Orientation[i][i] = 1.0;
 
@@ -103,7 +103,7 @@ int main(void)
         for (int rep = 0; rep < 3; ++rep) {
             memset(other, 0, sizeof other);  /* a fresh ABM4 history */
             t0 = now();
-            if (StC_Simulate(&p, &s, NULL, method, 1, 1, every, t_out, x_out, y_out, NULL, other, m, msg) >= STC_ERROR) {
+            if (StC_Simulate(&p, &s, NULL, method, 1, 1, every, t_out, x_out, y_out, NULL, other, m, msg) >= STC_SEVERE) {
                 fprintf(stderr, "%s\n", msg);
                 return 1;
             }

@@ -21,7 +21,7 @@ static int passed, failed;
 static void tmdi_deck(StC_InputFile *in)
 {
     memset(in, 0, sizeof *in);
-    in->StC_DOF_MODE = DOFMode_Indept;
+    in->StC_DOF_MODE = STC_DOF_MODE_INDEPT;
     in->StC_X_DOF = in->StC_Y_DOF = 1;
     in->StC_X_M = in->StC_Y_M = 322.2;
     in->StC_X_K = in->StC_Y_K = 399.04e3;
@@ -83,34 +83,34 @@ int main(void)
 
     /* validation names the field */
     in.StC_X_b = -1.0;
-    CHECK(StC_ValidateInputFile(&in, 1, field, msg) == STC_ERROR && strcmp(field, "StC_X_b") == 0,
+    CHECK(StC_ValidateInputFile(&in, 1, field, msg) == STC_SEVERE && strcmp(field, "StC_X_b") == 0,
           "negative inertance");
     tmdi_deck(&in);
     in.StC_X_M = 0.0;
-    CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_ERROR && strstr(msg, "StC_X_M"),
+    CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_SEVERE && strstr(msg, "StC_X_M"),
           "zero mass on an enabled axis");
     tmdi_deck(&in);
-    CHECK(StC_ValidateInputFile(&in, 0, field, msg) == STC_ERROR, "zero mesh points");
-    CHECK(StC_ValidateInputFile(&in, STC_MAX_POINTS + 1, field, msg) == STC_ERROR, "too many points");
+    CHECK(StC_ValidateInputFile(&in, 0, field, msg) == STC_SEVERE, "zero mesh points");
+    CHECK(StC_ValidateInputFile(&in, STC_MAX_POINTS + 1, field, msg) == STC_SEVERE, "too many points");
     in.StC_X_K = NAN;
-    CHECK(StC_ValidateInputFile(&in, 1, field, msg) == STC_ERROR && strcmp(field, "StC_X_K") == 0,
+    CHECK(StC_ValidateInputFile(&in, 1, field, msg) == STC_SEVERE && strcmp(field, "StC_X_K") == 0,
           "NaN stiffness");
     tmdi_deck(&in);
     in.Use_F_TBL = 1;
     in.NKInpSt = 3;
-    CHECK(StC_ValidateInputFile(&in, 1, field, msg) == STC_ERROR && strcmp(field, "F_TBL") == 0,
+    CHECK(StC_ValidateInputFile(&in, 1, field, msg) == STC_SEVERE && strcmp(field, "F_TBL") == 0,
           "table flag without a table");
     memset(in.StC_Z_PreLdC, 'x', sizeof in.StC_Z_PreLdC);  /* not NUL-terminated by the caller */
     in.StC_Z_PreLdC[sizeof in.StC_Z_PreLdC - 1] = '\0';
     in.Use_F_TBL = 0;
-    CHECK(StC_ValidateInputFile(&in, 1, field, msg) == STC_ERROR, "garbage pre-load");
+    CHECK(StC_ValidateInputFile(&in, 1, field, msg) == STC_SEVERE, "garbage pre-load");
 
     /* NaN input: an error with the field, not a crash */
     tmdi_deck(&in);
     StC_Init(&in, &init, &p, x, other, &io, msg);
     identity_inputs(u, 1);
     u[0].T.TranslationAcc[1] = NAN;
-    CHECK(StC_CalcContStateDeriv(1.5, u, &p, x, m, dx, msg) == STC_ERROR &&
+    CHECK(StC_CalcContStateDeriv(1.5, u, &p, x, m, dx, msg) == STC_SEVERE &&
           strstr(msg, "T TranslationAcc"), "NaN acceleration of T");
 
     /* three mesh points: RK4 steps through UpdateStates */
@@ -122,10 +122,10 @@ int main(void)
         CHECK(StC_UpdateStates(k * 0.01, 0.01, u, times, 2, 1, STC_METHOD_ABM4, &p, x, other, m, msg) ==
               STC_OK, msg);
     CHECK(fabs(x[0].StC_x[0] - x[2].StC_x[0]) == 0.0 && fabs(x[0].StC_x[0]) < 0.5, "points agree, decay");
-    CHECK(StC_UpdateStates(0, 0.01, u, times, 1, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_ERROR,
+    CHECK(StC_UpdateStates(0, 0.01, u, times, 1, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_SEVERE,
           "too few levels");
     times[1] = 0.0;
-    CHECK(StC_UpdateStates(0, 0.01, u, times, 2, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_ERROR,
+    CHECK(StC_UpdateStates(0, 0.01, u, times, 2, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_SEVERE,
           "levels at the same time");
 
     /* simulate: records and a decay that matches sqrt(k/(m+b)) */
@@ -151,7 +151,7 @@ int main(void)
     CHECK(abs(crossings - (int)(2 * fn * 20.0 + 0.5)) <= 1, "zero crossings of the decay");
     CHECK(t_out[N - 1] == 20.0 && y_out[0].InerterForce[0] != 0.0, "records");
     s.dt = -1.0;
-    CHECK(StC_Simulate(&p, &s, NULL, 1, 1, 1, 1, t_out, x_out, y_out, NULL, other, m, msg) == STC_ERROR,
+    CHECK(StC_Simulate(&p, &s, NULL, 1, 1, 1, 1, t_out, x_out, y_out, NULL, other, m, msg) == STC_SEVERE,
           "negative dt");
 
     /* the other DOF modes and semi-active control (stc_omni.c, stc_tlcd.c, stc_force.c,
@@ -232,7 +232,7 @@ int main(void)
                     finite = finite && isfinite(y[i].ForceP[j]) && isfinite(y[i].MomentP[j]) &&
                              isfinite(x[i].StC_x[2 * j]) && isfinite(dx[i].StC_x[2 * j + 1]);
             CHECK(finite, "finite states and loads in every mode");
-            if (cases[k][0] == DOFMode_Prescribed) {
+            if (cases[k][0] == STC_DOF_MODE_PRESCRIBED) {
                 /* point 1: one row (held); point 2: 0 to 1 s, F_X 101 to 201 at t = 0.5: 151;
                  * point 3: 0, 1, 2 s: 351 at 0.5 (its first two rows) */
                 CHECK(y[0].ForceP[0] == 1.0 && fabs(y[1].ForceP[0] - 151.0) < 1e-12 &&
@@ -240,32 +240,32 @@ int main(void)
                       "prescribed series of each mesh point, interpolated");
                 CHECK(x[0].StC_x[0] == 0.0 && dx[1].StC_x[1] == 0.0, "prescribed mode has no states");
             }
-            if (cases[k][0] == DOFMode_ForceDLL)
+            if (cases[k][0] == STC_DOF_MODE_FORCE_DLL)
                 CHECK(y[2].ForceP[1] == 20.0 && y[1].MomentP[2] == -60.0, "external force at P, global");
             u[1].CmdMoment[0] = NAN;
-            if (cases[k][0] == DOFMode_ForceDLL)
-                CHECK(StC_CalcOutput(0.5, u, &p, x, m, y, msg) == STC_ERROR && strstr(msg, "mesh point 2"),
+            if (cases[k][0] == STC_DOF_MODE_FORCE_DLL)
+                CHECK(StC_CalcOutput(0.5, u, &p, x, m, y, msg) == STC_SEVERE && strstr(msg, "mesh point 2"),
                       "NaN command moment in mode 7");
         }
         /* mode 6 without its series, or with a decreasing time: errors with a reason */
-        in.StC_DOF_MODE = DOFMode_Prescribed;
+        in.StC_DOF_MODE = STC_DOF_MODE_PRESCRIBED;
         in.StC_CMODE = 0;
         init.PrescribedForces = NULL;
-        CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_ERROR &&
+        CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_SEVERE &&
               strstr(msg, "PrescribedForcesFile"), "prescribed mode without series");
         init.PrescribedForces = series;
         series[7 * 4] = -1.0;  /* point 3's second time before its first */
-        CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_ERROR && strstr(msg, "mesh point 3"),
+        CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_SEVERE && strstr(msg, "mesh point 3"),
               "prescribed times that decrease");
         series[7 * 4] = 1.0;
         init.NumPrescribed[1] = 0;
-        CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_ERROR && strstr(msg, "0 rows"),
+        CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_SEVERE && strstr(msg, "0 rows"),
               "prescribed series without rows");
         /* TLCD rule: a zero area ratio names its field */
         memset(&in, 0, sizeof in);
         strcpy(in.StC_Z_PreLdC, "none");
-        in.StC_DOF_MODE = DOFMode_TLCD;
-        CHECK(StC_ValidateInputFile(&in, 1, field, msg) == STC_ERROR && strcmp(field, "L_X") == 0,
+        in.StC_DOF_MODE = STC_DOF_MODE_TLCD;
+        CHECK(StC_ValidateInputFile(&in, 1, field, msg) == STC_SEVERE && strcmp(field, "L_X") == 0,
               "TLCD without lengths");
     }
 

@@ -27,7 +27,7 @@ program test_fortran
 
    passed = 0; failed = 0
    mx = 322.2d0; bx = 322.2d3; kx = 399.04d3; cx = 42.225d3
-   inp = StC_InputFile(Echo=0, StC_DOF_MODE=DOFMode_Indept, StC_X_DOF=1, StC_Y_DOF=0, StC_Z_DOF=0, &
+   inp = StC_InputFile(Echo=0, StC_DOF_MODE=STC_DOF_MODE_INDEPT, StC_X_DOF=1, StC_Y_DOF=0, StC_Z_DOF=0, &
                        StC_P_X=0d0, StC_P_Y=0d0, StC_P_Z=0d0, StC_T_X=0d0, StC_T_Y=0d0, StC_T_Z=-28.9d0, &
                        StC_X_DSP=0d0, StC_Y_DSP=0d0, StC_Z_DSP=0d0, StC_Z_PreLdC=c_null_char, &
                        StC_X_PSP=0d0, StC_X_NSP=0d0, StC_Y_PSP=0d0, StC_Y_NSP=0d0, StC_Z_PSP=0d0, StC_Z_NSP=0d0, &
@@ -101,7 +101,7 @@ program test_fortran
 
    inp%StC_X_b = -1d0
    status = StC_Init(inp, init, p, x, other, initout, msg)
-   call check(status == STC_ERROR .and. index(stc_message(msg), "StC_X_b") > 0, "negative inertance refused")
+   call check(status == STC_SEVERE .and. index(stc_message(msg), "StC_X_b") > 0, "negative inertance refused")
 
    print '(a, i0, a, i0, a)', "Fortran shim tests: ", passed, " passed, ", failed, " failed"
    if (failed > 0) error stop 1
