@@ -1,4 +1,6 @@
-"""Helpers shared by the core tests (imported by name: pytest puts tests/ on sys.path)."""
+"""Helpers common to the tests (imported by name: pytest puts tests/ on sys.path)."""
+from pathlib import Path
+
 import numpy as np
 
 
@@ -14,3 +16,8 @@ def random_rotation(rng):
 def rel_err(a, b):
     """Largest absolute difference relative to the largest magnitude of b."""
     return np.max(np.abs(np.asarray(a) - np.asarray(b))) / max(np.max(np.abs(b)), 1e-300)
+
+
+# The real decks the tests read: copies of decks written by others (provenance in data/README.md), so that a
+# fresh clone runs every test with nothing beside it.
+DATA = Path(__file__).resolve().parent / "data"

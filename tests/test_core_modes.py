@@ -11,21 +11,17 @@ transcriptions carry the same change where it applies, marked "core's fix":
 - the Z brake of semi-active mode 3 tests the Z displacement (OpenFAST's reads x(3), the Y one).
 Indices: OpenFAST's 1, 2, 3 are 0, 1, 2 here; states x = (x, xd, y, yd, z, zd).
 """
-from pathlib import Path
 import warnings
 
 import numpy as np
 import pytest
 
 import stc_tmdi as st
-from helpers import random_rotation, rel_err
+from helpers import DATA, random_rotation, rel_err
 
 G = np.array([0.0, 0.0, -9.80665])
-SHARED = Path(__file__).resolve().parents[2] / "shared" / "decks"
-needs_shared = pytest.mark.skipif(not SHARED.is_dir(), reason=f"{SHARED} (the shared real decks) is absent")
-STC_DECKS = sorted(p for p in SHARED.rglob("*.dat")
-                   if "STRUCTURAL CONTROL" in p.read_text(errors="replace").splitlines()[0].upper()) \
-    if SHARED.is_dir() else []
+STC_DECKS = sorted(p for p in DATA.rglob("*.dat")
+                   if "STRUCTURAL CONTROL" in p.read_text(errors="replace").splitlines()[0].upper())
 EPS = np.finfo(float).eps
 
 
@@ -747,10 +743,9 @@ def _motion(n_points, t, cmode):
     return u
 
 
-@needs_shared
 @pytest.mark.parametrize("path", STC_DECKS, ids=lambda p: p.name)
 @pytest.mark.parametrize("n_points", [None, 3])
-def test_every_shared_stc_deck_runs(path, n_points):
+def test_every_real_stc_deck_runs(path, n_points):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", st.StcWarning)
         deck = st.read_deck(path)
@@ -775,8 +770,7 @@ def test_every_shared_stc_deck_runs(path, n_points):
         np.testing.assert_array_equal(res.moment_p, u.cmd_moment)
 
 
-@needs_shared
-def test_shared_decks_cover_every_mode_that_has_a_deck():
+def test_real_decks_cover_every_mode_that_has_a_deck():
     modes = set()
     for path in STC_DECKS:
         with warnings.catch_warnings():

@@ -12,20 +12,18 @@ from stc_tmdi._registry import TYPES
 from stc_tmdi.deck import DeckKeyError, new_deck, read_deck, write_deck
 from stc_tmdi.errors import DeckError, StcWarning
 
+from helpers import DATA
+
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared" / "decks"
 INPUTS = sorted((ROOT / "inputs").glob("*.dat"))
 HAVE_CORE = importlib.util.find_spec("stc_tmdi._core") is not None
-
-needs_shared = pytest.mark.skipif(not SHARED.is_dir(), reason=f"{SHARED} (the shared real decks) is absent")
-
 
 def _is_stc(path):
     return "STRUCTURAL CONTROL" in path.read_text(errors="replace").splitlines()[0].upper()
 
 
-SHARED_FILES = sorted(p for p in SHARED.rglob("*") if p.is_file() and p.name != "README.md") if SHARED.is_dir() else []
-STC_DECKS = [p for p in SHARED_FILES if _is_stc(p)]
+REAL_FILES = sorted(p for p in DATA.rglob("*") if p.is_file() and p.name != "README.md")
+STC_DECKS = [p for p in REAL_FILES if _is_stc(p)]
 
 
 def _read(path, **kw):
@@ -35,7 +33,7 @@ def _read(path, **kw):
 
 
 def _copy_deck(src, tmp_path):
-    """A writable copy of a shared deck with the force files of its folder."""
+    """A writable copy of a real deck with the force files of its folder."""
     for f in src.parent.iterdir():
         shutil.copy(f, tmp_path / f.name)
     return tmp_path / src.name
@@ -56,17 +54,15 @@ def _desc_after_name(line, name):
 # ---------------------------------------------------------------------------------------------
 # every real deck
 # ---------------------------------------------------------------------------------------------
-@needs_shared
-def test_shared_folder_has_the_stc_decks_of_its_readme():
+def test_data_folder_has_the_stc_decks_of_its_readme():
     """The README lists five StC decks; the test below reads each of them."""
-    assert {p.relative_to(SHARED).as_posix() for p in STC_DECKS} == {
+    assert {p.relative_to(DATA).as_posix() for p in STC_DECKS} == {
         "openfast/NRELOffshrBsline5MW_StC.dat", "rosco-iea15/StC-Force-Col1.dat", "r-test/StC-Twr-TLCD.dat",
         "r-test/StC-Sub-Zdof-1.dat", "r-test/StC-Bld-PrescribedForce.dat"}
 
 
-@needs_shared
-@pytest.mark.parametrize("path", SHARED_FILES, ids=lambda p: p.name)
-def test_every_shared_file_reads_or_is_refused_cleanly(path):
+@pytest.mark.parametrize("path", REAL_FILES, ids=lambda p: p.name)
+def test_every_real_file_reads_or_is_refused_cleanly(path):
     """StC decks read as they are; the other files (ElastoDyn, ServoDyn, series) are DeckErrors."""
     if _is_stc(path):
         deck = _read(path)
@@ -78,7 +74,6 @@ def test_every_shared_file_reads_or_is_refused_cleanly(path):
         assert err.value.path == str(path) and err.value.line is not None
 
 
-@needs_shared
 @pytest.mark.parametrize("path", STC_DECKS + INPUTS, ids=lambda p: p.name)
 def test_unchanged_deck_is_written_byte_for_byte(path, tmp_path):
     deck = _read(path)
@@ -87,34 +82,31 @@ def test_unchanged_deck_is_written_byte_for_byte(path, tmp_path):
     assert out.read_bytes() == path.read_bytes()
 
 
-@needs_shared
 def test_values_of_the_openfast_docs_deck():
     """Values as written in the file: omni mass under its older name, the glued dash, the table."""
-    deck = _read(SHARED / "openfast" / "NRELOffshrBsline5MW_StC.dat")
+    deck = _read(DATA / "openfast" / "NRELOffshrBsline5MW_StC.dat")
     assert deck["StC_XY_M"] == deck["StC_Omni_M"] == 20000.0
     assert deck["PrescribedForcesCoord"] == deck["PrescribedForcesCoordSys"] == 1
     assert deck["StC_X_K"] == 28000.0 and deck["StC_X_C"] == 2800.0 and deck["StC_X_KS"] == 15000.0
     assert deck["Echo"] is True and deck["StC_Z_DOF"] is False
     assert deck["StC_Z_PreLd"] == "none"
     assert deck["StC_CChan"] == [0]
-    rows = np.loadtxt(SHARED / "openfast" / "SpringForce.txt", skiprows=2)
+    rows = np.loadtxt(DATA / "openfast" / "SpringForce.txt", skiprows=2)
     assert np.array_equal(deck.spring_table, rows)
     assert deck.line_of("StC_XY_M") == deck.line_of("StC_Omni_M") == 30
     assert deck.line_of("F_TBL") == 49 and deck.line_of("PrescribedForcesCoord") == 93
     assert deck.prescribed_forces == []        # not the prescribed mode: the file need not exist
 
 
-@needs_shared
 def test_values_in_odd_columns_and_gravity_preload():
-    deck = _read(SHARED / "r-test" / "StC-Sub-Zdof-1.dat")
+    deck = _read(DATA / "r-test" / "StC-Sub-Zdof-1.dat")
     assert (deck["StC_Z_M"], deck["StC_Z_K"], deck["StC_Z_C"], deck["StC_Z_KS"]) == (2000.0, 2800.0, 280.0, 1500.0)
     assert deck["StC_Z_PreLd"] == "gravity" and deck.fields()["StC_Z_PreLdC"] == "gravity"
     assert deck["StC_Z_DOF"] is True and deck.dof_mode == 1 and not deck.is_tmdi
 
 
-@needs_shared
 def test_prescribed_series_is_read_relative_to_the_deck():
-    path = SHARED / "r-test" / "StC-Bld-PrescribedForce.dat"
+    path = DATA / "r-test" / "StC-Bld-PrescribedForce.dat"
     deck = _read(path)
     assert deck.dof_mode == 6 and deck["PrescribedForcesCoordSys"] == 2
     want = np.loadtxt(path.parent / "Bld-TimeForceSeries.dat", comments="#")
@@ -123,11 +115,10 @@ def test_prescribed_series_is_read_relative_to_the_deck():
     assert deck.fields()["PrescribedForcesFile"] == str(path.parent / "Bld-TimeForceSeries.dat")
 
 
-@needs_shared
 def test_series_with_trailing_comments(tmp_path):
     """OpenFAST's example series has a comment after the 7 numbers of a row and commented rows."""
-    deck = _copy_deck(SHARED / "r-test" / "StC-Bld-PrescribedForce.dat", tmp_path)
-    shutil.copy(SHARED / "openfast" / "PrescribedForce.txt", tmp_path)
+    deck = _copy_deck(DATA / "r-test" / "StC-Bld-PrescribedForce.dat", tmp_path)
+    shutil.copy(DATA / "openfast" / "PrescribedForce.txt", tmp_path)
     deck.write_text(deck.read_text().replace('"Bld-TimeForceSeries.dat"', '"PrescribedForce.txt"    '))
     (series,) = _read(deck).prescribed_forces
     assert series[:, 0].tolist() == [0.0, 4.0, 40.0, 90.0]
@@ -137,12 +128,11 @@ def test_series_with_trailing_comments(tmp_path):
 # ---------------------------------------------------------------------------------------------
 # mode codes
 # ---------------------------------------------------------------------------------------------
-@needs_shared
 @pytest.mark.parametrize("name, file_code, current", [
     ("openfast/NRELOffshrBsline5MW_StC.dat", 2, 2), ("r-test/StC-Twr-TLCD.dat", 3, 5),
     ("r-test/StC-Bld-PrescribedForce.dat", 4, 6), ("rosco-iea15/StC-Force-Col1.dat", 5, 7)])
 def test_older_codes_are_read_with_their_meaning_and_a_warning(name, file_code, current):
-    path = SHARED / name
+    path = DATA / name
     assert re.search(rf"^\s*{file_code}\s+StC_DOF_MODE", path.read_text(), re.M)
     with pytest.warns(StcWarning, match="older OpenFAST"):
         deck = read_deck(path)
@@ -152,16 +142,15 @@ def test_older_codes_are_read_with_their_meaning_and_a_warning(name, file_code, 
         assert read_deck(path, dof_codes="old").dof_mode == current
 
 
-@needs_shared
 def test_explicit_current_codes_override_the_guess():
     if HAVE_CORE:
         # older code 3 (TLCD) read as current 3 (omni XYZ): the omni mass of the deck is 0
         with pytest.raises(DeckError, match="omni mass") as err:
-            _read(SHARED / "r-test" / "StC-Twr-TLCD.dat", dof_codes="current")
+            _read(DATA / "r-test" / "StC-Twr-TLCD.dat", dof_codes="current")
         assert err.value.field == "StC_Omni_M" and err.value.line == 30
     # older code 4 (prescribed) is reserved in the current codes
     with pytest.raises(DeckError, match="unknown DOF mode 4") as err:
-        _read(SHARED / "r-test" / "StC-Bld-PrescribedForce.dat", dof_codes="current")
+        _read(DATA / "r-test" / "StC-Bld-PrescribedForce.dat", dof_codes="current")
     assert err.value.line == 6 and err.value.field == "StC_DOF_MODE"
 
 
@@ -174,9 +163,8 @@ def test_current_codes_without_a_warning(tmp_path):
     assert deck.codes == "current" and deck.dof_mode == 5
 
 
-@needs_shared
 def test_setting_a_mode_writes_the_code_list_of_the_file(tmp_path):
-    deck = _read(_copy_deck(SHARED / "r-test" / "StC-Twr-TLCD.dat", tmp_path))
+    deck = _read(_copy_deck(DATA / "r-test" / "StC-Twr-TLCD.dat", tmp_path))
     deck["StC_DOF_MODE"] = 6                       # current code of the prescribed mode
     assert re.search(r"^\s*4\s+StC_DOF_MODE", deck.text, re.M)
     assert deck.dof_mode == 6
@@ -205,10 +193,9 @@ EDITS = [("StC_X_K", 12345.5), ("StC_XY_M", 7.0), ("Echo", False), ("StC_Z_DOF",
          ("PrescribedForcesCoord", 2), ("PrescribedForcesFile", "other file.dat"), ("rho_Y", 998.25)]
 
 
-@needs_shared
 @pytest.mark.parametrize("name, value", EDITS)
 def test_setting_a_value_rewrites_only_its_line(name, value, tmp_path):
-    path = SHARED / "openfast" / "NRELOffshrBsline5MW_StC.dat"
+    path = DATA / "openfast" / "NRELOffshrBsline5MW_StC.dat"
     deck = _read(path)
     before = deck.text
     line = deck.line_of(name)
@@ -224,9 +211,8 @@ def test_setting_a_value_rewrites_only_its_line(name, value, tmp_path):
     assert back[name] == want and deck[name] == want
 
 
-@needs_shared
 def test_values_keep_their_columns():
-    deck = _read(SHARED / "openfast" / "NRELOffshrBsline5MW_StC.dat")
+    deck = _read(DATA / "openfast" / "NRELOffshrBsline5MW_StC.dat")
     before = deck.text.splitlines()[deck.line_of("StC_X_K") - 1]
     deck["StC_X_K"] = 1.5
     after = deck.text.splitlines()[deck.line_of("StC_X_K") - 1]
@@ -234,9 +220,8 @@ def test_values_keep_their_columns():
     assert after.index("1.5") + 3 == before.index("28000") + 5      # right edge kept
 
 
-@needs_shared
 def test_changed_table_rewrites_changed_rows_and_the_count(tmp_path):
-    deck = _read(SHARED / "openfast" / "NRELOffshrBsline5MW_StC.dat")
+    deck = _read(DATA / "openfast" / "NRELOffshrBsline5MW_StC.dat")
     before = deck.text
     t = deck.spring_table
     t[3, 1] = -654321.125
@@ -385,7 +370,6 @@ def test_tmdi_layout_errors(tmp_path):
 # ---------------------------------------------------------------------------------------------
 # fields() for the model
 # ---------------------------------------------------------------------------------------------
-@needs_shared
 @pytest.mark.parametrize("path", STC_DECKS + INPUTS, ids=lambda p: p.name)
 def test_fields_are_the_registry_input_file(path):
     deck = _read(path)

@@ -8,8 +8,9 @@ import pytest
 from stc_tmdi.cli import main
 from stc_tmdi.deck import new_deck, write_deck
 
+from helpers import DATA
+
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared" / "decks"
 
 
 def _lines(capsys):
@@ -58,9 +59,8 @@ def test_validate_reports_errors_and_exits_non_zero(tmp_path, capsys):
     assert "cannot read" in _lines(capsys)[0]
 
 
-@pytest.mark.skipif(not SHARED.is_dir(), reason="the shared decks are absent")
 def test_validate_real_decks_with_the_older_codes(capsys):
-    decks = sorted(SHARED.glob("*/StC*.dat"))
+    decks = sorted(DATA.glob("*/StC*.dat"))
     assert main(["validate"] + [str(d) for d in decks]) == 0
     out = capsys.readouterr()
     lines = out.out.splitlines()
@@ -68,7 +68,7 @@ def test_validate_real_decks_with_the_older_codes(capsys):
     assert any("mode 6 (prescribed force)" in ln and "older OpenFAST codes" in ln for ln in lines)
     assert "older OpenFAST mode codes" in out.err                   # the warnings, on stderr
     assert "dof_codes='current' (--dof-codes current on the command line)" in out.err
-    assert main(["validate", "--dof-codes", "current", str(SHARED / "r-test" / "StC-Bld-PrescribedForce.dat")]) == 1
+    assert main(["validate", "--dof-codes", "current", str(DATA / "r-test" / "StC-Bld-PrescribedForce.dat")]) == 1
     assert "unknown DOF mode 4" in capsys.readouterr().out
 
 

@@ -5,17 +5,17 @@ import tempfile
 import warnings
 from pathlib import Path
 
-import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from stc_tmdi.deck import Deck, new_deck, read_deck, write_deck
 from stc_tmdi.errors import DeckError, StcWarning
 
-ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared" / "decks"
+from helpers import DATA
 
-_SOURCES = sorted(SHARED.glob("*/StC*.dat")) + sorted(SHARED.glob("*/NREL*.dat")) if SHARED.is_dir() else []
+ROOT = Path(__file__).resolve().parents[1]
+
+_SOURCES = sorted(DATA.glob("*/StC*.dat")) + sorted(DATA.glob("*/NREL*.dat"))
 _SOURCES += sorted((ROOT / "inputs").glob("*.dat"))
 _TEXTS = [p.read_bytes().decode("utf-8", "surrogateescape") for p in _SOURCES]
 _TMDI = new_deck(StC_X_DOF=True, StC_X_M=1.0, StC_X_K=2.0, StC_X_b=3.0, StC_T_Z=-4.0)
@@ -30,7 +30,7 @@ _WORDS = ["0", "1", "-1", "4", "6", "7", "17", "2.", ".5", "1e5", "1.0E+05", "1d
           "StC_CChan", "!", "#", "%", "\t", "", "\x00", "\udcff", "StC INERTER (TMDI)"]
 
 _scratch = Path(tempfile.mkdtemp(prefix="stc_deck_fuzz_"))
-for src in SHARED.glob("*/*.dat") if SHARED.is_dir() else []:
+for src in DATA.glob("*/*.dat"):
     if not src.name.startswith(("StC", "NREL")):
         shutil.copy(src, _scratch / src.name)                  # force series the decks may name
 
@@ -67,7 +67,6 @@ def mutated(draw):
     return "".join(lines), draw(st.sampled_from(["auto", "current", "old"]))
 
 
-@pytest.mark.skipif(not _TEXTS, reason="no decks to mutate")
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(mutated())
 def test_mutated_decks_read_or_raise_deck_error(case):

@@ -15,9 +15,10 @@ from stc_tmdi.deck import new_deck, read_deck, write_deck
 from stc_tmdi.errors import DeckError, StcWarning
 from stc_tmdi.namelist import GROUP, deck_from_namelist, deck_to_namelist
 
+from helpers import DATA
+
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared" / "decks"
-DECKS = (sorted(SHARED.glob("*/StC*.dat")) + sorted(SHARED.glob("*/NREL*.dat")) if SHARED.is_dir() else []) + \
+DECKS = sorted(DATA.glob("*/StC*.dat")) + sorted(DATA.glob("*/NREL*.dat")) + \
     sorted((ROOT / "inputs").glob("*.dat"))
 REGISTRY = [t[0] for t in TYPES["InputFile"]]
 

@@ -17,11 +17,12 @@ from stc_tmdi.deck import new_deck, read_deck, write_deck
 from stc_tmdi.deck_parse import _OLD_TO_CURRENT
 from stc_tmdi.errors import StcWarning
 
+from helpers import DATA
+
 FAST_reader = pytest.importorskip("openfast_io.FAST_reader", reason="openfast_io (a test dependency) is absent")
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared" / "decks"
-REAL = (sorted(SHARED.glob("*/StC*.dat")) + sorted(SHARED.glob("*/NREL*.dat"))) if SHARED.is_dir() else []
+REAL = sorted(DATA.glob("*/StC*.dat")) + sorted(DATA.glob("*/NREL*.dat"))
 INPUTS = sorted((ROOT / "inputs").glob("*.dat"))
 
 _SWAPPED = {"StC_X_C_HIGH": "StC_X_C_LOW", "StC_X_C_LOW": "StC_X_C_HIGH"}

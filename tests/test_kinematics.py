@@ -1,6 +1,5 @@
 """Prescribed kinematics (stc_tmdi.kinematics): exact derivatives, frames, mode shapes, seeds."""
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,10 +12,11 @@ from stc_tmdi.kinematics import (BLADE_MODE_COEFFS, G, IEA15_HUB_RAD, IEA15_TIP_
                                  rotation_chain, semisub_case, tower_case, wavenumber)
 from stc_tmdi.reference import half_step_times, simulate_network
 
-DECKS = Path(__file__).resolve().parents[2] / "shared" / "decks" / "rosco-iea15"
+from helpers import DATA
+
+DECKS = DATA / "rosco-iea15"
 ED_MAIN = DECKS / "IEA-15-240-RWT-Monopile_ElastoDyn.dat"
 ED_TOWER = DECKS / "IEA-15-240-RWT-Monopile_ElastoDyn_tower.dat"
-needs_decks = pytest.mark.skipif(not ED_TOWER.exists(), reason=f"shared decks not found at {DECKS}")
 
 CASES = {
     "tower": lambda **kw: tower_case(duration=20.0, **kw),
@@ -130,7 +130,6 @@ def test_rotation_chain_matches_matrix_product():
 
 
 # -- tower ---------------------------------------------------------------------------------------
-@needs_decks
 def test_tower_constants_are_the_decks():
     tw = read_elastodyn_values(ED_TOWER)
     main = read_elastodyn_values(ED_MAIN)
@@ -143,7 +142,6 @@ def test_tower_constants_are_the_decks():
     np.testing.assert_array_equal(table, TOWER_MASS_DEN)
 
 
-@needs_decks
 def test_tower_t_is_the_mode_shape_28_9_m_below_the_top():
     tw = read_elastodyn_values(ED_TOWER)
     main = read_elastodyn_values(ED_MAIN)

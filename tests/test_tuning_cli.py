@@ -8,11 +8,12 @@ import pytest
 from stc_tmdi import tuning as T
 from stc_tmdi.cli import main
 
+from helpers import DATA
+
 BASE = ["tune", "--mu", "1e-4", "--beta", "0.1", "--phi", "0.625", "--f1", "0.179",
         "--zeta1", "0.01", "--mass", "3222e3"]
 HERE = os.path.dirname(os.path.abspath(__file__))
-ED = os.path.normpath(os.path.join(HERE, "..", "..", "shared", "decks", "rosco-iea15",
-                                   "IEA-15-240-RWT-Monopile_ElastoDyn.dat"))
+ED = str(DATA / "rosco-iea15" / "IEA-15-240-RWT-Monopile_ElastoDyn.dat")
 
 
 def _value(text, key):
@@ -95,8 +96,6 @@ def test_optimum_on_the_bound_is_reported(capsys):
 
 
 def test_mode_shape_and_chi(capsys):
-    if not os.path.isfile(ED):
-        pytest.skip("shared decks not found")
     assert main(["tune", "--mu", "1e-4", "--beta", "0.1", "--mode-shape", ED, "--chi", "115.5",
                  "--json"]) == 0
     row = json.loads(capsys.readouterr().out)

@@ -11,11 +11,12 @@ from stc_tmdi import modeshape as MS
 from stc_tmdi import tuning as T
 from stc_tmdi.errors import DeckError, StcError, StcWarning
 
+from helpers import DATA
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-DECKS = os.path.normpath(os.path.join(HERE, "..", "..", "shared", "decks", "rosco-iea15"))
+DECKS = str(DATA / "rosco-iea15")
 ED = os.path.join(DECKS, "IEA-15-240-RWT-Monopile_ElastoDyn.dat")
 TWR = os.path.join(DECKS, "IEA-15-240-RWT-Monopile_ElastoDyn_tower.dat")
-pytestmark = pytest.mark.skipif(not os.path.isfile(TWR), reason="shared decks not found")
 
 
 def _coeffs_by_hand(path, stem):

@@ -1,0 +1,55 @@
+"""Test session set-up: a one-line hint when the compiled core is missing, and no silent skips.
+
+A skip must name what is missing (a system tool such as gfortran or octave-cli, a test dependency),
+and every skip reason is listed in the summary.  Under ``--no-skip``, ``STC_TMDI_NO_SKIP=1`` or
+``CI=true`` (``.ci/run`` sets the first; CI installs every tool) a skip is reported as a failure.
+"""
+import os
+
+import pytest
+
+BUILD_HINT = ("build it first: `make setup` (pip install -e '.[test]'), or in place "
+              "`python3 setup.py build_ext --inplace`")
+
+
+def pytest_addoption(parser):
+    parser.addoption("--no-skip", action="store_true",
+                     help="report every skipped test as a failure (also STC_TMDI_NO_SKIP=1 or CI=true)")
+
+
+def _no_skip(config):
+    env = os.environ.get("STC_TMDI_NO_SKIP", "").strip().lower() not in ("", "0", "false", "no")
+    return config.getoption("--no-skip") or env or os.environ.get("CI", "").lower() == "true"
+
+
+def pytest_configure(config):
+    # Without the compiled extension every test module fails to import: one clear line instead.
+    try:
+        import stc_tmdi
+        stc_tmdi.Model                                # noqa: B018 (the core behind the public API)
+    except ImportError as err:
+        pytest.exit(f"stc_tmdi (with its compiled C core) cannot be imported ({err}); {BUILD_HINT}",
+                    returncode=pytest.ExitCode.USAGE_ERROR)
+    if "s" not in config.option.reportchars and "a" not in config.option.reportchars:
+        config.option.reportchars += "s"              # every skip shows its reason in the summary
+    config._stc_no_skip = _no_skip(config)
+
+
+def _as_failure(report, config):
+    if not getattr(config, "_stc_no_skip", False) or not report.skipped or hasattr(report, "wasxfail"):
+        return
+    reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
+    report.outcome = "failed"
+    report.longrepr = f"skipped where skips are failures (--no-skip, STC_TMDI_NO_SKIP or CI): {reason}"
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    _as_failure(outcome.get_result(), item.config)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_make_collect_report(collector):
+    outcome = yield
+    _as_failure(outcome.get_result(), collector.config)
