@@ -5,6 +5,8 @@ and every skip reason is listed in the summary.  Under ``--no-skip``, ``STC_TMDI
 ``CI=true`` (``.ci/run`` sets the first; CI installs every tool) a skip is reported as a failure.
 """
 import os
+import sys
+from pathlib import Path
 
 import pytest
 
@@ -30,6 +32,15 @@ def pytest_configure(config):
     except ImportError as err:
         pytest.exit(f"stc_tmdi (with its compiled C core) cannot be imported ({err}); {BUILD_HINT}",
                     returncode=pytest.ExitCode.USAGE_ERROR)
+    # An editable install elsewhere maps the extension to its own build: an unbuilt checkout would
+    # then test its Python against another checkout's C core without a word.
+    package = Path(stc_tmdi.__file__).resolve().parent
+    for name, module in list(sys.modules.items()):
+        path = getattr(module, "__file__", None) or ""
+        if name.startswith("stc_tmdi") and path.endswith((".so", ".pyd")) \
+                and package not in Path(path).resolve().parents:
+            pytest.exit(f"the compiled core imported ({path}) is not this checkout's ({package}); {BUILD_HINT}",
+                        returncode=pytest.ExitCode.USAGE_ERROR)
     if "s" not in config.option.reportchars and "a" not in config.option.reportchars:
         config.option.reportchars += "s"              # every skip shows its reason in the summary
     config._stc_no_skip = _no_skip(config)
