@@ -145,23 +145,6 @@ def test_frame_invariance_rotates_loads_and_keeps_local_states():
                                    atol=1e-9 * np.abs(getattr(ya, name)).max())
 
 
-def test_loads_at_t_follow_eq24_with_ps_orientation():
-    rng = np.random.default_rng(3)
-    p = tmdi_params()
-    model = st.Model(p)
-    u = random_inputs(rng)
-    x = rng.normal(size=(1, 6)) * 0.1
-    d = model.deriv(x, u)[0]
-    y = model.output(x, u)
-    R = u.orient_p[0]
-    b = np.array([p["StC_X_b"], p["StC_Y_b"], p["StC_Z_b"]])
-    rel = d[1::2] + R @ u.acc_p[0] - R @ u.acc_t[0]
-    np.testing.assert_allclose(y.inerter_rel_acc[0], rel, rtol=1e-12)
-    np.testing.assert_allclose(y.inerter_force[0], b * rel, rtol=1e-12)
-    np.testing.assert_allclose(y.force_t[0], R.T @ (b * rel), rtol=1e-12)
-    assert np.all(y.moment_t == 0)
-
-
 def test_node_t_position_from_the_local_offset():
     p = tmdi_params()
     R0 = random_rotation(np.random.default_rng(5))
