@@ -1,5 +1,5 @@
 """Optimal TMD(I) tuning (paper Section 4.2): Eq. 27 model, exact and quadrature objectives,
-the pattern search, Table 2, bounds and bad input."""
+the pattern search, bounds and bad input (Table 2: test_tuning_table2.py)."""
 import warnings
 
 import numpy as np
@@ -10,9 +10,6 @@ from stc_tmdi import tuning as T
 from stc_tmdi.errors import StcError, StcWarning
 
 M, F1, ZETA1, PHI = 3222e3, 0.179, 0.01, 0.625       # Section 4.2 (phi1(0.8 H) inferred)
-# Table 2: (mu, beta, k_opt kN/m, c_opt kNs/m)
-TABLE2 = [(0.01, 0.0, 40.1, 3.59), (1e-4, 0.05, 201.86, 15.09), (1e-4, 0.10, 399.04, 42.33),
-          (1e-4, 0.20, 781.63, 117.84), (1e-4, 0.30, 1148.44, 212.86), (1e-4, 0.40, 1499.68, 322.58)]
 KW = dict(mu=1e-4, beta=0.1, phi=PHI, zeta1=ZETA1)
 
 
@@ -89,31 +86,6 @@ def test_undamped_primary_tmd_matches_warburton_closed_form():
     r = T.tune(mu=mu, beta=0.0, zeta1=0.0)
     assert r.nu == pytest.approx(np.sqrt(1 + mu / 2) / (1 + mu), rel=1e-6)
     assert r.xi_d == pytest.approx(np.sqrt(mu * (1 + 3 * mu / 4) / (4 * (1 + mu) * (1 + mu / 2))), rel=1e-5)
-
-
-@pytest.mark.parametrize("mu,beta,k_tab,c_tab", TABLE2)
-def test_table2_exact(mu, beta, k_tab, c_tab):
-    r = T.tune(mu=mu, beta=beta, phi=PHI, zeta1=ZETA1, mass=M, f1=F1)
-    assert r.on_bound == () and r.converged
-    assert r.k / 1e3 == pytest.approx(k_tab, rel=5e-3)
-    assert r.c / 1e3 == pytest.approx(c_tab, rel=1.5e-2)
-    # Eq. 28 both ways
-    assert r.k == pytest.approx(r.nu ** 2 * (2 * np.pi * F1) ** 2 * (r.m + r.b))
-    assert r.c == pytest.approx(2 * r.xi_d * np.sqrt(r.k * (r.m + r.b)))
-
-
-@pytest.mark.parametrize("row", [0, 2, 5])
-def test_table2_pattern_search_as_in_the_paper(row):
-    mu, beta, k_tab, c_tab = TABLE2[row]
-    r = T.tune(mu=mu, beta=beta, phi=PHI, zeta1=ZETA1, mass=M, f1=F1, method="pattern")
-    assert r.converged and r.on_bound == ()
-    assert r.search.n_iter >= 2
-    assert r.k / 1e3 == pytest.approx(k_tab, rel=5e-3)
-    assert r.c / 1e3 == pytest.approx(c_tab, rel=1.5e-2)
-    assert r.quad_check["rel_change_cut"] < 1e-5 and r.quad_check["rel_change_grid"] < 1e-8
-    # each iteration's best objective is no worse than the previous one
-    best = [h["best"][1] for h in r.search.history]
-    assert all(b2 <= b1 for b1, b2 in zip(best, best[1:]))
 
 
 def test_pattern_and_exact_agree_with_a_tight_tolerance():
