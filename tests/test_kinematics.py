@@ -178,6 +178,8 @@ def test_tower_displacement_is_realistic():
     t = np.arange(0.0, 3000.0, 0.1)
     d = kin.kin(t, ["disp_p", "acc_p", "disp_t"])
     std = d["disp_p"][:, 0, :2].std(axis=0)
+    # std_fa, std_ss fix the infinite-time average exactly (their exact scaling: test_kinematics_exact);
+    # over a 3000 s record the slow components' unfinished periods leave a band
     assert abs(std[0] / 0.30 - 1) < 0.15 and abs(std[1] / 0.15 - 1) < 0.15, std
     assert 0.02 < d["acc_p"][:, 0, 0].std() < 1.0
     # T moves less than P in the first mode (phi_1 = 0.60 there)
@@ -189,7 +191,6 @@ def test_tower_displacement_is_realistic():
     p = np.abs(np.fft.rfft(y)) ** 2
     band = (f > 0.15) & (f < 0.2)
     assert p[band].sum() > 0.4 * p[f > 0.005].sum()
-    assert kin.params["std_fa"] == 0.30
     with pytest.raises(StcError, match="unknown parameter"):
         tower_case(std_fx=1.0)
     with pytest.raises(StcError, match="h must be"):
@@ -238,11 +239,7 @@ def test_blade_modes_at_the_first_flap_and_edge_frequencies():
         assert x.std() == pytest.approx(kin.params[f"std_{name}_tip"], rel=0.15)
     # the three blades have their own histories
     assert np.corrcoef(q["flap"][0][:, 0], q["flap"][0][:, 1])[0, 1] < 0.3
-    # edge gravity adds a 1P line
-    qg = blade_case(edge_gravity=True).modal(t)["edge"][0][:, 0] - q["edge"][0][:, 0]
-    w = 7.56 * math.pi / 30
-    fit = np.linalg.lstsq(np.column_stack([np.sin(w * t), np.cos(w * t)]), qg, rcond=None)[0]
-    assert 1.0 < np.hypot(*fit) < 2.5
+    # edge gravity adds a 1P line: exactly the forced edge response (test_kinematics_exact)
 
 
 def test_blade_mode_shapes_are_normalised():
