@@ -1,6 +1,5 @@
 """Prescribed kinematics (stc_tmdi.cases.kinematics): exact derivatives, frames, mode shapes, seeds."""
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,10 +16,11 @@ from stc_tmdi.signals.rotations import rotation_chain
 from stc_tmdi.signals.spectra import wavenumber
 from stc_tmdi.analysis.reference import half_step_times, simulate_network
 
-DECKS = Path(__file__).resolve().parents[2] / "shared" / "decks" / "rosco-iea15"
+from helpers import DATA
+
+DECKS = DATA / "rosco-iea15"
 ED_MAIN = DECKS / "IEA-15-240-RWT-Monopile_ElastoDyn.dat"
 ED_TOWER = DECKS / "IEA-15-240-RWT-Monopile_ElastoDyn_tower.dat"
-needs_decks = pytest.mark.skipif(not ED_TOWER.exists(), reason=f"shared decks not found at {DECKS}")
 
 CASES = {
     "tower": lambda **kw: tower_case(duration=20.0, **kw),
@@ -134,7 +134,6 @@ def test_rotation_chain_matches_matrix_product():
 
 
 # -- tower ---------------------------------------------------------------------------------------
-@needs_decks
 def test_tower_constants_are_the_decks():
     tw = read_elastodyn_values(ED_TOWER)
     main = read_elastodyn_values(ED_MAIN)
@@ -147,7 +146,6 @@ def test_tower_constants_are_the_decks():
     np.testing.assert_array_equal(table, TOWER_MASS_DEN)
 
 
-@needs_decks
 def test_tower_t_is_the_mode_shape_28_9_m_below_the_top():
     tw = read_elastodyn_values(ED_TOWER)
     main = read_elastodyn_values(ED_MAIN)
@@ -184,6 +182,8 @@ def test_tower_displacement_is_realistic():
     t = np.arange(0.0, 3000.0, 0.1)
     d = kin.kin(t, ["disp_p", "acc_p", "disp_t"])
     std = d["disp_p"][:, 0, :2].std(axis=0)
+    # std_fa, std_ss fix the infinite-time average exactly (their exact scaling: test_kinematics_exact);
+    # over a 3000 s record the slow components' unfinished periods leave a band
     assert abs(std[0] / 0.30 - 1) < 0.15 and abs(std[1] / 0.15 - 1) < 0.15, std
     assert 0.02 < d["acc_p"][:, 0, 0].std() < 1.0
     # T moves less than P in the first mode (phi_1 = 0.60 there)
@@ -195,7 +195,6 @@ def test_tower_displacement_is_realistic():
     p = np.abs(np.fft.rfft(y)) ** 2
     band = (f > 0.15) & (f < 0.2)
     assert p[band].sum() > 0.4 * p[f > 0.005].sum()
-    assert kin.params["std_fa"] == 0.30
     with pytest.raises(StcError, match="unknown parameter"):
         tower_case(std_fx=1.0)
     with pytest.raises(StcError, match="h must be"):
@@ -244,11 +243,7 @@ def test_blade_modes_at_the_first_flap_and_edge_frequencies():
         assert x.std() == pytest.approx(kin.params[f"std_{name}_tip"], rel=0.15)
     # the three blades have their own histories
     assert np.corrcoef(q["flap"][0][:, 0], q["flap"][0][:, 1])[0, 1] < 0.3
-    # edge gravity adds a 1P line
-    qg = blade_case(edge_gravity=True).modal(t)["edge"][0][:, 0] - q["edge"][0][:, 0]
-    w = 7.56 * math.pi / 30
-    fit = np.linalg.lstsq(np.column_stack([np.sin(w * t), np.cos(w * t)]), qg, rcond=None)[0]
-    assert 1.0 < np.hypot(*fit) < 2.5
+    # edge gravity adds a 1P line: exactly the forced edge response (test_kinematics_exact)
 
 
 def test_blade_mode_shapes_are_normalised():
