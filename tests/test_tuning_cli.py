@@ -123,7 +123,7 @@ def test_plot_writes_a_png(tmp_path, capsys):
 
 
 def test_write_deck(tmp_path, capsys):
-    deck = pytest.importorskip("stc_tmdi.io.deck")
+    from stc_tmdi.io import deck
     out = tmp_path / "tmdi.dat"
     assert main(BASE + ["--write-deck", str(out), "--span", "28.9", "--json"]) == 0
     row = json.loads(capsys.readouterr().out)
@@ -142,7 +142,7 @@ def test_write_deck(tmp_path, capsys):
 
 
 def test_write_deck_tmd_and_errors(tmp_path, capsys):
-    deck = pytest.importorskip("stc_tmdi.io.deck")
+    from stc_tmdi.io import deck
     out = tmp_path / "tmd.dat"
     assert main(["tune", "--mu", "0.01", "--f1", "0.179", "--mass", "3222e3", "--write-deck", str(out),
                  "--axes", "x"]) == 0
@@ -168,7 +168,7 @@ def test_unsupported_plot_type_is_refused_before_tuning(tmp_path, capsys, opt):
 
 
 def test_write_deck_over_its_template_is_refused(tmp_path, capsys):
-    pytest.importorskip("stc_tmdi.io.deck")
+    import stc_tmdi.io.deck  # noqa: F401  (a missing module is a failure, not a skip)
     tpl = tmp_path / "tpl.dat"
     assert main(["tune", "--mu", "0.01", "--f1", "0.179", "--mass", "3222e3",
                  "--write-deck", str(tpl)]) == 0
