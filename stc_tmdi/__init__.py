@@ -4,12 +4,19 @@
 (``st.read_deck``, ``st.write_deck``, ``st.new_deck``, ``st.deck_to_namelist``,
 ``st.deck_from_namelist``) and the errors; the tools load on first use: ``st.reference``,
 ``st.kinematics``, ``st.tuning``, ``st.modeshape``, ``st.motion``, ``st.channels``, ``st.outfile``,
-``st.run``.
+``st.run``.  For C and Fortran callers: ``st.get_include()``, ``st.get_library()``,
+``st.get_pkgconfig_dir()``, ``st.get_fortran_sources()``; the example decks: ``st.data_dir()``.
 """
 import importlib
 import types
 
 from .errors import DeckError, StcError, StcWarning
+try:
+    importlib.import_module("._core", __name__)   # the compiled C core every model uses
+except ImportError as exc:   # a checkout without a build, e.g. `python -m pytest` after `pip install .`
+    raise ImportError(f"stc_tmdi: the compiled C core stc_tmdi._core does not load ({exc}); build it "
+                      "in the source checkout with `pip install -e .` or `make setup`") from exc
+from ._paths import data_dir, get_fortran_sources, get_include, get_library, get_pkgconfig_dir
 from .core.inputs import FIELDS as INPUT_FIELDS, Inputs
 from .core.binding import validate_fields
 from .core.model import Model, Outputs, SimResult
@@ -19,7 +26,8 @@ from .io.namelist import deck_from_namelist, deck_to_namelist
 from ._version import __version__
 __all__ = ["DeckError", "StcError", "StcWarning", "INPUT_FIELDS", "Inputs", "validate_fields", "Model",
            "Outputs", "SimResult", "Deck", "new_deck", "read_deck", "write_deck", "deck_from_namelist",
-           "deck_to_namelist", "__version__"]
+           "deck_to_namelist", "data_dir", "get_include", "get_library", "get_pkgconfig_dir",
+           "get_fortran_sources", "__version__"]
 
 # The tools' names of the flat layout -> the modules that hold them now (loaded on first use).
 # A name with several modules is a namespace of their public names (st.motion: the motion files

@@ -31,16 +31,17 @@ def cdef_text():
     return "\n".join(types) + "\n" + api
 
 
-ffibuilder = FFI()
-ffibuilder.cdef(cdef_text())
-ffibuilder.set_source(
-    "stc_tmdi._core",
-    '#include "stc_tmdi.h"',
+# How the core compiles; setup.py builds the plain libstc_tmdi.so from the same settings.
+C_BUILD = dict(
     sources=sorted(os.path.relpath(p, ROOT) for p in glob.glob(os.path.join(SRC, "*.c"))),
     include_dirs=[os.path.relpath(INCLUDE, ROOT), os.path.relpath(SRC, ROOT)],
     extra_compile_args=["-O3", "-std=c11", "-Wall", "-Wextra", "-fvisibility=hidden"],
     libraries=["m"],
 )
+
+ffibuilder = FFI()
+ffibuilder.cdef(cdef_text())
+ffibuilder.set_source("stc_tmdi._core", '#include "stc_tmdi.h"', **C_BUILD)
 
 if __name__ == "__main__":
     ffibuilder.compile(verbose=True)
