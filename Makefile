@@ -58,4 +58,4 @@ bench: lib
 	$(PYTHON) tests/bench_run.py
 
 clean:
-	rm -rf build stc_tmdi/_core*.so stc_tmdi/_core.c stc_tmdi/_core.o *.egg-info
+	rm -rf build dist stc_tmdi/lib stc_tmdi/_core*.so stc_tmdi/_core.c stc_tmdi/_core.o *.egg-info
