@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from stc_tmdi.io.deck import new_deck, read_deck, write_deck
-from stc_tmdi.io.deck_parse import _OLD_TO_CURRENT
+from stc_tmdi.io.deck_layout import OLD_TO_CURRENT as _OLD_TO_CURRENT
 from stc_tmdi.errors import StcWarning
 
 FAST_reader = pytest.importorskip("openfast_io.FAST_reader", reason="openfast_io (a test dependency) is absent")

@@ -27,7 +27,8 @@ import numpy as np
 
 from .._registry import TYPES
 from .deck import Deck, new_deck
-from .deck_parse import _ALIASES, _parse_real
+from .deck_layout import ALIASES
+from .deck_text import parse_real
 from ..errors import DeckError, StcError
 
 GROUP = "stc_input"
@@ -70,7 +71,7 @@ def deck_to_namelist(deck, path=None):
 
 # the fields deck_to_namelist always writes, by the name deck_from_namelist gives them
 # (F_TBL is written only for a table of rows: _normalise checks it against NKInpSt)
-_REQUIRED = [(name, _ALIASES[name.lower()]) for name in _REGISTRY if name != "F_TBL"]
+_REQUIRED = [(name, ALIASES[name.lower()]) for name in _REGISTRY if name != "F_TBL"]
 
 
 def _group(nml, where):
@@ -119,7 +120,7 @@ def deck_from_namelist(path_or_nml, template=None, layout=None):
     group = _group(nml, where)
     values = {}
     for key, value in group.items():
-        name = _ALIASES.get(str(key).lower())
+        name = ALIASES.get(str(key).lower())
         if name is None:
             raise DeckError(where, None, str(key), "not a field of an StC deck", "a registry InputFile name")
         values[name] = value
@@ -159,6 +160,6 @@ def _normalise(values, where):
     if n == 0 and table is None:
         out["F_TBL"] = np.zeros((0, 6))
     pre = out.get("StC_Z_PreLd")
-    if isinstance(pre, str) and _parse_real(pre.strip()) is not None:
-        out["StC_Z_PreLd"] = _parse_real(pre.strip())
+    if isinstance(pre, str) and parse_real(pre.strip()) is not None:
+        out["StC_Z_PreLd"] = parse_real(pre.strip())
     return out

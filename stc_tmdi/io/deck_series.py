@@ -1,0 +1,37 @@
+"""The prescribed-force time series a deck of StC_DOF_MODE 6 names (PrescribedForcesFile)."""
+import os
+
+import numpy as np
+
+from . import deck_text as tx
+from ..errors import DeckError
+
+_EXPECTED = "a time series file of 7 columns: time, FX, FY, FZ, MX, MY, MZ"
+
+
+def read_series(path, text, line, where):
+    """The (n, 7) array (time s, FX FY FZ N, MX MY MZ N-m) of the file ``path``, which the deck
+    ``where`` names as ``text`` on its 1-based ``line``; DeckError when missing or malformed."""
+    if not os.path.isfile(path):
+        raise DeckError(where, line, "PrescribedForcesFile", f"file {text!r} not found (looked for {path})",
+                        _EXPECTED)
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read().decode("utf-8", errors="surrogateescape")
+    except OSError as exc:
+        raise DeckError(where, line, "PrescribedForcesFile", f"cannot read {path}: {exc.strerror}", _EXPECTED)
+    rows = []
+    for n, ln in enumerate(tx.split_lines(data), start=1):
+        if not tx.significant(ln):
+            continue
+        vals = tx.row_numbers(tx.body(ln), 7)
+        if vals is None:
+            raise DeckError(path, n, "PrescribedForcesFile", f"{tx.body(ln).strip()[:40]!r} is not 7 numbers",
+                            "time, FX, FY, FZ, MX, MY, MZ (comment lines start with ! # or %)")
+        if rows and vals[0] < rows[-1][0]:
+            raise DeckError(path, n, "PrescribedForcesFile", f"time {vals[0]:g} s after {rows[-1][0]:g} s",
+                            "times that do not decrease")
+        rows.append(vals)
+    if not rows:
+        raise DeckError(path, None, "PrescribedForcesFile", "no data rows", _EXPECTED)
+    return np.array(rows, dtype=float)
