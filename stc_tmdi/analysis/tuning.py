@@ -37,6 +37,7 @@ import numpy as np
 
 from ..errors import StcError, StcWarning
 from .._checks import real as _real
+from .tuning_deck import deck_from_tuning, deck_values
 from .tuning_frf import check_ratios, dimensional, frf, natural_g_max, ratios, responses, state_space
 from .tuning_h2 import h2, minimise_exact, objective, objective_grid, on_bound_names, stable
 from .tuning_pattern import PatternSearchResult, pattern_search
@@ -45,7 +46,7 @@ from .tuning_quad import G_CUT, objective_quad, quadrature_check
 __all__ = [
     "BOUNDS", "G_CUT", "TuningResult", "PatternSearchResult", "ratios", "dimensional", "frf",
     "responses", "state_space", "objective", "objective_grid", "objective_quad",
-    "quadrature_check", "pattern_search", "tune", "tune_location",
+    "quadrature_check", "pattern_search", "tune", "tune_location", "deck_from_tuning", "deck_values",
 ]
 
 BOUNDS = ((0.0, 2.0), (0.0, 2.0))   # the paper's search box for (nu, xi_d), Section 4.2

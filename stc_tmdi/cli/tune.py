@@ -182,40 +182,14 @@ def _print_text(results, out):
 
 
 def _write_deck(args, results):
+    from ..analysis import tuning_deck
+    from ..io.deck import write_deck
     if len(results) != 1:
         raise StcError(f"--write-deck writes one device: give one (mu, beta) row, got {len(results)}",
                        field="write_deck")
-    r = results[0]
-    if r.k is None:
-        raise StcError("--write-deck needs --mass and --f1 (for k, c, m and b)", field="mass")
-    if r.m <= 0:
-        raise StcError(f"mu = {r.mu:g} gives a massless device; the deck needs StC_X_M > 0",
-                       field="mu")
-    axes = [a.strip().upper() for a in args.axes.split(",") if a.strip()]
-    if not axes or any(a not in ("X", "Y", "Z") for a in axes) or len(set(axes)) != len(axes):
-        raise StcError(f"--axes: expected a list of x, y, z, got {args.axes!r}", field="axes")
-    span = args.span
-    if span is None and r.b > 0:
-        if r.span is None or r.chi is None:
-            raise StcError("a TMDI deck needs the inerter span: give --span H (m), or a mode "
-                           "shape and --chi", field="span")
-        span = r.span
-    if span is not None and span < 0:
-        raise StcError(f"--span must be >= 0 m, got {span:g}", field="span")
-    span = 0.0 if r.b == 0 and span is None else span
-    values = dict(StC_DOF_MODE=1, StC_T_X=0.0, StC_T_Y=0.0, StC_T_Z=-span if span else 0.0)
-    for a in ("X", "Y", "Z"):
-        on = a in axes
-        values[f"StC_{a}_DOF"] = on
-        if on:
-            values.update({f"StC_{a}_M": r.m, f"StC_{a}_K": r.k, f"StC_{a}_C": r.c,
-                           f"StC_{a}_b": r.b})
-    try:
-        from ..io import deck as deckmod                        # the decks helper's writer, lazily
-    except ImportError as exc:
-        raise StcError(f"--write-deck needs stc_tmdi.deck, which is not available: {exc}") from None
-    deck = deckmod.new_deck(template=args.template, **values)
-    deckmod.write_deck(deck, args.write_deck)
+    values = tuning_deck.deck_values(results[0], axes=args.axes, span=args.span)
+    write_deck(tuning_deck.deck_from_tuning(results[0], axes=args.axes, span=args.span,
+                                            template=args.template), args.write_deck)
     return values
 
 
