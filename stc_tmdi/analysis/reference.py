@@ -187,10 +187,8 @@ def simulate_network(t, *, m, b, k, c, terminal1, terminal2, g=0.0, f_ext=0.0, u
 
     Parameters
     ----------
-    t : array (n,)
-        Uniform time grid (s).
-    m, b, k, c : float
-        Mass (kg), inertance (kg), stiffness (N/m), damping (N s/m); m + b > 0.
+    t, m, b, k, c
+        Time grid and device, as in `simulate_network_sampled`.
     terminal1, terminal2 : callable
         ``terminal(times) -> (u, v, a)``: displacement (m), velocity (m/s) and acceleration
         (m/s^2) of terminal 1 (P) / terminal 2 (T) along the damper axis.  They are evaluated

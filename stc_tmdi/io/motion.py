@@ -291,6 +291,15 @@ def read_motion(path, *, n_points=None, fill_zeros=False, dt=None, nodes="PT"):
     return t_out, _build_inputs(path, names_lno, names, keys, data, rows_lno, n_points, fill_zeros, nodes)
 
 
+def _fill_triple(arr, k, cs, data, label, fill_zeros):
+    """Copies the columns cs (x, y, z; None where absent) into arr[:, k - 1, axis]; returns the
+    names (``label`` + axis) of the absent columns, to report unless fill_zeros."""
+    for a, c in enumerate(cs):
+        if c is not None:
+            arr[:, k - 1, a] = data[:, c]
+    return [] if fill_zeros else [f"{label}{AXES[a]}" for a in range(3) if cs[a] is None]
+
+
 def _build_inputs(path, names_lno, names, keys, data, rows_lno, n_points, fill_zeros, nodes):
     nt = data.shape[0]
     col = {key: c for c, key in enumerate(keys)}
@@ -312,12 +321,7 @@ def _build_inputs(path, names_lno, names, keys, data, rows_lno, n_points, fill_z
                     if required:
                         missing += [f"{node}{k}_{grp}{AXES[a]}" for a in range(3)]
                     continue
-                if any(c is None for c in cs) and not fill_zeros:
-                    missing += [f"{node}{k}_{grp}{AXES[a]}" for a in range(3) if cs[a] is None]
-                arr = getattr(u, field)
-                for a, c in enumerate(cs):
-                    if c is not None:
-                        arr[:, k - 1, a] = data[:, c]
+                missing += _fill_triple(getattr(u, field), k, cs, data, f"{node}{k}_{grp}", fill_zeros)
             # orientation
             ang = [col.get(("node", node, k, "RD", a)) for a in range(3)]
             dcm = [[col.get(("dcm", node, k, i, j)) for j in range(3)] for i in range(3)]
@@ -365,12 +369,7 @@ def _build_inputs(path, names_lno, names, keys, data, rows_lno, n_points, fill_z
             cs = [col.get(("cmd", k, letter, a)) for a in range(3)]
             if all(c is None for c in cs):
                 continue
-            if any(c is None for c in cs) and not fill_zeros:
-                missing += [f"Cmd{k}_{letter}{AXES[a]}" for a in range(3) if cs[a] is None]
-            arr = getattr(u, field)
-            for a, c in enumerate(cs):
-                if c is not None:
-                    arr[:, k - 1, a] = data[:, c]
+            missing += _fill_triple(getattr(u, field), k, cs, data, f"Cmd{k}_{letter}", fill_zeros)
 
     if missing and not fill_zeros:
         absent_pts = [k for k in range(1, n_points + 1) if k not in by_point]
