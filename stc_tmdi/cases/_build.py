@@ -15,7 +15,7 @@ def bins(f_lo, f_hi, n_log, dense):
         if b > a and n > 0:
             edges.append(np.linspace(a, b, n + 1))
     e = np.unique(np.concatenate(edges))
-    keep = np.concatenate([[True], np.diff(e) > 1e-9 * e[1:]])
+    keep = np.concatenate([[True], np.diff(e) > 1e-9 * e[1:]])     # chosen: merge edges equal to round-off
     return e[keep]
 
 

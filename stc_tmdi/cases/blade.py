@@ -14,17 +14,28 @@ from .iea15 import (BLADE_MODAL_LOAD, BLADE_MODAL_MASS, BLADE_MODE_COEFFS, IEA15
                     IEA15_TIP_RAD, IEA15_TOWER_HT)
 from .kinematics import Kinematics
 
+# Sources: "Sec." of /work/shared/reference/tmdi-paper.md; "ED" decks/rosco-iea15/IEA-15-240-RWT-
+# Monopile_ElastoDyn.dat (line); Gaertner et al. 2020 (NREL/TP-5000-75698) Tables 1.1 and 2.1.
 BLADE_DEFAULTS = {
-    "rotor_rpm": 7.56, "hub_radius": IEA15_HUB_RAD, "blade_length": IEA15_TIP_RAD - IEA15_HUB_RAD,
-    "h": 28.9, "n_blades": 3, "azimuth0": 0.0, "hub_height": IEA15_TOWER_HT,
-    "f_flap": 0.555, "f_edge": 0.642, "zeta_flap": 0.10, "zeta_edge": 0.03,
-    "std_flap_tip": 1.0, "std_edge_tip": 0.2, "edge_gravity": True,
-    "u_hub": 10.59, "turb": "ntm",
-    "f_min": 0.01, "f_max": 4.0, "n_log": 60, "n_peak": 40,
+    "rotor_rpm": 7.56,                  # rated rotor speed: Gaertner et al. 2020 Table 1.1 (ED:33 RotSpeed 7.55)
+    "hub_radius": IEA15_HUB_RAD,        # ED:46 HubRad (m)
+    "blade_length": IEA15_TIP_RAD - IEA15_HUB_RAD,   # ED:45-46 TipRad - HubRad (m)
+    "h": 28.9,                          # inerter span (m): paper Sec. 3, as for the tower
+    "n_blades": 3,                      # ED:44 NumBl
+    "azimuth0": 0.0,                    # chosen: blade 1 up at t = 0 (deg)
+    "hub_height": IEA15_TOWER_HT,       # ED:64 TowerHt (m): the hub held at the tower top
+    "f_flap": 0.555, "f_edge": 0.642,   # Hz: isolated-blade frequencies, Gaertner et al. 2020 Table 2.1
+    "zeta_flap": 0.10,                  # chosen: BldFlDmp1 3 % of the blade file plus aerodynamic flap damping
+    "zeta_edge": 0.03,                  # BldEdDmp1 3 % of the IEA 15 MW blade file (not in this repository)
+    "std_flap_tip": 1.0, "std_edge_tip": 0.2,   # chosen: tip standard deviations (m) of rated operation
+    "edge_gravity": True,               # chosen: the 1P edgewise gravity response is included
+    "u_hub": 10.59, "turb": "ntm",      # paper Table B.1 DLC 1.6: rated wind, normal turbulence
+    "f_min": 0.01, "f_max": 4.0,        # chosen: Hz, one cycle in the default 100 s up to 6x the edge mode
+    "n_log": 60, "n_peak": 40,          # chosen: bins over the band and per resonance
 }
 
 
-def blade_case(seed=0, duration=100.0, rotations=True, **overrides):
+def blade_case(seed=0, duration=100.0, rotations=True, **overrides):    # 100 s: Fig. 6 (paper Sec. 3)
     """Blade-root TMDIs of the paper's Fig. 6: IEA 15 MW rotor spinning at the rated 7.56 rpm.
 
     Rotor axis along global x (downwind), hub fixed at (0, 0, hub_height), no tilt or precone.
@@ -54,7 +65,8 @@ def blade_case(seed=0, duration=100.0, rotations=True, **overrides):
     big_omega = p["rotor_rpm"] * math.pi / 30.0
     length = p["blade_length"]
     x_t = p["h"] / length
-    rng = np.random.default_rng([int(seed), 2])
+    rng = np.random.default_rng([int(seed), 2])      # chosen: stream 2 of the seed (tower 1, semisub 3)
+    # dense bins over +-8 zeta of each resonance (chosen, as in the tower case)
     dense = [(p["f_flap"] * (1 - 8 * p["zeta_flap"]), p["f_flap"] * (1 + 8 * p["zeta_flap"]), p["n_peak"]),
              (p["f_edge"] * (1 - 8 * p["zeta_edge"]), p["f_edge"] * (1 + 8 * p["zeta_edge"]), p["n_peak"])]
     f, df = components(rng, bins(p["f_min"], p["f_max"], p["n_log"], dense))

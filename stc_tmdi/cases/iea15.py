@@ -22,5 +22,5 @@ TOWER_MODE_COEFFS = {k: tuple(v) for k, v in DATA["tower_mode_coeffs"].items()} 
 TOWER_MASS_DEN = np.column_stack([DATA["tower_mass_density"]["height_fraction"],     # HtFract, TMassDen (kg/m)
                                   DATA["tower_mass_density"]["kg_per_m"]])
 BLADE_MODE_COEFFS = {k: tuple(v) for k, v in DATA["blade_mode_coeffs"].items()}   # BldFl1Sh, BldEdgSh (2..6)
-BLADE_MODAL_MASS = DATA["blade_modal_mass"]    # int(mu phi^2) dr (kg), see the file's source.blade_modal
+BLADE_MODAL_MASS = DATA["blade_modal_mass"]    # int(mu phi^2) dr (kg): copied, not re-derivable here (source.blade_modal)
 BLADE_MODAL_LOAD = DATA["blade_modal_load"]    # int(mu phi) dr (kg)

@@ -53,7 +53,7 @@ class Kinematics:
     ``ref_orient`` (reference DCM of P, (n_points, 3, 3)).
     """
 
-    CHUNK = 2 ** 15         # times per assembly pass (keeps the temporaries in cache)
+    CHUNK = 2 ** 15         # times per assembly pass (chosen: keeps the temporaries in cache)
 
     def __init__(self, *, name, n_points, t_offset, params, description, rotations, duration,
                  evaluate, modal, ref_pos_p, ref_orient, ref_pos_t, gravity=GRAVITY):
@@ -122,7 +122,7 @@ class Kinematics:
         """The modal coordinates driving the case: {name: (q, q', q'')}, arrays (n,) or (n, n_points)."""
         return self._modal(_times(times))
 
-    def axis_samples(self, times, axis, point=0, chunk=2 ** 18):
+    def axis_samples(self, times, axis, point=0, chunk=2 ** 18):      # chunk chosen: bounded memory
         """Motion of P and T along local axis ``axis`` (0/1/2 or "x"/"y"/"z") of mesh point ``point``.
 
         The local axis is row ``axis`` of P's orientation at each time (the constant reference

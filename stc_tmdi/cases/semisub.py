@@ -10,15 +10,23 @@ from ..signals.spectra import jonswap, wavenumber
 from ._build import bins, components, count, merge_params, phasors, positive, sdof, zeros
 from .kinematics import Kinematics
 
+# Sources: "Sec. 3" of /work/shared/reference/tmdi-paper.md; OC4 DeepCwind (Robertson et al. 2014,
+# NREL/TP-5000-60601: not in this repository) for the platform.
 SEMISUB_DEFAULTS = {
-    "hs": 1.79, "tp": 10.0, "gamma": 1.0,
-    "f_heave": 0.0578, "zeta_heave": 0.05, "draft": 20.0, "water_depth": 200.0,
-    "column_radius": 28.87, "p_z": 0.0, "columns": (1, 2, 3),
-    "f_min": 0.02, "f_max": 0.5, "n_log": 80, "n_peak": 40,
+    "hs": 1.79, "tp": 10.0, "gamma": 1.0,   # m, s, -: paper Sec. 3 (JONSWAP of the semi-submersible case)
+    "f_heave": 0.0578,                  # Hz: OC4 DeepCwind heave natural frequency (Robertson et al. 2014)
+    "zeta_heave": 0.05,                 # chosen: linearised heave-plate drag (assumed)
+    "draft": 20.0,                      # m: OC4 DeepCwind draft (Robertson et al. 2014)
+    "water_depth": 200.0,               # m: OC4 DeepCwind site (Robertson et al. 2014)
+    "column_radius": 28.87,             # m: offset columns 50 m apart (OC4), 50 / sqrt(3) from the centre
+    "p_z": 0.0,                         # m: P 12 m below the column top (paper Sec. 3), the top 12 m above SWL (OC4)
+    "columns": (1, 2, 3),               # the three offset columns (paper Sec. 3: one TMDI per column)
+    "f_min": 0.02, "f_max": 0.5,        # chosen: Hz, the band of the sea (Tp 10 s) and of the heave mode
+    "n_log": 80, "n_peak": 40,          # chosen: bins over the band and per resonance
 }
 
 
-def semisub_case(seed=0, duration=500.0, rotations=True, **overrides):
+def semisub_case(seed=0, duration=500.0, rotations=True, **overrides):  # chosen: as the tower case
     """Column TMDIs of the paper's Fig. 7: OC4 DeepCwind semi-submersible in heave.
 
     Heave z(t) = Re sum X(f) a_n e^{i(w t + phi)} from a JONSWAP sea (Eqs. B.2-B.4) through the
@@ -41,8 +49,10 @@ def semisub_case(seed=0, duration=500.0, rotations=True, **overrides):
     p["columns"] = cols
     if not 0 <= p["draft"] < p["water_depth"]:
         raise StcError(f"{case}: draft must be in [0, water_depth), got {p['draft']!r}")
-    rng = np.random.default_rng([int(seed), 3])
+    rng = np.random.default_rng([int(seed), 3])      # chosen: stream 3 of the seed (tower 1, blade 2)
     fp = 1.0 / p["tp"]
+    # dense bins over +-8 zeta of the heave resonance and 0.6-2 f_p of the sea (gamma = 1: a broad peak)
+    # (chosen, as in the tower case)
     dense = [(p["f_heave"] * (1 - 8 * p["zeta_heave"]), p["f_heave"] * (1 + 8 * p["zeta_heave"]), p["n_peak"]),
              (0.6 * fp, 2.0 * fp, p["n_peak"])]
     f, df = components(rng, bins(p["f_min"], p["f_max"], p["n_log"], dense))

@@ -15,30 +15,52 @@ from .iea15 import (IEA15_RNA_MASS, IEA15_TIP_RAD, IEA15_TOWER_BS_HT, IEA15_TOWE
 from .kinematics import Kinematics
 
 
+# Sources: "Table 1" / "Table B.1" / "Sec." of /work/shared/reference/tmdi-paper.md; "ED" the ElastoDyn
+# decks of decks/rosco-iea15 (file:line); Gaertner et al. 2020 (NREL/TP-5000-75698) Table 1.1.
 TOWER_DEFAULTS = {
-    "tower_height": IEA15_TOWER_HT, "tower_base": IEA15_TOWER_BS_HT, "h": 28.9,
-    "f_fa1": 0.179, "f_fa2": 1.225, "f_ss1": 0.175, "f_ss2": 1.276,
-    "zeta_fa1": 0.05, "zeta_fa2": 0.01, "zeta_ss1": 0.01, "zeta_ss2": 0.01,
-    "rna_mass": IEA15_RNA_MASS,
-    "u_hub": 10.59, "turb": "ntm", "rotor_radius": IEA15_TIP_RAD, "rho_air": 1.225, "ct": 0.8,
-    "rated_power": 15.0e6, "rotor_rpm": 7.56,
-    "hs": 9.25, "tp": 15.79, "gamma": 1.708, "water_depth": 30.0, "pile_diameter": 10.0,
-    "cm": 2.0, "rho_water": 1025.0, "wave_participation": 0.03, "wave_ss_fraction": 0.3,
-    "std_fa": 0.30, "std_ss": 0.15, "mean_fa": 0.0, "mean_ss": 0.0,
-    "f_min": 0.004, "f_max": 3.0, "n_log": 80, "n_peak": 40, "n_wave": 30,
+    "tower_height": IEA15_TOWER_HT,     # ED IEA-15-240-RWT-Monopile_ElastoDyn.dat:64 TowerHt (m)
+    "tower_base": IEA15_TOWER_BS_HT,    # ED ..._ElastoDyn.dat:65 TowerBsHt (m)
+    "h": 28.9,                          # inerter span (m): paper Sec. 3 (20 % of the tower height)
+    "f_fa1": 0.179, "f_fa2": 1.225,     # natural frequencies (Hz): paper Table 1, OpenFAST column
+    "f_ss1": 0.175, "f_ss2": 1.276,     # (same)
+    "zeta_fa1": 0.05,                   # chosen: ED _tower.dat:5 TwrFADmp(1) 1 % plus aerodynamic damping at rated
+    "zeta_fa2": 0.01,                   # ED _tower.dat:6 TwrFADmp(2) 1 %
+    "zeta_ss1": 0.01, "zeta_ss2": 0.01,  # ED _tower.dat:7-8 TwrSSDmp(1), TwrSSDmp(2) 1 %
+    "rna_mass": IEA15_RNA_MASS,         # ED _ElastoDyn.dat:74,77,79 HubMass + NacMass + YawBrMass + 3 blades
+    "u_hub": 10.59,                     # m/s: paper Table B.1 DLC 1.6 (rated, Gaertner et al. 2020 Table 1.1)
+    "turb": "ntm",                      # paper Table B.1 DLC 1.6: normal turbulence model
+    "rotor_radius": IEA15_TIP_RAD,      # ED _ElastoDyn.dat:45 TipRad (m)
+    "rho_air": 1.225,                   # kg/m^3: IEA-15-240-RWT-Monopile.fst:25 AirDens
+    "ct": 0.8,                          # chosen: a thrust coefficient near rated (assumed, stated in the description)
+    "rated_power": 15.0e6,              # W: Gaertner et al. 2020 Table 1.1
+    "rotor_rpm": 7.56,                  # rated rotor speed: Gaertner et al. 2020 Table 1.1 (ED RotSpeed 7.55)
+    "hs": 9.25, "tp": 15.79, "gamma": 1.708,   # m, s, -: paper Table B.1 DLC 1.6 (SEM-REV, 50 years)
+    "water_depth": 30.0,                # m: IEA-15-240-RWT-Monopile.fst:31 WtrDpth (paper Sec. 4.1)
+    "pile_diameter": 10.0,              # m: paper Sec. 4.1 (monopile outer diameter)
+    "cm": 2.0,                          # Morison inertia coefficient 1 + Ca: HydroDyn.dat:83 SimplCa = 1
+    "rho_water": 1025.0,                # kg/m^3: IEA-15-240-RWT-Monopile.fst:26 WtrDens
+    "wave_participation": 0.03,         # chosen: a mudline-clamped first mode near the wave-load centroid
+    "wave_ss_fraction": 0.3,            # chosen: side-side share of the sea (spreading and misalignment)
+    "std_fa": 0.30, "std_ss": 0.15,     # chosen: tower-top standard deviations (m) realistic for DLC 1.6
+    "mean_fa": 0.0, "mean_ss": 0.0,     # chosen: no mean deflection (the StC sees the motion about it)
+    "f_min": 0.004, "f_max": 3.0,       # chosen: Hz, two cycles in 500 s up to over twice the 1.276 Hz mode
+    "n_log": 80, "n_peak": 40, "n_wave": 30,   # chosen: bins over the band, per resonance, over the wave peak
 }
 TOWER_MODES = ("fa1", "fa2", "ss1", "ss2")
 
 
 def tower_modal_mass(coeffs, length, rna_mass, n=2001):
-    """Generalized mass (kg) of a tower mode: int mu phi^2 dz over the deck's TMassDen plus the RNA."""
+    """Generalized mass (kg) of a tower mode: int mu phi^2 dz over the deck's TMassDen plus the RNA.
+
+    n: trapezoid nodes (chosen: 2001 resolves the 20 TMassDen stations, kinks included).
+    """
     x = np.linspace(0.0, 1.0, n)
     mu = np.interp(x, TOWER_MASS_DEN[:, 0], TOWER_MASS_DEN[:, 1])
     phi = mode_shape(coeffs, x)
     return float(np.trapezoid(mu * phi ** 2, x * length) + rna_mass * mode_shape(coeffs, 1.0) ** 2)
 
 
-def tower_case(seed=0, duration=500.0, rotations=True, **overrides):
+def tower_case(seed=0, duration=500.0, rotations=True, **overrides):    # 500 s: Fig. 5 (paper Sec. 3)
     """Tower-top TMDI of the paper's Fig. 5: IEA 15 MW on monopile in DLC 1.6.
 
     P is the tower top (TowerHt above MSL), T is ``h`` = 28.9 m below it; local axes = global
@@ -73,11 +95,12 @@ def tower_case(seed=0, duration=500.0, rotations=True, **overrides):
     if p["turb"] not in ("ntm", "etm"):
         raise StcError(f"{case}: turb must be ntm or etm, got {p['turb']!r}")
     x_t = 1.0 - p["h"] / length
-    rng = np.random.default_rng([int(seed), 1])
+    rng = np.random.default_rng([int(seed), 1])      # chosen: stream 1 of the seed (blade 2, semisub 3)
     fn = {j: p[f"f_{j}"] for j in TOWER_MODES}
     zeta = {j: p[f"zeta_{j}"] for j in TOWER_MODES}
 
-    # frequencies: log bins, plus dense bins over +-8 zeta of each resonance and the wave peak
+    # frequencies: log bins, plus dense bins over +-8 zeta of each resonance (chosen: down to 1/65 of
+    # the peak's power) and over 0.5-3 f_p of the wave peak (chosen: JONSWAP is below 1 % of its peak outside)
     dense = [(fn[j] * (1 - 8 * zeta[j]), fn[j] * (1 + 8 * zeta[j]), p["n_peak"]) for j in TOWER_MODES]
     fp = 1.0 / p["tp"]
     dense.append((0.5 * fp, 3.0 * fp, p["n_wave"]))
@@ -86,6 +109,7 @@ def tower_case(seed=0, duration=500.0, rotations=True, **overrides):
 
     # source amplitudes (one-sided spectra: a = sqrt(2 S df)) and their gains
     area = math.pi * p["rotor_radius"] ** 2
+    # chosen: a rotor-disc admittance of the Vickery type (gusts smaller than sqrt(A) average out)
     chi = 1.0 / (1.0 + (2.0 * f * math.sqrt(area) / p["u_hub"]) ** (4.0 / 3.0))
     a_u = np.sqrt(2.0 * kaimal(f, u_hub=p["u_hub"], comp="x", turb=p["turb"]) * df) * chi   # Eq. B.1
     a_eta = np.sqrt(2.0 * jonswap(f, hs=p["hs"], tp=p["tp"], gamma=p["gamma"]) * df)      # Eqs. B.2-B.4
