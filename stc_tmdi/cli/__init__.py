@@ -43,7 +43,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if not getattr(args, "_run", None):
         parser.print_help()
-        return 2
+        return 2                        # argparse's status of a usage error, used for every error
     show = warnings.showwarning
 
     def one_line(message, category, filename, lineno, file=None, line=None):
@@ -61,7 +61,7 @@ def main(argv=None):
         return 2
     except KeyboardInterrupt:
         print(f"stc-tmdi {args.command}: interrupted", file=sys.stderr)
-        return 130
+        return 130                      # 128 + SIGINT (2): the shell's status of an interrupted command
     finally:
         warnings.showwarning = show
 

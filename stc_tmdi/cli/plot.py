@@ -18,6 +18,13 @@ from ..io.outfile import read_out
 HELP = "plot channels of a .out/.outb file: time histories or (--psd) spectra, to a PNG"
 
 
+
+MIN_NPERSEG = 8          # chosen: the shortest Welch segment that still resolves a few frequencies
+DEFAULT_NPERSEG = 64     # chosen: the default segment is a quarter of the record, but no fewer samples
+MIN_PSD_SAMPLES = 16     # chosen: two segments of MIN_NPERSEG
+CLOSE_MATCHES = 5        # chosen: suggestions for a mistyped channel name (difflib's cutoff 0.5)
+LISTED_CHANNELS = 30     # chosen: channels listed when nothing is close
+
 def add_arguments(parser):
     parser.add_argument("out", metavar="OUT", help="OpenFAST output file (.out text or .outb binary)")
     parser.add_argument("channels", metavar="CHANNEL", nargs="+",
@@ -30,7 +37,7 @@ def add_arguments(parser):
     parser.add_argument("--tmax", type=float, metavar="S", help="end of the time window (s)")
     parser.add_argument("--nperseg", type=int, metavar="N",
                         help="Welch segment length in samples (default: about a quarter of the window)")
-    parser.add_argument("--dpi", type=int, default=120, help="image resolution (default 120)")
+    parser.add_argument("--dpi", type=int, default=120, help="image resolution (default 120)")   # chosen: screen
 
 
 def select_channels(names, requested, path="OUT"):
@@ -44,11 +51,11 @@ def select_channels(names, requested, path="OUT"):
         else:
             hits = [lower.index(r)] if r in lower else []
         if not hits:
-            close = difflib.get_close_matches(r, lower, n=5, cutoff=0.5)
+            close = difflib.get_close_matches(r, lower, n=CLOSE_MATCHES, cutoff=0.5)
             if close:
                 hint = "close matches: " + ", ".join(names[lower.index(c)] for c in close)
             else:
-                shown = ", ".join(names[1:31]) + (", ..." if len(names) > 31 else "")
+                shown = ", ".join(names[1:LISTED_CHANNELS + 1]) + (", ..." if len(names) > LISTED_CHANNELS + 1 else "")
                 hint = f"channels: {shown}"
             raise StcError(f"{path}: no channel {req!r}; {hint}")
         chosen += [i for i in hits if i not in chosen]
@@ -65,9 +72,9 @@ def psd(t, x, nperseg=None):
     t = np.asarray(t, dtype=float)
     x = np.asarray(x, dtype=float)
     dt = float(np.median(np.diff(t)))
-    nper = min(len(t), max(64, len(t) // 4)) if nperseg is None else int(nperseg)
-    if not 8 <= nper <= len(t):
-        raise StcError(f"--nperseg must be 8..{len(t)} (samples in the window), got {nper}")
+    nper = min(len(t), max(DEFAULT_NPERSEG, len(t) // 4)) if nperseg is None else int(nperseg)
+    if not MIN_NPERSEG <= nper <= len(t):
+        raise StcError(f"--nperseg must be {MIN_NPERSEG}..{len(t)} (samples in the window), got {nper}")
     win = 0.5 - 0.5 * np.cos(2.0 * np.pi * np.arange(nper) / nper)   # periodic Hann
     hop = nper - nper // 2                                            # overlap nper // 2
     starts = range(0, len(x) - nper + 1, hop)
@@ -86,8 +93,8 @@ def _default_output(out, want_psd):
 def run(args):
     png = args.output or _default_output(args.out, args.psd)
     check_figure(png, dpi=args.dpi, option="-o")                 # before reading: fail fast
-    if args.nperseg is not None and args.nperseg < 8:
-        raise StcError(f"--nperseg must be at least 8 samples, got {args.nperseg}", field="nperseg")
+    if args.nperseg is not None and args.nperseg < MIN_NPERSEG:
+        raise StcError(f"--nperseg must be at least {MIN_NPERSEG} samples, got {args.nperseg}", field="nperseg")
     names, units, data, info = read_out(args.out, info=True)
     cols = select_channels(names, args.channels, args.out)
     t = data[:, 0]
@@ -97,7 +104,7 @@ def run(args):
     if args.tmax is not None:
         keep &= t <= args.tmax
     t, data = t[keep], data[keep]
-    need = 16 if args.psd else 2
+    need = MIN_PSD_SAMPLES if args.psd else 2          # a line needs two samples
     if len(t) < need:
         raise StcError(f"{args.out}: {len(t)} samples in the time window; need at least {need}"
                        + (" for a spectrum" if args.psd else ""))
@@ -107,7 +114,7 @@ def run(args):
     from matplotlib.figure import Figure
 
     n = len(cols)
-    fig = Figure(figsize=(8.0, 1.3 + 2.0 * n))
+    fig = Figure(figsize=(8.0, 1.3 + 2.0 * n))          # chosen (in): 2 in per panel plus title and axis
     FigureCanvasAgg(fig)
     axes = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
     if args.psd:

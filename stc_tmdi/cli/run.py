@@ -49,7 +49,7 @@ def run(args):
     except KeyboardInterrupt:
         print("stc-tmdi run: interrupted; the output written so far is kept (marked incomplete)",
               file=sys.stderr)
-        return 130
+        return 130                      # 128 + SIGINT (2), as stc_tmdi.cli.main
     if not args.quiet:
         kind = device_name(r.model, r.deck)
         print(f"{r.deck.path}: {kind}, {r.n_steps} steps of {r.dt:.6g} s in {r.wall:.2f} s "

@@ -34,6 +34,7 @@ def add_arguments(p):
     g.add_argument("--phi", type=float, default=None,
                    help="mode shape phi1(chi) at the inerter terminal T, in [-1, 1]")
     g.add_argument("--f1", type=float, default=None, help="first natural frequency (Hz)")
+    # default xi_1 = 1 %: paper Sec. 4.2
     g.add_argument("--zeta1", type=float, default=0.01, help="damping ratio of the mode (default 0.01)")
     g.add_argument("--mass", type=float, default=None, help="generalized mass M of the structure (kg)")
     s = p.add_argument_group("mode shape (instead of --phi)")
@@ -50,6 +51,7 @@ def add_arguments(p):
                         "and pattern search")
     o.add_argument("--rtol", type=float, default=None,
                    help="pattern: relative change of the objective to stop (default 1e-2)")
+    # the paper's search bounds (Sec. 4.2), as tuning.BOUNDS
     o.add_argument("--nu-bounds", default="0,2", metavar="LO,HI", help="search bounds of nu (0,2)")
     o.add_argument("--xi-bounds", default="0,2", metavar="LO,HI", help="search bounds of xi_d (0,2)")
     o.add_argument("--g-cut", type=float, default=None, help="pattern: cut-off w_c/w1 (default 20)")
@@ -58,10 +60,10 @@ def add_arguments(p):
     r.add_argument("--plot", metavar="PNG", help="draw the FRFs of the tuned devices (Fig. 12)")
     r.add_argument("--plot-search", metavar="PNG",
                    help="with --method pattern: draw the search iterations (like Fig. 11)")
-    r.add_argument("--tmd-mu", type=float, default=0.01,
+    r.add_argument("--tmd-mu", type=float, default=0.01,        # the TMD of Table 2 and Fig. 12 (mu = 1 %)
                    help="reference TMD mass ratio drawn by --plot when no row has beta = 0 "
                         "(default 0.01, 0: none)")
-    r.add_argument("--g-range", default="0.6,1.4", metavar="LO,HI",
+    r.add_argument("--g-range", default="0.6,1.4", metavar="LO,HI",     # chosen: the tuned peaks of Fig. 12
                    help="normalised frequency range of --plot (default 0.6,1.4)")
     d = p.add_argument_group("deck")
     d.add_argument("--write-deck", metavar="OUT", help="write a TMDI deck with the tuned values")
@@ -201,7 +203,7 @@ def _plot(args, results):
     lo, hi = _pair(args.g_range, "g-range")
     if not 0 <= lo < hi:
         raise StcError(f"--g-range must have 0 <= LO < HI, got {args.g_range!r}", field="g-range")
-    g = np.linspace(lo, hi, 4001)
+    g = np.linspace(lo, hi, 4001)          # chosen: resolves peaks of half-width zeta1 = 1 % over the range
     curves = []
     if args.tmd_mu and not any(r.beta == 0 for r in results):
         ref = tuning.tune(mu=args.tmd_mu, beta=0.0, zeta1=args.zeta1, method="exact")
@@ -222,12 +224,12 @@ def _plot(args, results):
         if r.beta > 0:
             ax2.plot(g, np.abs(resp["inerter_force"]), lw=1.4, color=color, label=label)
     for ax in (ax1, ax2):
-        ax.axvspan(0.9, 1.1, color="0.92", zorder=0)
+        ax.axvspan(0.9, 1.1, color="0.92", zorder=0)            # chosen: shade +-10 % about resonance
         ax.set_xlim(lo, hi)
         ax.set_xlabel(r"normalised frequency $g = \omega/\omega_1$")
         ax.grid(True, alpha=0.3)
     top = max(np.abs(r.responses(g)["displacement"]).max() for r, _ in curves)
-    ax1.set_ylim(0, 1.6 * top)
+    ax1.set_ylim(0, 1.6 * top)                               # chosen: room for the legend
     ax1.set_ylabel(r"$|H(\omega)|$ (tower-top displacement / static)")
     ax1.set_title(f"Optimally tuned TMD(I)s, Eq. 27 ($\\xi_1$ = {zeta1:g})")
     ax1.legend(fontsize=8)
@@ -236,7 +238,7 @@ def _plot(args, results):
     if ax2.lines:
         ax2.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(args.plot, dpi=120)
+    fig.savefig(args.plot, dpi=120)                          # chosen: screen resolution
     plt.close(fig)
 
 
@@ -252,7 +254,7 @@ def _plot_search(args, results):
     for ax, h, k in zip(axes[0], hist, range(1, len(hist) + 1)):
         gx, gy = h["grids"]
         v = np.where(np.isfinite(h["values"]), h["values"], np.nan)
-        cs = ax.contourf(gx, gy, np.log10(v).T, levels=30, cmap="viridis")
+        cs = ax.contourf(gx, gy, np.log10(v).T, levels=30, cmap="viridis")   # chosen: like Fig. 11
         (x, y), best = h["best"]
         ax.plot(x, y, "o", color="red")
         ax.set_title(f"iteration {k}: A = {best:.5g}\n$\\nu$ = {x:.4f}, $\\xi_d$ = {y:.4f}", fontsize=9)
@@ -260,7 +262,7 @@ def _plot_search(args, results):
         ax.set_ylabel(r"$\xi_d$")
         fig.colorbar(cs, ax=ax, label=r"$\log_{10} A$")
     fig.tight_layout()
-    fig.savefig(args.plot_search, dpi=110)
+    fig.savefig(args.plot_search, dpi=110)                   # chosen: screen resolution
     plt.close(fig)
 
 
