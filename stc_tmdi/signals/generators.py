@@ -150,29 +150,29 @@ def spectrum(t, n_points=1, **values):
         hs, tp = positive("hs", required=True), positive("tp", required=True)
         gamma = positive("gamma")
         spec = lambda f: jonswap(f, hs=hs, tp=tp, gamma=gamma)  # noqa: E731
-        fmin_d, fmax_d = 0.5 / tp, 4.0 / tp
+        fmin_d, fmax_d = 0.5 / tp, 4.0 / tp       # chosen: S_w(4 f_p) / S_w(f_p) < 1e-2, S_w(f_p / 2) ~ 0
     else:
         for key in ("hs", "tp", "gamma"):
             if key in values:
                 raise StcError(f"--motion spectrum: {key} is a jonswap key, not one of kind=kaimal", field=key)
-        u_hub = positive("u", 10.59)
+        u_hub = positive("u", 10.59)              # rated wind: paper Table B.1 (Gaertner et al. 2020 Table 1.1)
         positive("std", required=True)       # Eq. B.1 is a wind-speed spectrum: its shape only
         spec = lambda f: kaimal(f, u_hub=u_hub, comp=values.get("comp", "x"), turb=values.get("turb", "ntm"))  # noqa: E731
-        fmin_d, fmax_d = 0.01, 1.0
+        fmin_d, fmax_d = 0.01, 1.0                # chosen: the band of the tower and blade modes (0.17-0.65 Hz)
     fmin = positive("fmin", fmin_d)
     fmax = positive("fmax")
     if fmax is None:
-        fmax = min(fmax_d, 0.5 * nyq)
+        fmax = min(fmax_d, 0.5 * nyq)             # chosen: half the Nyquist frequency, 4 samples a period
     elif fmax >= nyq:
         raise StcError(f"--motion spectrum: fmax={fmax:g} Hz is not below the Nyquist frequency "
                        f"1/(2 dt) = {nyq:g} Hz of the time step", field="fmax")
     if fmin >= fmax:
         raise StcError(f"--motion spectrum: fmin={fmin:g} Hz must be below fmax={fmax:g} Hz", field="fmin")
-    nf = values.get("nf", 256.0)
+    nf = values.get("nf", 256.0)                  # chosen: enough sinusoids for a Gaussian-looking sum
     if nf != int(nf) or nf < 1:
         raise StcError(f"--motion spectrum: nf must be a positive integer, got {nf:g}", field="nf")
     nf = int(nf)
-    seed = values.get("seed", 1.0)
+    seed = values.get("seed", 1.0)                # chosen: any fixed seed, for reproducible runs
     if seed != int(seed) or seed < 0:
         raise StcError(f"--motion spectrum: seed must be a non-negative integer, got {seed:g}", field="seed")
     axes = values.get("dir", "x")

@@ -9,9 +9,9 @@ class HarmonicSum:
     (q, qd, qdd), each (n, M).  Work is chunked (memory bounded by ~``chunk`` points at a time).
     """
 
-    BLOCK = 2048
+    BLOCK = 2048            # chosen: times per angle-addition block (its table of e^{iwjh} stays small)
 
-    def __init__(self, omega, coef, chunk=2 ** 18):
+    def __init__(self, omega, coef, chunk=2 ** 18):       # chunk chosen: ~256 k points of memory
         self.omega = np.asarray(omega, dtype=float).reshape(-1)
         coef = np.asarray(coef, dtype=complex)
         self.coef = coef.reshape(len(self.omega), -1)
@@ -49,7 +49,7 @@ class HarmonicSum:
         h = (t[-1] - t[0]) / (len(t) - 1)
         if not h > 0:
             return None
-        if self._table is not None and abs(self._table[0] - h) <= 1e-12 * h:
+        if self._table is not None and abs(self._table[0] - h) <= 1e-12 * h:     # chosen: round-off of a step
             h = self._table[0]       # the cached table's step (chunks of one grid differ by rounding)
         dev = np.max(np.abs(t - (t[0] + h * np.arange(len(t)))))
         # phase error of the angle addition below: w_max * 2 dev (rad); keep it below 1e-10
@@ -58,7 +58,7 @@ class HarmonicSum:
         return h
 
     def _direct(self, t, out):
-        step = max(1, 2 ** 21 // max(1, len(self.omega)))
+        step = max(1, 2 ** 21 // max(1, len(self.omega)))    # chosen: ~2 M angles (16 MB) per pass
         d = self._d
         w_cs = np.concatenate([d.real, -d.imag], axis=0)           # Re(D e^{iθ}) = cos θ D_r - sin θ D_i
         for s in range(0, len(t), step):

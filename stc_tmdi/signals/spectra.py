@@ -45,7 +45,7 @@ def wavenumber(f, depth, g=G):
     """Linear-wave number k (rad/m) of frequency f (Hz) in water of ``depth`` (m): w^2 = g k tanh(k d)."""
     w2 = (2.0 * math.pi * np.asarray(f, dtype=float)) ** 2
     k = w2 / g / np.sqrt(np.tanh(w2 * depth / g))      # Eckart's approximation, then Newton
-    for _ in range(4):
+    for _ in range(4):                  # chosen: from Eckart, Newton is at round-off after 3 steps (one spare)
         th = np.tanh(k * depth)
         k = k - (g * k * th - w2) / (g * th + g * k * depth * (1.0 - th * th))
     return k
