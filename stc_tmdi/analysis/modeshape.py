@@ -48,7 +48,7 @@ class ModeShape:
 
     def __call__(self, z):
         z = np.asarray(z, dtype=float)
-        tol = 1e-9 * self.height
+        tol = 1e-9 * self.height            # chosen: round-off of a height given at the ends
         if np.any(~np.isfinite(z)) or np.any(z < self.base - tol) or np.any(z > self.top + tol):
             raise StcError(f"height {z if z.ndim == 0 else z[(z < self.base) | (z > self.top)][:3]} "
                            f"outside the mode shape's range [{self.base:g}, {self.top:g}]"
@@ -83,7 +83,7 @@ def polynomial(coeffs, *, base=0.0, top=1.0, normalise=True, source="", label=""
                        field="mode_shape")
     total = c.sum()
     if normalise:
-        if abs(total) < 1e-12:
+        if abs(total) < 1e-12:              # chosen: zero to round-off
             raise StcError("mode-shape coefficients sum to zero: cannot normalise to 1 at the top",
                            field="mode_shape")
         c = c / total

@@ -26,7 +26,7 @@ import numpy as np
 from ..errors import StcError
 from .._checks import real
 
-UNIFORM_TOL = 1e-9   # max |dt_i - dt| / dt accepted for a "uniform" time grid
+UNIFORM_TOL = 1e-9   # max |dt_i - dt| / dt accepted for a "uniform" time grid (chosen: round-off of t)
 
 
 def _grid(t):

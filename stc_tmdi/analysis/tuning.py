@@ -125,6 +125,8 @@ class TuningResult:
 def _peaks(nu, xi_d, mu, beta, phi, zeta1):
     """Maxima over g of |H|, |stroke| and |inerter force|: a coarse grid, then a fine one
     around each coarse maximum."""
+    # chosen: past every resonance (1.5 x the highest, at least g = 3), 3001 nodes, then 401 nodes
+    # over +-2 coarse steps: the peaks to ~1e-7 relative
     gmax = max(3.0, 1.5 * natural_g_max(np.array([nu]), mu, beta, phi))
     g = np.linspace(0.0, gmax, 3001)
     r = responses(g, nu, xi_d, mu=mu, beta=beta, phi=phi, zeta1=zeta1)
@@ -176,9 +178,9 @@ def tune(*, mu, beta, phi=1.0, zeta1=0.01, method="exact", bounds=BOUNDS, rtol=N
     kw = dict(mu=mu, beta=beta, phi=phi, zeta1=zeta1)
     search, qcheck, converged = None, None, True
     if method == "exact":
-        ftol = 1e-13 if rtol is None else _real("rtol", rtol, lo=0.0, lo_open=True)
+        ftol = 1e-13 if rtol is None else _real("rtol", rtol, lo=0.0, lo_open=True)   # chosen: near round-off
         x, value, n_eval, converged = minimise_exact(bounds, ftol=ftol, x0=x0, **kw)
-        on_bound = on_bound_names(x, bounds, 1e-7)
+        on_bound = on_bound_names(x, bounds, 1e-7)        # chosen: within round-off of the optimiser
     elif method == "pattern":
         rtol = 1e-2 if rtol is None else _real("rtol", rtol, lo=0.0, lo_open=True)
 
@@ -209,6 +211,7 @@ def tune(*, mu, beta, phi=1.0, zeta1=0.01, method="exact", bounds=BOUNDS, rtol=N
         warnings.warn(f"optimum on the search bound ({', '.join(on_bound)}): nu = {nu:.6g}, "
                       f"xi_d = {xi_d:.6g}, bounds {bounds}; the true optimum may lie outside",
                       StcWarning, stacklevel=2)
+    # chosen: 1e-4 relative, well below the paper's 1e-2 stopping tolerance
     if warn and qcheck is not None and max(qcheck["rel_change_cut"], qcheck["rel_change_grid"]) > 1e-4:
         warnings.warn(f"the quadrature of Eq. 29 is not converged at the optimum (relative change "
                       f"{qcheck['rel_change_cut']:.2g} doubling g_cut, {qcheck['rel_change_grid']:.2g} "
@@ -226,7 +229,8 @@ def tune_location(*, mu, beta, mode_shape, zeta1=0.01, chi_bounds=None, n_scan=2
 
     mode_shape: a `stc_tmdi.modeshape.ModeShape` (callable on heights, with ``base``, ``top``);
     chi_bounds: (lo, hi) heights of T allowed (default the whole shape, (base, top]);
-    n_scan: heights scanned before a bounded scalar refinement to xtol (relative to the range);
+    n_scan: heights scanned before a bounded scalar refinement to xtol (relative to the range;
+    chosen defaults: 21 heights, 1e-4);
     other keyword arguments go to `tune` (method, bounds, mass, f1, ...).
     Returns the TuningResult at the best chi, with ``chi``, ``span`` (= top - chi) and
     "chi lower"/"chi upper" in ``on_bound`` when the best location is an end of chi_bounds.
@@ -248,7 +252,7 @@ def tune_location(*, mu, beta, mode_shape, zeta1=0.01, chi_bounds=None, n_scan=2
         chi = float(np.clip(chi, lo, hi))
         if chi not in cache:
             phi = float(mode_shape(chi))
-            if abs(phi) > 1.0 + 1e-6:
+            if abs(phi) > 1.0 + 1e-6:                   # chosen: round-off of a tabulated shape
                 raise StcError(f"mode shape {phi:.6g} at chi = {chi:g} is outside [-1, 1]: the "
                                f"shape must be normalised to 1 at the top and peak there",
                                field="phi")
@@ -275,7 +279,7 @@ def tune_location(*, mu, beta, mode_shape, zeta1=0.01, chi_bounds=None, n_scan=2
     best.n_eval = sum(r.n_eval for r in cache.values())
     _details(best)
     best.elapsed = time.perf_counter() - t0
-    tol = 10 * xtol * (hi - lo)
+    tol = 10 * xtol * (hi - lo)              # chosen: ten times the refinement's tolerance
     extra = ("chi lower",) if chi <= lo + tol else ("chi upper",) if chi >= hi - tol else ()
     best.on_bound = tuple(best.on_bound) + extra
     if warn and best.on_bound:

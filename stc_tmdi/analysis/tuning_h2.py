@@ -23,7 +23,7 @@ import numpy as np
 from ..errors import StcError
 from .tuning_frf import check_ratios, matrices, state_space
 
-NU_MIN = 1e-6                       # nu = 0 leaves the device unrestrained: A singular
+NU_MIN = 1e-6                       # chosen: nu = 0 leaves the device unrestrained (A singular)
 
 
 def h2(a, b, c, grad_mats=()):
@@ -95,7 +95,7 @@ def _state_batch(nu, xi_d, mu, beta, phi, zeta1):
     a1 = c11 * k22 + k11 * c22 - 2 * c12 * k12
     a0 = k11 * k22 - k12 ** 2
     stable = ((a4 > 0) & (a3 > 0) & (a2 > 0) & (a1 > 0) & (a0 > 0)
-              & (a3 * a2 * a1 > (a1 ** 2 * a4 + a3 ** 2 * a0) * (1.0 + 1e-10)))
+              & (a3 * a2 * a1 > (a1 ** 2 * a4 + a3 ** 2 * a0) * (1.0 + 1e-10)))     # chosen margin: round-off
     return a, b, stable
 
 
@@ -131,7 +131,9 @@ def objective_grid(nu, xi_d, *, mu, beta, phi=1.0, zeta1=0.01):
 
 def start_point(mu, beta, phi, zeta1, bounds, n=21):
     """Coarse exact scans of the box (n x n nodes, then n x n within +-1 node of the best):
-    the start for the gradient optimiser and the length scales of its variables."""
+    the start for the gradient optimiser and the length scales of its variables.  The first scan
+    starts at 2 % of the nu range and 0.5 % of the xi_d range (chosen: nu = 0 and xi_d = 0 are
+    unstable, the objective infinite)."""
     (a, b), (c, d) = bounds
     nus = np.linspace(max(a, 0.02 * (b - a)), b, n)
     xis = np.linspace(max(c, 0.005 * (d - c)), d, n)
@@ -173,6 +175,7 @@ def minimise_exact(bounds, *, mu, beta, phi, zeta1, ftol=1e-13, x0=None):
     else:
         x0 = np.clip(np.asarray(x0, float), [max(bounds[0][0], NU_MIN), bounds[1][0]],
                      [bounds[0][1], bounds[1][1]])
+        # chosen: the step of the start scan, 1/400 of the box (21 nodes, then +-1 node refined by 21)
         scale, n_eval = 0.0025 * np.array([b - a for a, b in bounds]), 0
         if not np.isfinite(objective(x0[0], x0[1], **kw)):
             x0, scale, n_eval = start_point(mu, beta, phi, zeta1, bounds)
@@ -182,17 +185,19 @@ def minimise_exact(bounds, *, mu, beta, phi, zeta1, ftol=1e-13, x0=None):
 
     def f(z):
         v, gr = objective(x0[0] + scale[0] * z[0], x0[1] + scale[1] * z[1], gradient=True, **kw)
+        # an unstable point: a huge finite value (chosen: L-BFGS-B needs finite numbers) turns it back
         return (v, np.array(gr) * scale) if np.isfinite(v) else (1e300, np.zeros(2))
 
     z, value, converged = np.zeros(2), None, False
-    for _ in range(3):                       # restart where L-BFGS-B stopped, if it stopped early
+    # restart where L-BFGS-B stopped, if it stopped early; tolerances chosen near round-off
+    for _ in range(3):
         res = minimize(f, z, jac=True, method="L-BFGS-B", bounds=zb,
                        options=dict(ftol=ftol, gtol=1e-10, maxiter=500))
         n_eval += int(res.nfev)
         z, value = res.x, float(res.fun)
         pg = np.where(((z <= [lo for lo, _ in zb]) & (res.jac > 0))
                       | ((z >= [hi for _, hi in zb]) & (res.jac < 0)), 0.0, res.jac)
-        if np.max(np.abs(pg)) <= 1e-6 * max(1.0, abs(value)):
+        if np.max(np.abs(pg)) <= 1e-6 * max(1.0, abs(value)):      # chosen: a stationary point
             converged = True
             break
     x = x0 + scale * z

@@ -28,6 +28,9 @@ def pattern_search(fun, bounds, *, n=21, keep=1, rtol=1e-2, max_iter=40, min_ite
     each iteration evaluates an n x n grid over the box, recentres a box +-keep grid steps wide on
     the best point (shifted to stay inside the bounds) and stops when the best value changes by
     less than rtol relative between successive iterations (after at least min_iter iterations).
+    Defaults: rtol = 1e-2 and n = 21 over the [0, 2] box (steps 0.1): paper Sec. 4.2 and Fig. 11;
+    keep = 1, max_iter = 40 and min_iter = 2 chosen (a tenfold shrink per iteration; a bound on a
+    search that does not converge; one comparison of successive iterations at least).
     """
     (x0, x1), (y0, y1) = bounds
     n, keep = int(n), int(keep)

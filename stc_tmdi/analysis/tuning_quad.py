@@ -19,7 +19,7 @@ def _g_grid(g_cut, dg, g_fine):
     fine = np.linspace(0.0, g_fine, n + 1)
     if g_cut <= g_fine:
         return fine
-    ratio = 1.0 + dg / max(g_fine, 1.0) * 4.0                       # steps grow with g in the tail
+    ratio = 1.0 + dg / max(g_fine, 1.0) * 4.0       # chosen: steps grow with g in the smooth 1/g^4 tail
     m = int(np.ceil(np.log(g_cut / g_fine) / np.log(ratio)))
     m += m % 2
     tail = g_fine * np.exp(np.linspace(0.0, np.log(g_cut / g_fine), m + 1))
@@ -28,13 +28,15 @@ def _g_grid(g_cut, dg, g_fine):
 
 def _default_dg(zeta1):
     # resolve half-power widths ~ 2 zeta g: at least ten nodes across the narrowest structural peak
+    # (chosen: the clip keeps the grid between 1e3 and 1e5 nodes per unit g; 1e-4 for an undamped mode)
     return float(np.clip(zeta1 / 10.0, 1e-5, 1e-3)) if zeta1 > 0 else 1e-4
 
 
 def objective_quad(nu, xi_d, *, mu, beta, phi=1.0, zeta1=0.01, g_cut=G_CUT, dg=None, chunk=128):
     """The objective of Eq. 29: int_0^{g_c} |H(g)|^2 dg by composite Simpson quadrature.
 
-    nu, xi_d: arrays (broadcast; same shape out); g_cut: cut-off g_c = w_c / w1 (the paper's
+    nu, xi_d: arrays (broadcast; same shape out; evaluated ``chunk`` points at a time, chosen for
+    bounded memory); g_cut: cut-off g_c = w_c / w1 (the paper's
     w_c in units of w1); dg: grid step up to just beyond the highest natural frequency
     (default zeta1/10, at most 1e-3), geometric steps beyond it.  See `quadrature_check`.
     """
@@ -45,6 +47,7 @@ def objective_quad(nu, xi_d, *, mu, beta, phi=1.0, zeta1=0.01, g_cut=G_CUT, dg=N
     nu_b, xi_b = np.broadcast_arrays(np.asarray(nu, float), np.asarray(xi_d, float))
     shape = nu_b.shape
     nu_f, xi_f = nu_b.ravel(), xi_b.ravel()
+    # uniform steps to 1.3 x the highest resonance, at least g = 3 (chosen: past every peak)
     g = _g_grid(g_cut, dg, max(3.0, 1.3 * natural_g_max(nu_f, mu, beta, phi)))
     out = np.empty(nu_f.size)
     for i in range(0, nu_f.size, chunk):                             # bounded memory

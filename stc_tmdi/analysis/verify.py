@@ -32,10 +32,14 @@ from ..errors import StcError
 from ..core.inputs import Inputs
 from ..core.model import Model
 
+# the three phases of Figs. 5-7 (paper Sec. 3 names them; their bounds, s, are chosen)
 WINDOWS = (("transient", 0.0, 5.0), ("transition", 5.0, 20.0), ("steady", 20.0, None))
 AXES = "xyz"
 
-# name -> deck, kinematics, points of the kinematics, axes, duration (s), dt (s), tolerance with rotations
+# name -> deck, kinematics, points of the kinematics, axes, duration (s), dt (s), tolerance with rotations.
+# Durations and steps: paper Sec. 3 (Figs. 5-6: 500 s and 100 s at dt 5e-4 s; Fig. 7: dt 1e-4 s, its
+# 500 s chosen as the tower's);
+# tol_rot chosen: the effect of the rotations the reference lacks, 1e-3 (1e-2 for the spinning blades).
 CASES = {
     "tower": dict(deck="TMDI-Twr-FA-SS.dat", make=tower_case, points=(0,), axes=(0, 1),
                   labels=("FA", "SS"), duration=500.0, dt=5e-4, tol_rot=1e-3),
@@ -47,14 +51,14 @@ CASES = {
 }
 DURATION_RANGE = (1.0, 3600.0)   # s: at least a few thousand steps; at most an hour of kinematics
                                  # (the 5e-4 s steps of an hour already take minutes)
-TOL_NO_ROT = 1e-6      # module vs reference with the rotations set to zero
-MIN_HALVING = 10.0     # the discrepancy must shrink at least this much when dt halves
+TOL_NO_ROT = 1e-6      # chosen: module vs reference with the rotations set to zero (both RK4)
+MIN_HALVING = 10.0     # chosen: fourth order shrinks 16 times when dt halves; 10 leaves a margin
 # At the paper's steps the two agree to round-off (1e-14), which no step change can shrink; the
 # fourth-order convergence of their difference is shown where truncation dominates: dt = 0.02 s
 # and 0.01 s (rotations set to zero).
 HALVING_DT = 0.02
-ROUND_OFF = 1e-11  # a discrepancy below this is round-off: it has no truncation error to shrink
-CHUNK_STEPS = 100000   # steps per chunk: bounds the memory of the sampled kinematics
+ROUND_OFF = 1e-11  # chosen: a discrepancy below this is round-off: no truncation error to shrink
+CHUNK_STEPS = 100000   # chosen: steps per chunk, bounds the memory of the sampled kinematics
 MODULE_FIELDS = ("acc_p", "acc_t", "orient_p", "omega_p", "alpha_p")
 
 
