@@ -34,6 +34,7 @@ def add_arguments(p):
     g.add_argument("--phi", type=float, default=None,
                    help="mode shape phi1(chi) at the inerter terminal T, in [-1, 1]")
     g.add_argument("--f1", type=float, default=None, help="first natural frequency (Hz)")
+    # default xi_1 = 1 %: paper Sec. 4.2
     g.add_argument("--zeta1", type=float, default=0.01, help="damping ratio of the mode (default 0.01)")
     g.add_argument("--mass", type=float, default=None, help="generalized mass M of the structure (kg)")
     s = p.add_argument_group("mode shape (instead of --phi)")
@@ -50,6 +51,7 @@ def add_arguments(p):
                         "and pattern search")
     o.add_argument("--rtol", type=float, default=None,
                    help="pattern: relative change of the objective to stop (default 1e-2)")
+    # the paper's search bounds (Sec. 4.2), as tuning.BOUNDS
     o.add_argument("--nu-bounds", default="0,2", metavar="LO,HI", help="search bounds of nu (0,2)")
     o.add_argument("--xi-bounds", default="0,2", metavar="LO,HI", help="search bounds of xi_d (0,2)")
     o.add_argument("--g-cut", type=float, default=None, help="pattern: cut-off w_c/w1 (default 20)")
@@ -58,10 +60,10 @@ def add_arguments(p):
     r.add_argument("--plot", metavar="PNG", help="draw the FRFs of the tuned devices (Fig. 12)")
     r.add_argument("--plot-search", metavar="PNG",
                    help="with --method pattern: draw the search iterations (like Fig. 11)")
-    r.add_argument("--tmd-mu", type=float, default=0.01,
+    r.add_argument("--tmd-mu", type=float, default=0.01,        # the TMD of Table 2 and Fig. 12 (mu = 1 %)
                    help="reference TMD mass ratio drawn by --plot when no row has beta = 0 "
                         "(default 0.01, 0: none)")
-    r.add_argument("--g-range", default="0.6,1.4", metavar="LO,HI",
+    r.add_argument("--g-range", default="0.6,1.4", metavar="LO,HI",     # chosen: the tuned peaks of Fig. 12
                    help="normalised frequency range of --plot (default 0.6,1.4)")
     d = p.add_argument_group("deck")
     d.add_argument("--write-deck", metavar="OUT", help="write a TMDI deck with the tuned values")
@@ -182,40 +184,14 @@ def _print_text(results, out):
 
 
 def _write_deck(args, results):
+    from ..analysis import tuning_deck
+    from ..io.deck import write_deck
     if len(results) != 1:
         raise StcError(f"--write-deck writes one device: give one (mu, beta) row, got {len(results)}",
                        field="write_deck")
-    r = results[0]
-    if r.k is None:
-        raise StcError("--write-deck needs --mass and --f1 (for k, c, m and b)", field="mass")
-    if r.m <= 0:
-        raise StcError(f"mu = {r.mu:g} gives a massless device; the deck needs StC_X_M > 0",
-                       field="mu")
-    axes = [a.strip().upper() for a in args.axes.split(",") if a.strip()]
-    if not axes or any(a not in ("X", "Y", "Z") for a in axes) or len(set(axes)) != len(axes):
-        raise StcError(f"--axes: expected a list of x, y, z, got {args.axes!r}", field="axes")
-    span = args.span
-    if span is None and r.b > 0:
-        if r.span is None or r.chi is None:
-            raise StcError("a TMDI deck needs the inerter span: give --span H (m), or a mode "
-                           "shape and --chi", field="span")
-        span = r.span
-    if span is not None and span < 0:
-        raise StcError(f"--span must be >= 0 m, got {span:g}", field="span")
-    span = 0.0 if r.b == 0 and span is None else span
-    values = dict(StC_DOF_MODE=1, StC_T_X=0.0, StC_T_Y=0.0, StC_T_Z=-span if span else 0.0)
-    for a in ("X", "Y", "Z"):
-        on = a in axes
-        values[f"StC_{a}_DOF"] = on
-        if on:
-            values.update({f"StC_{a}_M": r.m, f"StC_{a}_K": r.k, f"StC_{a}_C": r.c,
-                           f"StC_{a}_b": r.b})
-    try:
-        from ..io import deck as deckmod                        # the decks helper's writer, lazily
-    except ImportError as exc:
-        raise StcError(f"--write-deck needs stc_tmdi.deck, which is not available: {exc}") from None
-    deck = deckmod.new_deck(template=args.template, **values)
-    deckmod.write_deck(deck, args.write_deck)
+    values = tuning_deck.deck_values(results[0], axes=args.axes, span=args.span)
+    write_deck(tuning_deck.deck_from_tuning(results[0], axes=args.axes, span=args.span,
+                                            template=args.template), args.write_deck)
     return values
 
 
@@ -227,7 +203,7 @@ def _plot(args, results):
     lo, hi = _pair(args.g_range, "g-range")
     if not 0 <= lo < hi:
         raise StcError(f"--g-range must have 0 <= LO < HI, got {args.g_range!r}", field="g-range")
-    g = np.linspace(lo, hi, 4001)
+    g = np.linspace(lo, hi, 4001)          # chosen: resolves peaks of half-width zeta1 = 1 % over the range
     curves = []
     if args.tmd_mu and not any(r.beta == 0 for r in results):
         ref = tuning.tune(mu=args.tmd_mu, beta=0.0, zeta1=args.zeta1, method="exact")
@@ -248,12 +224,12 @@ def _plot(args, results):
         if r.beta > 0:
             ax2.plot(g, np.abs(resp["inerter_force"]), lw=1.4, color=color, label=label)
     for ax in (ax1, ax2):
-        ax.axvspan(0.9, 1.1, color="0.92", zorder=0)
+        ax.axvspan(0.9, 1.1, color="0.92", zorder=0)            # chosen: shade +-10 % about resonance
         ax.set_xlim(lo, hi)
         ax.set_xlabel(r"normalised frequency $g = \omega/\omega_1$")
         ax.grid(True, alpha=0.3)
     top = max(np.abs(r.responses(g)["displacement"]).max() for r, _ in curves)
-    ax1.set_ylim(0, 1.6 * top)
+    ax1.set_ylim(0, 1.6 * top)                               # chosen: room for the legend
     ax1.set_ylabel(r"$|H(\omega)|$ (tower-top displacement / static)")
     ax1.set_title(f"Optimally tuned TMD(I)s, Eq. 27 ($\\xi_1$ = {zeta1:g})")
     ax1.legend(fontsize=8)
@@ -262,7 +238,7 @@ def _plot(args, results):
     if ax2.lines:
         ax2.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(args.plot, dpi=120)
+    fig.savefig(args.plot, dpi=120)                          # chosen: screen resolution
     plt.close(fig)
 
 
@@ -278,7 +254,7 @@ def _plot_search(args, results):
     for ax, h, k in zip(axes[0], hist, range(1, len(hist) + 1)):
         gx, gy = h["grids"]
         v = np.where(np.isfinite(h["values"]), h["values"], np.nan)
-        cs = ax.contourf(gx, gy, np.log10(v).T, levels=30, cmap="viridis")
+        cs = ax.contourf(gx, gy, np.log10(v).T, levels=30, cmap="viridis")   # chosen: like Fig. 11
         (x, y), best = h["best"]
         ax.plot(x, y, "o", color="red")
         ax.set_title(f"iteration {k}: A = {best:.5g}\n$\\nu$ = {x:.4f}, $\\xi_d$ = {y:.4f}", fontsize=9)
@@ -286,7 +262,7 @@ def _plot_search(args, results):
         ax.set_ylabel(r"$\xi_d$")
         fig.colorbar(cs, ax=ax, label=r"$\log_{10} A$")
     fig.tight_layout()
-    fig.savefig(args.plot_search, dpi=110)
+    fig.savefig(args.plot_search, dpi=110)                   # chosen: screen resolution
     plt.close(fig)
 
 
