@@ -44,9 +44,9 @@ test-asan: | $(BUILD)
 	    $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_asan && $(BUILD)/test_core_asan
 
 fortran: lib
-	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_types.f90 -o $(BUILD)/stc_types.o
-	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_tmdi_shim.f90 -o $(BUILD)/stc_tmdi_shim.o
-	$(FC) -O2 -I$(BUILD) tests/c/test_fortran.f90 $(BUILD)/stc_tmdi_shim.o $(BUILD)/stc_types.o \
+	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_tmdi_c_types.f90 -o $(BUILD)/stc_tmdi_c_types.o
+	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_tmdi_c.f90 -o $(BUILD)/stc_tmdi_c.o
+	$(FC) -O2 -I$(BUILD) tests/c/test_fortran.f90 $(BUILD)/stc_tmdi_c.o $(BUILD)/stc_tmdi_c_types.o \
 	    -L$(BUILD) -lstc_tmdi -Wl,-rpath,$(CURDIR)/$(BUILD) -o $(BUILD)/test_fortran && $(BUILD)/test_fortran
 
 test:

@@ -11,6 +11,7 @@ PARAMS = {
     'STC_SEVERE': 3,
     'STC_FATAL': 4,
     'STC_MSG_LEN': 1024,
+    'STC_FIELD_LEN': 64,
     'STC_MAX_POINTS': 16,
     'STC_DOF_MODE_NONE': 0,
     'STC_DOF_MODE_INDEPT': 1,
@@ -183,7 +184,8 @@ TYPES = {
         ('StC_x', 'ReKi', [6], '-', 'Mass position and velocity relative to P, local: x xd y yd z zd', 'm,m/s'),
     ],
     'OtherStateType': [
-        ('n_hist', 'IntKi', [], '-', 'Number of valid derivative levels in xdot_hist', '-'),
+        ('n_hist', 'IntKi', [], '-', 'Number of valid derivative levels in xdot_hist (0: no step yet)', '-'),
+        ('n_step', 'IntKi', [], '-', "Step counter n of the last StC_UpdateStates call (OpenFAST's OtherState%n)", '-'),
         ('xdot_hist', 'ReKi', [4, 6], '-', 'State derivatives at t, t-dt, t-2dt, t-3dt', '-'),
     ],
     'OutputType': [

@@ -146,7 +146,7 @@ def test_generated_files_are_up_to_date_with_the_registry():
 
 
 def test_generated_files_say_so_on_their_first_line():
-    for path in ("csrc/include/stc_types.h", "csrc/include/stc_fields.h", "csrc/fortran/stc_types.f90",
+    for path in ("csrc/include/stc_types.h", "csrc/include/stc_fields.h", "csrc/fortran/stc_tmdi_c_types.f90",
                  "stc_tmdi/_registry.py", "stc_tmdi/_version.py"):
         with open(os.path.join(ROOT, path)) as fh:
             first = fh.readline()

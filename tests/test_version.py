@@ -42,7 +42,7 @@ def test_c_library_and_python_package_agree_with_the_registry():
 def test_generated_files_agree_with_the_registry():
     major, minor, patch = registry_version().split(".")
     header = read("csrc", "include", "stc_types.h")
-    fortran = read("csrc", "fortran", "stc_types.f90")
+    fortran = read("csrc", "fortran", "stc_tmdi_c_types.f90")
     for part, value in zip(PARTS, (major, minor, patch)):
         assert re.search(rf"^#define STC_VERSION_{part} {value}$", header, re.M), part
         assert re.search(rf"parameter :: STC_VERSION_{part} = {value}$", fortran, re.M), part

@@ -5,7 +5,7 @@ Reads registry/StrucCtrl_TMDI_Registry.txt (OpenFAST registry syntax) and writes
 
   csrc/include/stc_types.h      C structs and constants (the version among them)
   csrc/include/stc_fields.h     the field lists the C core needs, as X-macros
-  csrc/fortran/stc_types.f90    Fortran 2003 bind(C) types and constants
+  csrc/fortran/stc_tmdi_c_types.f90  Fortran 2003 bind(C) types (stcc_*), constants, their sizes
   stc_tmdi/_registry.py         the same field tables for Python (deck I/O, numpy dtypes)
   stc_tmdi/_version.py          the package version
 
@@ -102,6 +102,12 @@ def c_struct_name(type_name):
     return "StC_" + type_name
 
 
+def f_type_name(type_name):
+    """The Fortran name of a registry type: stcc_*, never OpenFAST's own StC_* of StrucCtrl_Types
+    (Fortran names are case-insensitive, so StC_InputFile would clash in a file using both)."""
+    return "stcc_" + type_name
+
+
 def c_header(params, types, order):
     out = [f"/* {BANNER} */", "#ifndef STC_TYPES_H", "#define STC_TYPES_H", ""]
     for name, value in params.items():
@@ -122,6 +128,11 @@ def c_header(params, types, order):
                 out.append(f"    {ctype} {f.name}{dims}; {comment}")
         out.append(f"}} {c_struct_name(tname)};")
         out.append("")
+    # one line: the cffi cdef keeps the integer #defines of this file and drops the other lines
+    out += ["/* Every struct above, in this order, for StC_CheckABI:",
+            " * `size_t sizes[STC_N_TYPES] = STC_ABI_SIZES;` */",
+            f"#define STC_N_TYPES {len(order)}",
+            "#define STC_ABI_SIZES {" + ", ".join(f"sizeof({c_struct_name(t)})" for t in order) + "}", ""]
     out.append("#endif /* STC_TYPES_H */")
     return "\n".join(out) + "\n"
 
@@ -207,6 +218,8 @@ def c_fields(params, types, order):
             if f.name in inp and (inp[f.name].ftype, inp[f.name].dims) == (f.ftype, f.dims)]
     out.append("/* StC_ParameterType fields that start as the StC_InputFile field of the same name and type. */")
     out += x_macro("STC_PARAMETERTYPE_FROM_INPUTFILE", same)
+    out.append("/* Every struct of stc_types.h in the order of STC_ABI_SIZES: X(C type). */")
+    out += x_macro("STC_ABI_TYPES", [c_struct_name(t) for t in order])
     out.append("#endif /* STC_FIELDS_H */")
     return "\n".join(out) + "\n"
 
@@ -225,26 +238,36 @@ def py_version(params):
 def f_header(params, types, order):
     out = [f"! {BANNER}",
            "! C arrays are row-major: a C field double R[3][3] is R(3,3) here with the indices swapped,",
-           "! so R_C[i][j] is R(j+1,i+1); the shim (stc_tmdi_shim.f90) transposes orientations.",
-           "module stc_types", "   use, intrinsic :: iso_c_binding", "   implicit none", ""]
+           "! so R_C[i][j] is R(j+1,i+1); the shim (stc_tmdi_c.f90) transposes orientations.",
+           "! The types are stcc_* (C's StC_* would clash with OpenFAST's StrucCtrl_Types).",
+           "module stc_tmdi_c_types", "   use, intrinsic :: iso_c_binding", "   implicit none", ""]
     for name, value in params.items():
         out.append(f"   integer(c_int), parameter :: {name} = {value}")
+    out.append(f"   integer(c_int), parameter :: STC_N_TYPES = {len(order)}  ! types below (StC_CheckABI)")
     out.append("")
     for tname in order:
-        out.append(f"   type, bind(C) :: {c_struct_name(tname)}")
+        out.append(f"   type, bind(C) :: {f_type_name(tname)}")
         for f in types[tname]:
             if f.char_len:
                 decl, dims = "character(kind=c_char)", [f.char_len]
             elif f.is_pointer:
                 decl, dims = "type(c_ptr)", []
             else:
-                decl = F_SCALAR.get(f.ftype) or f"type({c_struct_name(f.ftype)})"
+                decl = F_SCALAR.get(f.ftype) or f"type({f_type_name(f.ftype)})"
                 dims = list(reversed(f.dims))
             shape = "(" + ",".join(str(d) for d in dims) + ")" if dims else ""
             out.append(f"      {decl} :: {f.name}{shape}  ! {f.desc} {_units(f)}")
-        out.append(f"   end type {c_struct_name(tname)}")
+        out.append(f"   end type {f_type_name(tname)}")
         out.append("")
-    out.append("end module stc_types")
+    out += ["contains", "",
+            "   !> c_sizeof of every type above, in the order of the C header's STC_ABI_SIZES (StC_CheckABI).",
+            "   function stcc_abi_sizes() result(sizes)",
+            "      integer(c_size_t) :: sizes(STC_N_TYPES)"]
+    out += [f"      type({f_type_name(t)}) :: t{k}" for k, t in enumerate(order, 1)]
+    items = [f"c_sizeof(t{k})" for k in range(1, len(order) + 1)]
+    lines = [", ".join(items[i:i + 5]) for i in range(0, len(items), 5)]
+    out.append("      sizes = [" + ", &\n               ".join(lines) + "]")
+    out += ["   end function", "", "end module stc_tmdi_c_types"]
     return "\n".join(out) + "\n"
 
 
@@ -324,7 +347,7 @@ def outputs():
     return {
         os.path.join(ROOT, "csrc", "include", "stc_types.h"): c_header(params, types, order),
         os.path.join(ROOT, "csrc", "include", "stc_fields.h"): c_fields(params, types, order),
-        os.path.join(ROOT, "csrc", "fortran", "stc_types.f90"): f_header(params, types, order),
+        os.path.join(ROOT, "csrc", "fortran", "stc_tmdi_c_types.f90"): f_header(params, types, order),
         os.path.join(ROOT, "stc_tmdi", "_registry.py"): py_tables(params, types, order),
         os.path.join(ROOT, "stc_tmdi", "_version.py"): py_version(params),
     }

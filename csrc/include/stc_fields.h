@@ -226,4 +226,19 @@
     X(PrescribedForcesCoordSys) \
     /* end */
 
+/* Every struct of stc_types.h in the order of STC_ABI_SIZES: X(C type). */
+#define STC_ABI_TYPES(X) \
+    X(StC_InputFile) \
+    X(StC_InitInputType) \
+    X(StC_InitOutputType) \
+    X(StC_ParameterType) \
+    X(StC_NodeMotionType) \
+    X(StC_InputType) \
+    X(StC_ContinuousStateType) \
+    X(StC_OtherStateType) \
+    X(StC_OutputType) \
+    X(StC_MiscVarType) \
+    X(StC_InputSeriesType) \
+    /* end */
+
 #endif /* STC_FIELDS_H */

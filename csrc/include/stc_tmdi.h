@@ -5,14 +5,21 @@
  * double precision, row-major matrices.  Every function returns a status whose values are OpenFAST's
  * ErrID one to one: STC_OK 0 (ErrID_None), STC_INFO 1 (ErrID_Info), STC_WARNING 2 (ErrID_Warn),
  * STC_SEVERE 3 (ErrID_Severe: nothing computed), STC_FATAL 4 (ErrID_Fatal: inconsistent structures),
- * so a Fortran caller passes it to SetErrStat unchanged; and, where it can fail, writes a
- * NUL-terminated message of at most STC_MSG_LEN bytes (the terminator included) into `msg`, a
- * caller-owned buffer of at least STC_MSG_LEN bytes.
+ * so a Fortran caller passes it to SetErrStat unchanged; and writes a NUL-terminated message
+ * ("" on success) into `msg`.  Caller-owned buffers and their lengths (stc_types.h, from the registry):
+ *   msg     STC_MSG_LEN bytes (1024), the terminator included, every function that takes one;
+ *   field   STC_FIELD_LEN bytes (64), the deck field name of StC_ValidateInputFile.
+ * A NULL msg (or field) is allowed: the text is then dropped.  The one exception to the status
+ * rule is StC_Version (see there).
  * Nothing here allocates, prints, aborts or keeps global state: one instance is its parameter
  * struct plus caller-owned state arrays, so any number may run in any number of threads.
  *
  * Arrays "per mesh point" hold p->NumMeshPts entries.  Entry points follow OpenFAST's framework
  * routines (StC_Init, StC_UpdateStates, StC_CalcOutput, StC_CalcContStateDeriv, StC_End).
+ *
+ * Compatibility: STC_VERSION_MAJOR, _MINOR, _PATCH (stc_types.h) and StC_CheckABI, which a caller
+ * runs once before StC_Init with the sizes of the structs it was compiled with (the Python binding
+ * at import, the Fortran shim's stcc_Init every time).
  *
  * Everything between the STC_API markers is also the cffi cdef (stc_tmdi/_build_core.py reads it,
  * with the integer constants and structs of stc_types.h), so it must stay plain declarations.
@@ -20,6 +27,8 @@
  */
 #ifndef STC_TMDI_H
 #define STC_TMDI_H
+
+#include <stddef.h>
 
 #include "stc_types.h"
 
@@ -48,7 +57,7 @@ extern "C" {
 
 /* Checks a deck's data against every rule of OpenFAST's StC_ValidatePrimaryData (current codes) plus
  * inertance >= 0 and finiteness.  On error `field` receives the offending deck field name (a buffer of
- * STC_MSG_LEN bytes; "" when no single field is to blame) and `msg` the rule.  Warnings (STC_WARNING) are
+ * STC_FIELD_LEN bytes; "" when no single field is to blame) and `msg` the rule.  Warnings (STC_WARNING) are
  * joined into `msg`, one per line, with `field` naming the first. */
 STC_API int StC_ValidateInputFile(const StC_InputFile *inp, int num_mesh_pts, char *field, char *msg);
 
@@ -70,19 +79,26 @@ STC_API int StC_CalcOutput(double t, const StC_InputType *u, const StC_Parameter
                    const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
                    char *msg);
 
-/* Advances x (and for ABM4 `other`) from t to t + dt.  u holds n_levels input levels of
+/* Advances x from t to t + dt: step n of OpenFAST's UpdateStates(t, n, ...).  The step counter
+ * n is checked against the last call's, which `other` records: the same n again is a correction of
+ * that step (x must be the state at t again, as OpenFAST's glue code restores it; the derivative
+ * history's newest slot is rewritten, not pushed), n + 1 is the next step, any other n is an error
+ * (STC_SEVERE, naming both).  The first call after StC_Init (other zeroed: n_hist 0) may take any n.
+ * `other` also keeps the ABM4 derivative history (RK4 fills it too, so a run may switch methods);
+ * it may be NULL for RK4, and n is then not checked.  On any error x and other are unchanged.
+ * u holds n_levels input levels of
  * p->NumMeshPts entries each (u[k * NumMeshPts + i] is mesh point i at time u_times[k]); inputs
  * inside the step are interpolated through the levels: interp_order 1 (linear, 2 levels) or
  * 2 (quadratic, 3 levels), like OpenFAST's InterpOrder.  method: STC_METHOD_RK4 or STC_METHOD_ABM4
  * (Adams-Bashforth predictor, Adams-Moulton corrector, RK4 for the first three steps). */
-STC_API int StC_UpdateStates(double t, double dt, const StC_InputType *u, const double *u_times, int n_levels,
-                     int interp_order, int method, const StC_ParameterType *p,
+STC_API int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const double *u_times,
+                     int n_levels, int interp_order, int method, const StC_ParameterType *p,
                      StC_ContinuousStateType *x, StC_OtherStateType *other, StC_MiscVarType *m,
                      char *msg);
 
-/* Number of output records StC_Simulate writes for n_times samples (samples_per_step per step)
- * keeping every `every`-th step; 0 when the arguments do not fit. */
-STC_API int StC_NumKept(int n_times, int samples_per_step, int every);
+/* *n_keep: the number of output records StC_Simulate writes for n_times samples (samples_per_step
+ * per step) keeping every `every`-th step.  STC_SEVERE (and *n_keep 0) when the arguments do not fit. */
+STC_API int StC_NumKept(int n_times, int samples_per_step, int every, int *n_keep, char *msg);
 
 /* Runs a whole prescribed input history from x0 (per mesh point; NULL for the deck's initial
  * states).  Samples are at u->t0 + k u->dt.  samples_per_step 1: a step per sample interval,
@@ -91,9 +107,9 @@ STC_API int StC_NumKept(int n_times, int samples_per_step, int every);
  * samples 2k, 2k+1, 2k+2 quadratically, so every RK4 stage time is a sample (interp_order is 2).
  * Keeps steps 0, every, 2 every, ...: t_out[n_keep], x_out[n_keep][NumMeshPts],
  * y_out[n_keep][NumMeshPts]; x_last[NumMeshPts] receives the state at the last sample, kept or
- * not, to continue from (any of the four may be NULL).  other holds the ABM4 history per mesh point and
- * is used as given: zero it for a fresh start, keep it to continue a run in chunks (x0 = the last
- * state).  m is a per-mesh-point work array.  Memory grows with n_keep only.  On error the records
+ * not, to continue from (any of the four may be NULL).  other holds the step counter and the ABM4
+ * history per mesh point and is used as given: zero it for a fresh start (steps n = 0, 1, ...), keep
+ * it to continue a run in chunks (x0 = the last state; steps continue from the last n).  m is a per-mesh-point work array.  Memory grows with n_keep only.  On error the records
  * before the failing step are valid. */
 STC_API int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
                  const StC_ContinuousStateType *x0, int method, int interp_order,
@@ -101,13 +117,22 @@ STC_API int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *
                  StC_OutputType *y_out, StC_ContinuousStateType *x_last, StC_OtherStateType *other,
                  StC_MiscVarType *m, char *msg);
 
-/* Fills one time level of per-mesh-point inputs (u[NumMeshPts]) from sample k of a series. */
-STC_API int StC_SeriesSample(const StC_InputSeriesType *u, int num_mesh_pts, int k, StC_InputType *out);
+/* Fills one time level of per-mesh-point inputs (out[num_mesh_pts]) from sample k of a series. */
+STC_API int StC_SeriesSample(const StC_InputSeriesType *u, int num_mesh_pts, int k, StC_InputType *out,
+                             char *msg);
 
 /* Releases nothing (the module owns no memory) and marks p unusable. */
 STC_API int StC_End(StC_ParameterType *p, char *msg);
 
-/* Library version, "major.minor.patch" (STC_VERSION_STRING). */
+/* STC_OK when a caller compiled against version_major.version_minor with the struct sizes
+ * sizes[n_types] (`size_t sizes[STC_N_TYPES] = STC_ABI_SIZES;`, the order of stc_types.h) can use
+ * this library; else STC_FATAL and a message naming the version or the first struct that differs.
+ * While the major version is 0 every minor version is its own ABI. */
+STC_API int StC_CheckABI(int version_major, int version_minor, int n_types, const size_t *sizes,
+                         char *msg);
+
+/* Library version, "major.minor.patch" (STC_VERSION_STRING).  A string getter, not a status: it
+ * cannot fail and returns a literal of static storage (no state); compatibility is StC_CheckABI's. */
 STC_API const char *StC_Version(void);
 
 /* STC_API_END */

@@ -11,6 +11,7 @@
 #define STC_SEVERE 3
 #define STC_FATAL 4
 #define STC_MSG_LEN 1024
+#define STC_FIELD_LEN 64
 #define STC_MAX_POINTS 16
 #define STC_DOF_MODE_NONE 0
 #define STC_DOF_MODE_INDEPT 1
@@ -186,7 +187,8 @@ typedef struct StC_ContinuousStateType {
 } StC_ContinuousStateType;
 
 typedef struct StC_OtherStateType {
-    int n_hist; /* Number of valid derivative levels in xdot_hist (-) */
+    int n_hist; /* Number of valid derivative levels in xdot_hist (0: no step yet) (-) */
+    int n_step; /* Step counter n of the last StC_UpdateStates call (OpenFAST's OtherState%n) (-) */
     double xdot_hist[4][6]; /* State derivatives at t, t-dt, t-2dt, t-3dt (-) */
 } StC_OtherStateType;
 
@@ -242,5 +244,10 @@ typedef struct StC_InputSeriesType {
     const double *cmd_force; /* Commanded force (N) */
     const double *cmd_moment; /* Commanded moment (N-m) */
 } StC_InputSeriesType;
+
+/* Every struct above, in this order, for StC_CheckABI:
+ * `size_t sizes[STC_N_TYPES] = STC_ABI_SIZES;` */
+#define STC_N_TYPES 11
+#define STC_ABI_SIZES {sizeof(StC_InputFile), sizeof(StC_InitInputType), sizeof(StC_InitOutputType), sizeof(StC_ParameterType), sizeof(StC_NodeMotionType), sizeof(StC_InputType), sizeof(StC_ContinuousStateType), sizeof(StC_OtherStateType), sizeof(StC_OutputType), sizeof(StC_MiscVarType), sizeof(StC_InputSeriesType)}
 
 #endif /* STC_TYPES_H */

@@ -1,6 +1,6 @@
 /* StC_UpdateStates: one step of classical RK4 or ABM4, with the inputs interpolated between the
  * glue code's input time levels (OpenFAST's StC_RK4 / StC_ABM4; the interpolation in
- * stc_interp.c). */
+ * stc_interp.c), and the step counter n of OpenFAST's UpdateStates(t, n, ...). */
 #include "stc_dispatch.h"
 #include "stc_fields.h"
 #include "stc_integrate.h"
@@ -51,18 +51,13 @@ static int eval(const step_ctx *c, double tau, const StC_InputType *ui, const do
     return STC_OK;
 }
 
-/* Classical RK4 from t to t + dt; k1 may be given (ABM4 start-up has it already). */
-static int rk4(step_ctx *c, double t, double dt, double (*x)[6], const double (*k1_given)[6],
-               char *msg)
+/* Classical RK4 from t to t + dt, given k1 = f(t, x) (step() has it already). */
+static int rk4(step_ctx *c, double t, double dt, double (*x)[6], const double (*k1)[6], char *msg)
 {
     const int np = c->p->NumMeshPts;
-    double k1[STC_MAX_POINTS][6], k2[STC_MAX_POINTS][6], k3[STC_MAX_POINTS][6],
-        k4[STC_MAX_POINTS][6], xt[STC_MAX_POINTS][6];
+    double k2[STC_MAX_POINTS][6], k3[STC_MAX_POINTS][6], k4[STC_MAX_POINTS][6], xt[STC_MAX_POINTS][6];
     int s;
-    const StC_InputType *ui;
-    if (k1_given) memcpy(k1, k1_given, np * sizeof k1[0]);
-    else if ((s = eval(c, t, inputs_at(c, t), (const double(*)[6])x, k1, msg))) return s;
-    ui = inputs_at(c, t + 0.5 * dt);  /* one interpolation serves both middle stages */
+    const StC_InputType *ui = inputs_at(c, t + 0.5 * dt);  /* one interpolation, both middle stages */
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + 0.5 * dt * k1[i][e];
     if ((s = eval(c, t + 0.5 * dt, ui, (const double(*)[6])xt, k2, msg))) return s;
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + 0.5 * dt * k2[i][e];
@@ -76,24 +71,30 @@ static int rk4(step_ctx *c, double t, double dt, double (*x)[6], const double (*
     return STC_OK;
 }
 
-/* Adams-Bashforth-Moulton, fourth order: AB4 predictor, AM4 corrector; RK4 until four
- * derivative levels are known (OpenFAST's StC_ABM4). */
-static int abm4(step_ctx *c, double t, double dt, double (*x)[6], StC_OtherStateType *other,
+/* Records f(t_n, x_n) as the newest derivative of the history: pushed for a new step (or the
+ * first), rewritten for a correction of the step the history already ends with. */
+static void record_step(StC_OtherStateType *other, int np, int n, const double (*f0)[6])
+{
+    const int push = other[0].n_hist == 0 || n != other[0].n_step;
+    for (int i = 0; i < np; ++i) {
+        StC_OtherStateType *o = &other[i];
+        if (push) {
+            memmove(o->xdot_hist[1], o->xdot_hist[0], 3 * sizeof o->xdot_hist[0]);
+            if (o->n_hist < 4) o->n_hist += 1;
+        }
+        memcpy(o->xdot_hist[0], f0[i], sizeof o->xdot_hist[0]);
+        o->n_step = n;
+    }
+}
+
+/* Adams-Bashforth-Moulton, fourth order: AB4 predictor, AM4 corrector, from the four derivative
+ * levels of the history (OpenFAST's StC_ABM4; its RK4 start-up is in step()). */
+static int abm4(step_ctx *c, double t, double dt, double (*x)[6], const StC_OtherStateType *other,
                 char *msg)
 {
     const int np = c->p->NumMeshPts;
-    double f0[STC_MAX_POINTS][6];
-    int s;
-    if ((s = eval(c, t, inputs_at(c, t), (const double(*)[6])x, f0, msg))) return s;
-    for (int i = 0; i < np; ++i) {
-        StC_OtherStateType *o = &other[i];
-        memmove(o->xdot_hist[1], o->xdot_hist[0], 3 * sizeof o->xdot_hist[0]);
-        memcpy(o->xdot_hist[0], f0[i], sizeof o->xdot_hist[0]);
-        if (o->n_hist < 4) o->n_hist += 1;
-    }
-    if (other[0].n_hist < 4) return rk4(c, t, dt, x, (const double(*)[6])f0, msg);
-
     double xp[STC_MAX_POINTS][6], fp[STC_MAX_POINTS][6];
+    int s;
     for (int i = 0; i < np; ++i) {
         const double (*h)[6] = (const double(*)[6])other[i].xdot_hist;
         for (int e = 0; e < 6; ++e)
@@ -108,8 +109,31 @@ static int abm4(step_ctx *c, double t, double dt, double (*x)[6], StC_OtherState
     return STC_OK;
 }
 
-int StC_UpdateStates(double t, double dt, const StC_InputType *u, const double *u_times, int n_levels,
-                     int interp_order, int method, const StC_ParameterType *p,
+/* n against the step the other states record (see StC_UpdateStates in stc_tmdi.h). */
+static int check_step(const StC_OtherStateType *other, int n, char *msg)
+{
+    if (!other || other[0].n_hist == 0) return STC_OK;
+    const long long last = other[0].n_step;  /* long long: last + 1 must not overflow */
+    if (n == last || n == last + 1) return STC_OK;
+    return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: step n = %d after n = %lld; expected %lld (a "
+                    "correction of that step) or %lld (the next step)", n, last, last, last + 1);
+}
+
+/* One step into x and other, both local copies: f(t_n, x_n) into the history, then ABM4 once the
+ * history holds four levels, else RK4 (ABM4's start-up, OpenFAST's n <= 2). */
+static int step(step_ctx *c, double t, int n, double dt, int method, double (*x)[6],
+                StC_OtherStateType *other, char *msg)
+{
+    double f0[STC_MAX_POINTS][6];
+    int s;
+    if ((s = eval(c, t, inputs_at(c, t), (const double(*)[6])x, f0, msg))) return s;
+    if (other) record_step(other, c->p->NumMeshPts, n, (const double(*)[6])f0);
+    if (method == STC_METHOD_ABM4 && other[0].n_hist == 4) return abm4(c, t, dt, x, other, msg);
+    return rk4(c, t, dt, x, (const double(*)[6])f0, msg);
+}
+
+int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const double *u_times,
+                     int n_levels, int interp_order, int method, const StC_ParameterType *p,
                      StC_ContinuousStateType *x, StC_OtherStateType *other, StC_MiscVarType *m,
                      char *msg)
 {
@@ -142,19 +166,29 @@ int StC_UpdateStates(double t, double dt, const StC_InputType *u, const double *
     if (method == STC_METHOD_ABM4 && !other)
         return stc_fail(msg, STC_FATAL, "StC_UpdateStates: ABM4 needs the other states");
 
-    return stc_step(t, dt, u, u_times, interp_order, method, p, x, other, m, msg);
+    return stc_step(t, n, dt, u, u_times, interp_order, method, p, x, other, m, msg);
 }
 
-int stc_step(double t, double dt, const StC_InputType *u, const double *u_times, int interp_order,
-             int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
+int stc_step(double t, int n, double dt, const StC_InputType *u, const double *u_times,
+             int interp_order, int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
              StC_OtherStateType *other, StC_MiscVarType *m, char *msg)
 {
+    const int np = p->NumMeshPts;
+    int s = check_step(other, n, msg);
+    if (s) return s;
     step_ctx c;
     c.p = p;
     c.u = u;
     c.times = u_times;
     c.n = interp_order + 1;
     c.m = m;
-    double (*xs)[6] = (double(*)[6])x;  /* StC_ContinuousStateType is exactly double[6] */
-    return method == STC_METHOD_RK4 ? rk4(&c, t, dt, xs, NULL, msg) : abm4(&c, t, dt, xs, other, msg);
+    /* computed into copies and committed on success: a failed step leaves x and other as they were */
+    double xs[STC_MAX_POINTS][6];  /* StC_ContinuousStateType is exactly double[6] */
+    StC_OtherStateType os[STC_MAX_POINTS];
+    memcpy(xs, x, np * sizeof xs[0]);
+    if (other) memcpy(os, other, np * sizeof os[0]);
+    if ((s = step(&c, t, n, dt, method, xs, other ? os : NULL, msg))) return s;
+    memcpy(x, xs, np * sizeof xs[0]);
+    if (other) memcpy(other, os, np * sizeof os[0]);
+    return STC_OK;
 }

@@ -1,5 +1,7 @@
 /* StC_Simulate: a whole prescribed-motion history in C, through the same per-step routines a glue
  * code calls (StC_UpdateStates, StC_CalcOutput), writing only the kept records. */
+#include <limits.h>
+
 #include "stc_fields.h"
 #include "stc_integrate.h"
 
@@ -14,9 +16,16 @@ static void copy_sample(double *dst, const double *src, size_t at, int n)
     for (int k = 0; k < n; ++k) dst[k] = n == 9 ? (k % 4 == 0) : 0.0;
 }
 
-int StC_SeriesSample(const StC_InputSeriesType *u, int np, int k, StC_InputType *out)
+int StC_SeriesSample(const StC_InputSeriesType *u, int np, int k, StC_InputType *out, char *msg)
 {
-    if (!u || !out || np < 1 || k < 0 || k >= u->n_times) return STC_SEVERE;
+    stc_clear(msg);
+    if (!u || !out) return stc_fail(msg, STC_FATAL, "StC_SeriesSample: the series and the output are required");
+    if (np < 1 || np > STC_MAX_POINTS)
+        return stc_fail(msg, STC_SEVERE, "StC_SeriesSample: %d mesh points; expected 1 to %d", np,
+                        STC_MAX_POINTS);
+    if (k < 0 || k >= u->n_times)
+        return stc_fail(msg, STC_SEVERE, "StC_SeriesSample: sample %d of %d; expected 0 to %d", k,
+                        u->n_times, u->n_times - 1);
     for (int i = 0; i < np; ++i) {
         const size_t at = (size_t)k * np + i;
         StC_InputType *o = &out[i];
@@ -27,12 +36,23 @@ int StC_SeriesSample(const StC_InputSeriesType *u, int np, int k, StC_InputType 
     return STC_OK;
 }
 
-int StC_NumKept(int n_times, int samples_per_step, int every)
+int StC_NumKept(int n_times, int samples_per_step, int every, int *n_keep, char *msg)
 {
-    if (n_times < 1 || every < 1 || (samples_per_step != 1 && samples_per_step != 2)) return 0;
-    if (samples_per_step == 2 && n_times % 2 == 0) return 0;
+    stc_clear(msg);
+    if (!n_keep) return stc_fail(msg, STC_FATAL, "StC_NumKept: n_keep is required");
+    *n_keep = 0;
+    if (n_times < 1)
+        return stc_fail(msg, STC_SEVERE, "StC_NumKept: %d samples; expected at least 1", n_times);
+    if (every < 1) return stc_fail(msg, STC_SEVERE, "StC_NumKept: every = %d; expected >= 1", every);
+    if (samples_per_step != 1 && samples_per_step != 2)
+        return stc_fail(msg, STC_SEVERE, "StC_NumKept: samples_per_step %d; expected 1 or 2",
+                        samples_per_step);
+    if (samples_per_step == 2 && n_times % 2 == 0)
+        return stc_fail(msg, STC_SEVERE, "StC_NumKept: with two samples per step the number of "
+                        "samples must be odd (2 n_steps + 1), got %d", n_times);
     const int n_steps = (n_times - 1) / samples_per_step;
-    return n_steps / every + 1;
+    *n_keep = n_steps / every + 1;
+    return STC_OK;
 }
 
 int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
@@ -81,6 +101,11 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
     const double dt = u->dt * samples_per_step;
     const int n_lev = interp_order + 1;
     int rec = 0;
+    /* the step counter n of StC_UpdateStates: 0 on a fresh history, else on from the last step */
+    if (other[0].n_hist && other[0].n_step > INT_MAX - 1 - n_steps)
+        return stc_fail(msg, STC_SEVERE, "StC_Simulate: the history's step counter %d cannot go on "
+                        "for %d steps", other[0].n_step, n_steps);
+    const int n0 = other[0].n_hist ? other[0].n_step + 1 : 0;
     for (int step = 0; step <= n_steps; ++step) {
         const int k = step * samples_per_step;  /* the sample at this step's start */
         const double t = u->t0 + k * u->dt;
@@ -88,7 +113,7 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
             if (t_out) t_out[rec] = t;
             if (x_out) memcpy(&x_out[(size_t)rec * np], x, np * sizeof x[0]);
             if (y_out) {
-                StC_SeriesSample(u, np, k, out_lev);
+                StC_SeriesSample(u, np, k, out_lev, NULL);
                 int s = StC_CalcOutput(t, out_lev, p, x, m, &y_out[(size_t)rec * np], msg);
                 if (s >= STC_SEVERE) return s;
             }
@@ -106,13 +131,13 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
             if (lev_first >= 0 && have >= 0 && have < n_lev) {
                 if (have != l) memcpy(&lev[l * np], &lev[have * np], np * sizeof lev[0]);
             } else {
-                StC_SeriesSample(u, np, want, &lev[l * np]);
+                StC_SeriesSample(u, np, want, &lev[l * np], NULL);
             }
             lev_t[l] = u->t0 + want * u->dt;
         }
         lev_first = first;
         /* the arguments of StC_UpdateStates were checked above, once for the whole history */
-        int s = stc_step(t, dt, lev, lev_t, interp_order, method, p, x, other, m, msg);
+        int s = stc_step(t, n0 + step, dt, lev, lev_t, interp_order, method, p, x, other, m, msg);
         if (s >= STC_SEVERE) return s;
     }
     return STC_OK;

@@ -11,7 +11,7 @@
 /* Error: sets `field` and `msg`, returns STC_SEVERE. */
 static int bad(char *field, char *msg, const char *name, const char *fmt, ...)
 {
-    if (field) snprintf(field, STC_MSG_LEN, "%s", name);
+    if (field) snprintf(field, STC_FIELD_LEN, "%s", name);
     if (msg) {
         int n = snprintf(msg, STC_MSG_LEN, "%s: ", name);
         va_list ap;
@@ -36,7 +36,7 @@ static void warn(int *status, char *field, char *msg, const char *name, const ch
             va_end(ap);
         }
     }
-    if (field && *status == STC_OK) snprintf(field, STC_MSG_LEN, "%s", name);
+    if (field && *status == STC_OK) snprintf(field, STC_FIELD_LEN, "%s", name);
     *status = STC_WARNING;
 }
 

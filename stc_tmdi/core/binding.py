@@ -9,11 +9,12 @@ import warnings
 import numpy as np
 
 from .._core import ffi, lib
-from .._registry import ALIASES, TYPES
+from .._registry import ALIASES, PARAMS, TYPES
 from ..errors import StcError, StcWarning
 from .structs import MAX_POINTS, dtype
 
 MSG_LEN = lib.STC_MSG_LEN
+FIELD_LEN = lib.STC_FIELD_LEN
 
 # Defaults of fields a hand-written parameter dict leaves out (a deck gives them all).
 DEFAULTS = {"StC_Z_PreLdC": "none", "PrescribedForcesCoordSys": 1, "StC_SA_MODE": 1}
@@ -39,6 +40,17 @@ def _check_layout():
                                   f"and C; rebuild with `make`")
 
 
+def _check_abi():
+    """The library's StC_CheckABI on the version and struct sizes of the Python tables, which a
+    `make regen` without a rebuild (or the reverse) makes differ from the compiled core."""
+    sizes = ffi.new("size_t[]", [dtype(tname).itemsize for tname in TYPES])
+    msg = ffi.new("char[]", MSG_LEN)
+    if lib.StC_CheckABI(PARAMS["STC_VERSION_MAJOR"], PARAMS["STC_VERSION_MINOR"], len(TYPES), sizes,
+                        msg) != lib.STC_OK:
+        raise ImportError(f"stc_tmdi: {ffi.string(msg).decode()}; rebuild with `make`")
+
+
+_check_abi()
 _check_layout()
 
 
@@ -188,7 +200,7 @@ def pack_prescribed_forces(params, n_points=1):
 def validate_fields(params, n_points=1):
     """Check deck fields with the C core's rules; returns the warnings, raises StcError(.field)."""
     rec, keep = pack_input_file(params)
-    field = ffi.new("char[]", MSG_LEN)
+    field = ffi.new("char[]", FIELD_LEN)
     msg = ffi.new("char[]", MSG_LEN)
     status = lib.StC_ValidateInputFile(ptr("StC_InputFile *", rec), int(n_points), field, msg)
     del keep

@@ -165,13 +165,16 @@ class Model:
         core.check(status, self._msg)
         return Outputs(y)
 
-    def update_states(self, t, dt, x, u_levels, u_times, method="rk4", interp_order=1):
-        """Advance x (n_points, 6) in place from t to t + dt (s) with OpenFAST's input levels.
+    def update_states(self, t, dt, x, u_levels, u_times, method="rk4", interp_order=1, n=None):
+        """Advance x (n_points, 6) in place from t to t + dt (s): step n of OpenFAST's UpdateStates.
 
         u_levels: list of one-level Inputs at u_times (s), interpolated at interp_order 1 or 2.
-        method "abm4" keeps its derivative history in ``self.other`` (reset by ``reset_history``):
-        every call pushes one derivative into it, so a caller that repeats a step (a glue code's
-        correction iterations) saves ``self.other.copy()`` before and restores it.
+        n: the step counter.  The same n as the last call corrects that step (a glue code's
+        correction pass: give x at t again), n + 1 is the next step, anything else raises
+        StcError; the first call after construction or ``reset_history`` may take any n.
+        None (default) is the next step after the last call (0 after a reset), so a caller
+        that never corrects need not count.  ``self.other`` holds the step counter and the ABM4
+        derivative history; a failed call leaves x and ``self.other`` unchanged.
         """
         x = np.asarray(x)
         if x.dtype != np.float64 or not x.flags.c_contiguous or x.shape != (self.n_points, 6):
@@ -183,7 +186,10 @@ class Model:
         times = np.ascontiguousarray(u_times, dtype=np.float64)
         if len(times) != len(u_levels):
             raise StcError(f"u_times: {len(times)} times for {len(u_levels)} input levels")
-        status = lib.StC_UpdateStates(float(t), float(dt), core.ptr("StC_InputType *", levels),
+        if n is None:
+            n = int(self.other[0]["n_step"]) + 1 if self.other[0]["n_hist"] else 0
+        status = lib.StC_UpdateStates(float(t), _whole(n, "n"), float(dt),
+                                      core.ptr("StC_InputType *", levels),
                                       core.ptr("double *", times), len(u_levels), int(interp_order),
                                       _method(method), self._p,
                                       core.ptr("StC_ContinuousStateType *", x),
@@ -197,7 +203,7 @@ class Model:
         return u.struct
 
     def reset_history(self):
-        """Forget the ABM4 derivative history (after a change of step)."""
+        """Forget the step counter and the ABM4 derivative history (after a change of step)."""
         self.other[:] = 0
 
     # -- a whole history ----------------------------------------------------------------------
@@ -246,10 +252,10 @@ class Model:
             raise StcError(f"u: {u.n_times} samples of {u.n_points} mesh points; expected {len(t)} "
                            f"samples of {self.n_points}")
         every = int(every)
-        n_keep = lib.StC_NumKept(len(t), int(samples_per_step), every)
-        if n_keep < 1:
-            raise StcError(f"every = {every}, samples_per_step = {samples_per_step} with {len(t)} "
-                           "samples: expected every >= 1 and, with 2 samples per step, an odd count")
+        n_keep = ffi.new("int *")
+        core.check(lib.StC_NumKept(len(t), int(samples_per_step), every, n_keep, self._msg), self._msg,
+                   "simulate: ")
+        n_keep = n_keep[0]
         arrays = u.series_arrays()
         for name, arr in arrays.items():
             if not np.all(np.isfinite(arr)):

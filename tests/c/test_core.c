@@ -48,6 +48,51 @@ static void identity_inputs(StC_InputType *u, int n)
         for (int j = 0; j < 3; ++j) u[i].P.Orientation[j][j] = u[i].T.Orientation[j][j] = 1.0;
 }
 
+/* StC_CheckABI, and the step counter of StC_UpdateStates: errors name both values and change nothing. */
+static void test_abi_and_step_counter(void)
+{
+    char msg[STC_MSG_LEN];
+    size_t sizes[STC_N_TYPES] = STC_ABI_SIZES;
+    CHECK(StC_CheckABI(STC_VERSION_MAJOR, STC_VERSION_MINOR, STC_N_TYPES, sizes, msg) == STC_OK && !msg[0],
+          "ABI of this header");
+    sizes[7] += 8;  /* StC_OtherStateType, the eighth type of the registry */
+    CHECK(StC_CheckABI(STC_VERSION_MAJOR, STC_VERSION_MINOR, STC_N_TYPES, sizes, msg) == STC_FATAL &&
+          strstr(msg, "StC_OtherStateType") && strstr(msg, "bytes in the caller"), "a struct size differs");
+    sizes[7] -= 8;
+    CHECK(StC_CheckABI(STC_VERSION_MAJOR + 1, 0, STC_N_TYPES, sizes, msg) == STC_FATAL &&
+          strstr(msg, STC_VERSION_STRING), "another major version");
+    CHECK(StC_CheckABI(STC_VERSION_MAJOR, STC_VERSION_MINOR, STC_N_TYPES - 1, sizes, msg) == STC_FATAL,
+          "another number of structs");
+    CHECK(StC_SeriesSample(NULL, 1, 0, NULL, msg) == STC_FATAL && msg[0], "SeriesSample(NULL)");
+
+    StC_InputFile in;
+    StC_InitInputType init;
+    StC_ParameterType p;
+    StC_ContinuousStateType x[1];
+    StC_OtherStateType other[1];
+    StC_InitOutputType io;
+    StC_MiscVarType m[1];
+    StC_InputType u[2];
+    double times[2] = {0.0, 0.01};
+    tmdi_deck(&in);
+    init_input(&init, 1);
+    StC_Init(&in, &init, &p, x, other, &io, msg);
+    identity_inputs(u, 2);
+    CHECK(StC_UpdateStates(0.0, 7, 0.01, u, times, 2, 1, STC_METHOD_ABM4, &p, x, other, m, msg) == STC_OK,
+          "the first step may take any n");
+    StC_ContinuousStateType x_before = x[0];
+    StC_OtherStateType other_before = other[0];
+    CHECK(StC_UpdateStates(0.0, 9, 0.01, u, times, 2, 1, STC_METHOD_ABM4, &p, x, other, m, msg) == STC_SEVERE &&
+          strstr(msg, "n = 9 after n = 7"), "n jumps by 2");
+    CHECK(StC_UpdateStates(0.0, 6, 0.01, u, times, 2, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_SEVERE &&
+          strstr(msg, "n = 6 after n = 7"), "n goes back");
+    u[1].P.TranslationAcc[0] = NAN;  /* the derivative at t is fine, the step's later stages are not */
+    CHECK(StC_UpdateStates(0.0, 8, 0.01, u, times, 2, 1, STC_METHOD_ABM4, &p, x, other, m, msg) == STC_SEVERE,
+          "a failing step");
+    CHECK(memcmp(&x_before, &x[0], sizeof x_before) == 0 && memcmp(&other_before, &other[0], sizeof other_before) == 0,
+          "a failed or refused step leaves x and other as they were");
+}
+
 int main(void)
 {
     StC_InputFile in;
@@ -70,7 +115,7 @@ int main(void)
     CHECK(StC_Init(NULL, &init, &p, x, other, &io, msg) == STC_FATAL && msg[0], "NULL deck");
     CHECK(StC_CalcContStateDeriv(0, NULL, &p, x, m, dx, msg) == STC_FATAL, "NULL inputs");
     CHECK(StC_CalcOutput(0, u, &p, x, m, NULL, msg) == STC_FATAL, "NULL outputs");
-    CHECK(StC_UpdateStates(0, 0.01, u, NULL, 2, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_FATAL,
+    CHECK(StC_UpdateStates(0, 0, 0.01, u, NULL, 2, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_FATAL,
           "NULL input times");
     CHECK(StC_Simulate(&p, NULL, NULL, 1, 1, 1, 1, NULL, NULL, NULL, NULL, other, m, msg) == STC_FATAL,
           "NULL series");
@@ -119,13 +164,13 @@ int main(void)
     identity_inputs(u, 6);
     double times[2] = {0.0, 0.01};
     for (int k = 0; k < 100; ++k)
-        CHECK(StC_UpdateStates(k * 0.01, 0.01, u, times, 2, 1, STC_METHOD_ABM4, &p, x, other, m, msg) ==
+        CHECK(StC_UpdateStates(k * 0.01, k, 0.01, u, times, 2, 1, STC_METHOD_ABM4, &p, x, other, m, msg) ==
               STC_OK, msg);
     CHECK(fabs(x[0].StC_x[0] - x[2].StC_x[0]) == 0.0 && fabs(x[0].StC_x[0]) < 0.5, "points agree, decay");
-    CHECK(StC_UpdateStates(0, 0.01, u, times, 1, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_SEVERE,
+    CHECK(StC_UpdateStates(0, 100, 0.01, u, times, 1, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_SEVERE,
           "too few levels");
     times[1] = 0.0;
-    CHECK(StC_UpdateStates(0, 0.01, u, times, 2, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_SEVERE,
+    CHECK(StC_UpdateStates(0, 100, 0.01, u, times, 2, 1, STC_METHOD_RK4, &p, x, other, m, msg) == STC_SEVERE,
           "levels at the same time");
 
     /* simulate: records and a decay that matches sqrt(k/(m+b)) */
@@ -139,8 +184,11 @@ int main(void)
     memset(&s, 0, sizeof s);
     s.n_times = N;
     s.dt = 0.01;
-    CHECK(StC_NumKept(N, 1, 1) == N && StC_NumKept(N, 2, 10) == 101 && StC_NumKept(N - 1, 2, 1) == 0,
-          "record counts");
+    int n_keep[3];
+    CHECK(StC_NumKept(N, 1, 1, &n_keep[0], msg) == STC_OK && StC_NumKept(N, 2, 10, &n_keep[1], msg) == STC_OK &&
+          n_keep[0] == N && n_keep[1] == 101, "record counts");
+    CHECK(StC_NumKept(N - 1, 2, 1, &n_keep[2], msg) == STC_SEVERE && n_keep[2] == 0 && strstr(msg, "odd"),
+          "record count of an even number of samples at two per step");
     memset(other, 0, sizeof other);
     CHECK(StC_Simulate(&p, &s, NULL, STC_METHOD_RK4, 2, 1, 1, t_out, x_out, y_out, NULL, other, m, msg) ==
           STC_OK, msg);
@@ -219,7 +267,7 @@ int main(void)
             for (int step = 0; step < 100 && st == STC_OK; ++step) {
                 times2[0] = step * 0.01;
                 times2[1] = times2[0] + 0.01;
-                st = StC_UpdateStates(times2[0], 0.01, u, times2, 2, 1,
+                st = StC_UpdateStates(times2[0], step, 0.01, u, times2, 2, 1,
                                       step % 2 ? STC_METHOD_RK4 : STC_METHOD_ABM4, &p, x, other, m, msg);
             }
             CHECK(st == STC_OK, msg);
@@ -269,6 +317,7 @@ int main(void)
               "TLCD without lengths");
     }
 
+    test_abi_and_step_counter();
     printf("C core tests: %d passed, %d failed\n", passed, failed);
     return failed ? 1 : 0;
 }
