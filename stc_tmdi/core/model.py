@@ -225,8 +225,9 @@ class Model:
         every : int
             Keep every ``every``-th step (memory grows with the records kept).
         resume : bool
-            Continue the ABM4 history of the previous call (a run in chunks: pass the previous
-            result's ``x_last`` as x0 and t starting at its last time); False starts afresh.
+            Continue the step counter and ABM4 history of the previous call (a run in chunks:
+            pass the previous result's ``x_last`` as x0 and t starting at its last time); False
+            starts afresh.
 
         Returns a ``SimResult``: t, x and the outputs of ``output`` with a leading record axis.
         """
