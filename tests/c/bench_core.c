@@ -94,7 +94,11 @@ int main(void)
     s.dt = 5e-4;
     s.acc_p = acc_p;
     s.acc_t = acc_t;
-    const int nk = StC_NumKept(n, 1, every);
+    int nk = 0;
+    if (StC_NumKept(n, 1, every, &nk, msg) != STC_OK) {
+        fprintf(stderr, "%s\n", msg);
+        return 1;
+    }
     double *t_out = malloc(nk * sizeof(double));
     StC_ContinuousStateType *x_out = malloc(nk * sizeof *x_out);
     StC_OutputType *y_out = malloc(nk * sizeof *y_out);
