@@ -133,3 +133,11 @@ def test_default_n_is_the_next_step_and_simulate_counts_its_own_steps():
         model.update_states(0.2, 0.01, x, [u.at(0), u.at(1)], [0.2, 0.21], method="abm4", n=21)
     model.update_states(0.2, 0.01, x, [u.at(0), u.at(1)], [0.2, 0.21], method="abm4")  # n = 20
     assert model.other["n_step"].tolist() == [20]
+
+
+@pytest.mark.parametrize("n, words", [(2 ** 31, "step counter is a C int"), ("a", "n: expected a whole number"),
+                                      (1.5, "n: expected a whole number")])
+def test_a_step_counter_that_is_not_a_c_int_is_an_error(n, words):
+    u = st.Inputs(1)
+    with pytest.raises(st.StcError, match=words):
+        x_tmdi().update_states(0.0, 0.01, np.zeros((1, 6)), [u, u], [0.0, 0.01], n=n)

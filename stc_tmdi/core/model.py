@@ -188,7 +188,10 @@ class Model:
             raise StcError(f"u_times: {len(times)} times for {len(u_levels)} input levels")
         if n is None:
             n = int(self.other[0]["n_step"]) + 1 if self.other[0]["n_hist"] else 0
-        status = lib.StC_UpdateStates(float(t), _whole(n, "n"), float(dt),
+        n = _whole(n, "n")
+        if not -2 ** 31 <= n < 2 ** 31:
+            raise StcError(f"n = {n}: the step counter is a C int")
+        status = lib.StC_UpdateStates(float(t), n, float(dt),
                                       core.ptr("StC_InputType *", levels),
                                       core.ptr("double *", times), len(u_levels), int(interp_order),
                                       _method(method), self._p,
