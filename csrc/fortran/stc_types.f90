@@ -31,6 +31,37 @@ module stc_types
    integer(c_int), parameter :: STC_PRELD_VALUE = 2
    integer(c_int), parameter :: STC_METHOD_RK4 = 1
    integer(c_int), parameter :: STC_METHOD_ABM4 = 2
+   integer(c_int), parameter :: STC_JAC_NU = 51
+   integer(c_int), parameter :: STC_JAC_NY = 24
+   integer(c_int), parameter :: STC_JAC_NX = 6
+   integer(c_int), parameter :: STC_JAC_TABLE_U = 1
+   integer(c_int), parameter :: STC_JAC_TABLE_Y = 2
+   integer(c_int), parameter :: STC_JAC_TABLE_X = 3
+   integer(c_int), parameter :: STC_JAC_U_P_TRANSLATIONDISP = 0
+   integer(c_int), parameter :: STC_JAC_U_P_ORIENTATION = 3
+   integer(c_int), parameter :: STC_JAC_U_P_TRANSLATIONVEL = 6
+   integer(c_int), parameter :: STC_JAC_U_P_ROTATIONVEL = 9
+   integer(c_int), parameter :: STC_JAC_U_P_TRANSLATIONACC = 12
+   integer(c_int), parameter :: STC_JAC_U_P_ROTATIONACC = 15
+   integer(c_int), parameter :: STC_JAC_U_T_TRANSLATIONDISP = 18
+   integer(c_int), parameter :: STC_JAC_U_T_ORIENTATION = 21
+   integer(c_int), parameter :: STC_JAC_U_T_TRANSLATIONVEL = 24
+   integer(c_int), parameter :: STC_JAC_U_T_ROTATIONVEL = 27
+   integer(c_int), parameter :: STC_JAC_U_T_TRANSLATIONACC = 30
+   integer(c_int), parameter :: STC_JAC_U_T_ROTATIONACC = 33
+   integer(c_int), parameter :: STC_JAC_U_CMDSTIFF = 36
+   integer(c_int), parameter :: STC_JAC_U_CMDDAMP = 39
+   integer(c_int), parameter :: STC_JAC_U_CMDBRAKE = 42
+   integer(c_int), parameter :: STC_JAC_U_CMDFORCE = 45
+   integer(c_int), parameter :: STC_JAC_U_CMDMOMENT = 48
+   integer(c_int), parameter :: STC_JAC_Y_FORCEP = 0
+   integer(c_int), parameter :: STC_JAC_Y_MOMENTP = 3
+   integer(c_int), parameter :: STC_JAC_Y_FORCET = 6
+   integer(c_int), parameter :: STC_JAC_Y_MOMENTT = 9
+   integer(c_int), parameter :: STC_JAC_Y_INERTERFORCE = 12
+   integer(c_int), parameter :: STC_JAC_Y_INERTERRELACC = 15
+   integer(c_int), parameter :: STC_JAC_Y_MEASDISP = 18
+   integer(c_int), parameter :: STC_JAC_Y_MEASVEL = 21
 
    type, bind(C) :: StC_InputFile
       integer(c_int) :: Echo  ! Echo input data to <RootName>.ech (flag)

@@ -107,6 +107,43 @@ STC_API int StC_SeriesSample(const StC_InputSeriesType *u, int num_mesh_pts, int
 /* Releases nothing (the module owns no memory) and marks p unusable. */
 STC_API int StC_End(StC_ParameterType *p, char *msg);
 
+/* Analytic Jacobians per mesh point (OpenFAST's StC_JacobianPInput and StC_JacobianPContState),
+ * for DOF mode 1 (TMD and TMDI) and the omni modes 2 and 3; every other mode returns STC_SEVERE with
+ * a message naming it.  Tables are row-major, rows the outputs, columns the inputs (or states):
+ *   dYdu + i*STC_JAC_NY*STC_JAC_NU  d y / d u        dXdu + i*6*STC_JAC_NU  d(dx/dt) / d u
+ *   dYdx + i*STC_JAC_NY*6           d y / d x        dXdx + i*36            d(dx/dt) / d x
+ * for mesh point i; any table may be NULL.  m is the per-mesh-point work array (filled as by
+ * StC_CalcOutput).  Names: StC_JacobianName; first column (row) of each field: STC_JAC_U_<NODE>_<FIELD>,
+ * STC_JAC_U_<FIELD>, STC_JAC_Y_<FIELD> of stc_types.h (0-based), all generated from the registry.
+ *
+ * Columns u (STC_JAC_NU = 51): the StC_InputType fields in registry order, three columns each, axes
+ * X Y Z: P TranslationDisp, P Orientation, P TranslationVel, P RotationVel, P TranslationAcc,
+ * P RotationAcc, the same six of node T, CmdStiff, CmdDamp, CmdBrake, CmdForce, CmdMoment (names
+ * "P TranslationAcc X", "CmdForce Z").  Global inputs, as in StC_InputType.  An orientation column k
+ * is a small rotation dtheta_k about local axis k: R -> (I - [dtheta]x) R, dtheta in the local frame
+ * (at R = I this is OpenFAST's PerturbOrientationMatrix with small angles to first order; a host
+ * with a rotation dtheta_G in global components uses dtheta = R dtheta_G).  T's orientation, and T's
+ * motion other than its acceleration, do not enter (T's acceleration is taken in P's frame).
+ * Rows y (STC_JAC_NY = 24): ForceP, MomentP, ForceT, MomentT (global), InerterForce, InerterRelAcc,
+ * MeasDisp, MeasVel (local), three each ("ForceP X", "InerterForce Y").  States x (STC_JAC_NX = 6):
+ * "StC_x 1" ... "StC_x 6" = x, xd, y, yd, z, zd.
+ *
+ * Where the equations switch (stop springs at a stop or at zero velocity, spring-table rows,
+ * semi-active ground-hook and brake switches, omni table force at q = 0) they are not
+ * differentiable; the tables are those of the branch in use: exact away from the switching
+ * surfaces, one-sided on them.  Semi-active gains are piecewise constant, so P's displacement and
+ * velocity columns are zero.  Active control (StC_CMODE 3, 5): the commands are the inputs. */
+STC_API int StC_JacobianPInput(double t, const StC_InputType *u, const StC_ParameterType *p,
+                               const StC_ContinuousStateType *x, StC_MiscVarType *m,
+                               double *dYdu, double *dXdu, char *msg);
+STC_API int StC_JacobianPContState(double t, const StC_InputType *u, const StC_ParameterType *p,
+                                   const StC_ContinuousStateType *x, StC_MiscVarType *m,
+                                   double *dYdx, double *dXdx, char *msg);
+
+/* Name of row/column k of a table: STC_JAC_TABLE_U, _Y or _X; STC_SEVERE for a table or k out of
+ * range (*name NULL).  The names are static strings. */
+STC_API int StC_JacobianName(int table, int k, const char **name, char *msg);
+
 /* Library version, "major.minor.patch" (STC_VERSION_STRING). */
 STC_API const char *StC_Version(void);
 

@@ -62,17 +62,41 @@ static inline double stc_stop_force(const StC_ParameterType *p, int j, double q,
     return f;
 }
 
+/* d(stc_stop_force)/dq and /dv, the branch in use (one-sided on a stop or at v = 0). */
+static inline void stc_stop_slope(const StC_ParameterType *p, int j, double q, double v, double *dq,
+                                  double *dv)
+{
+    const int out = q > p->P_SP[j] ? 1 : (q < p->N_SP[j] ? -1 : 0);
+    *dq = out ? -p->K_S[j] : 0.0;
+    *dv = (out > 0 && v > 0.0) || (out < 0 && v < 0.0) ? -p->C_S[j] : 0.0;
+}
+
+/* Row r of the spring table whose segment (r - 1, r) holds q on axis j, the end segments
+ * extended beyond the table (SpringForceExtrapInterp). */
+static inline int stc_table_row(const StC_ParameterType *p, int j, double q)
+{
+    int r = 1;
+    while (r < p->NKInpSt - 1 && q > p->F_TBL[6 * r + 2 * j]) ++r;
+    return r;
+}
+
 /* Tabulated spring force at q on axis j (SpringForceExtrapInterp): linear interpolation, linear
  * extrapolation beyond the ends. */
 static inline double stc_table_force(const StC_ParameterType *p, int j, double q)
 {
     const double *t = p->F_TBL;
-    const int n = p->NKInpSt, cx = 2 * j, cf = 2 * j + 1;
-    int r = 1;
-    while (r < n - 1 && q > t[6 * r + cx]) ++r;
+    const int r = stc_table_row(p, j, q), cx = 2 * j, cf = 2 * j + 1;
     const double x0 = t[6 * (r - 1) + cx], x1 = t[6 * r + cx];
     const double f0 = t[6 * (r - 1) + cf], f1 = t[6 * r + cf];
     return f0 + (f1 - f0) * (q - x0) / (x1 - x0);
+}
+
+/* d(stc_table_force)/dq: the slope of the segment in use (one-sided at a table row). */
+static inline double stc_table_slope(const StC_ParameterType *p, int j, double q)
+{
+    const double *t = p->F_TBL;
+    const int r = stc_table_row(p, j, q), cx = 2 * j, cf = 2 * j + 1;
+    return (t[6 * r + cf] - t[6 * (r - 1) + cf]) / (t[6 * r + cx] - t[6 * (r - 1) + cx]);
 }
 
 /* The local force F and moment Mo at P into y, and both in global coordinates: R^T times them. */

@@ -1,4 +1,5 @@
-/* The entry points of the DOF-mode files, per mesh point, for the dispatch (stc_dispatch.c) only.
+/* The entry points of the DOF-mode files, per mesh point, for the dispatch (stc_dispatch.c) and
+ * the Jacobians (stc_jac_*.c).
  * Each derivative fills m and dxdt; each output fills m and y (the derivative's terms first, as
  * OpenFAST's StC_CalcOutput does).  All return STC_SEVERE when a result is not finite. */
 #ifndef STC_MODES_H

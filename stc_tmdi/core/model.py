@@ -8,6 +8,7 @@ layout (C-contiguous, float64).
 import numpy as np
 
 from . import binding as core
+from . import jacobian as _jacobian
 from .._core import ffi, lib
 from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
@@ -164,6 +165,12 @@ class Model:
                                     core.ptr("StC_OutputType *", y), self._msg)
         core.check(status, self._msg)
         return Outputs(y)
+
+    def jacobian(self, x, u, t=0.0):
+        """Analytic Jacobians at states x (n_points, 6), inputs u (Inputs) and time t (s): a
+        ``Jacobian`` with dxdt_dx, dxdt_du, y_dx, y_du and the names of their rows and columns
+        (DOF modes 1, 2 and 3; StcError for the others).  See ``stc_tmdi.core.jacobian``."""
+        return _jacobian.evaluate(self, x, u, t)
 
     def update_states(self, t, dt, x, u_levels, u_times, method="rk4", interp_order=1):
         """Advance x (n_points, 6) in place from t to t + dt (s) with OpenFAST's input levels.
