@@ -11,7 +11,7 @@ CHDR := $(wildcard csrc/include/*.h csrc/src/*.h)
 INC := -Icsrc/include -Icsrc/src
 LIB := $(BUILD)/libstc_tmdi.so
 
-.PHONY: all lib python regen check-regen test test-c test-asan fortran bench clean setup
+.PHONY: all lib python regen check-regen test test-c test-asan fortran coupled bench clean setup
 
 all: lib python
 
@@ -48,6 +48,16 @@ fortran: lib
 	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_tmdi_shim.f90 -o $(BUILD)/stc_tmdi_shim.o
 	$(FC) -O2 -I$(BUILD) tests/c/test_fortran.f90 $(BUILD)/stc_tmdi_shim.o $(BUILD)/stc_types.o \
 	    -L$(BUILD) -lstc_tmdi -Wl,-rpath,$(CURDIR)/$(BUILD) -o $(BUILD)/test_fortran && $(BUILD)/test_fortran
+
+# Host programs coupling a modal structure to the library through the C ABI and the Fortran shim
+# (tests/test_coupled.py runs them and checks what they print).
+coupled: lib
+	$(CC) $(CFLAGS) -Icsrc/include tests/c/coupled_modal.c -L$(BUILD) -lstc_tmdi \
+	    -Wl,-rpath,$(CURDIR)/$(BUILD) -lm -o $(BUILD)/coupled_modal
+	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_types.f90 -o $(BUILD)/stc_types.o
+	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_tmdi_shim.f90 -o $(BUILD)/stc_tmdi_shim.o
+	$(FC) -O2 -I$(BUILD) tests/c/coupled_modal.f90 $(BUILD)/stc_tmdi_shim.o $(BUILD)/stc_types.o \
+	    -L$(BUILD) -lstc_tmdi -Wl,-rpath,$(CURDIR)/$(BUILD) -o $(BUILD)/coupled_modal_f
 
 test:
 	$(PYTHON) -m pytest -q

@@ -11,6 +11,7 @@ module stc_tmdi_shim
    public :: StC_Simulate, StC_NumKept, StC_SeriesSample
    public :: StC_ValidateInputFile, stc_set_orientation, stc_get_orientation, stc_message
    public :: stc_set_string
+   public :: StC_JacobianPInput, StC_JacobianPContState, StC_JacobianName
 
    interface
       integer(c_int) function StC_ValidateInputFile(inp, num_mesh_pts, field, msg) bind(C, name="StC_ValidateInputFile")
@@ -105,6 +106,41 @@ module stc_tmdi_shim
       integer(c_int) function StC_End(p, msg) bind(C, name="StC_End")
          import :: c_int, c_char, StC_ParameterType
          type(StC_ParameterType), intent(inout) :: p
+         character(kind=c_char), intent(out) :: msg(*)
+      end function
+      !> Jacobians per mesh point (stc_tmdi.h): C row-major [STC_JAC_NY][STC_JAC_NU] tables are
+      !> dYdu(STC_JAC_NU, STC_JAC_NY, n_points) here, so d y_r / d u_c is dYdu(c+1, r+1, i) with the
+      !> 0-based offsets STC_JAC_U_*, STC_JAC_Y_*.  c_null_ptr-able tables are passed by c_loc.
+      integer(c_int) function StC_JacobianPInput(t, u, p, x, m, dYdu, dXdu, msg) bind(C, name="StC_JacobianPInput")
+         import :: c_int, c_double, c_char, c_ptr, StC_InputType, StC_ParameterType, &
+                   StC_ContinuousStateType, StC_MiscVarType
+         real(c_double), value :: t
+         type(StC_InputType), intent(in) :: u(*)
+         type(StC_ParameterType), intent(in) :: p
+         type(StC_ContinuousStateType), intent(in) :: x(*)
+         type(StC_MiscVarType), intent(inout) :: m(*)
+         type(c_ptr), value :: dYdu, dXdu
+         character(kind=c_char), intent(out) :: msg(*)
+      end function
+
+      integer(c_int) function StC_JacobianPContState(t, u, p, x, m, dYdx, dXdx, msg) &
+            bind(C, name="StC_JacobianPContState")
+         import :: c_int, c_double, c_char, c_ptr, StC_InputType, StC_ParameterType, &
+                   StC_ContinuousStateType, StC_MiscVarType
+         real(c_double), value :: t
+         type(StC_InputType), intent(in) :: u(*)
+         type(StC_ParameterType), intent(in) :: p
+         type(StC_ContinuousStateType), intent(in) :: x(*)
+         type(StC_MiscVarType), intent(inout) :: m(*)
+         type(c_ptr), value :: dYdx, dXdx
+         character(kind=c_char), intent(out) :: msg(*)
+      end function
+
+      !> name: a C string (c_f_pointer it, or copy up to the NUL)
+      integer(c_int) function StC_JacobianName(table, k, name, msg) bind(C, name="StC_JacobianName")
+         import :: c_int, c_char, c_ptr
+         integer(c_int), value :: table, k
+         type(c_ptr), intent(out) :: name
          character(kind=c_char), intent(out) :: msg(*)
       end function
    end interface
