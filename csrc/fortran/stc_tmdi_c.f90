@@ -14,6 +14,7 @@ module stc_tmdi_c
    public :: stcc_Simulate, stcc_NumKept, stcc_SeriesSample, stcc_CheckABI
    public :: stcc_ValidateInputFile, stcc_set_orientation, stcc_get_orientation, stcc_message
    public :: stcc_set_string
+   public :: stcc_JacobianPInput, stcc_JacobianPContState, stcc_JacobianName
 
    interface
       integer(c_int) function stcc_ValidateInputFile(inp, num_mesh_pts, field, msg) &
@@ -121,6 +122,42 @@ module stc_tmdi_c
          type(stcc_InputSeriesType), intent(in) :: u
          integer(c_int), value :: num_mesh_pts, k
          type(stcc_InputType), intent(out) :: out(*)
+         character(kind=c_char), intent(out) :: msg(*)
+      end function
+
+      !> Jacobians per mesh point (stc_tmdi.h): C row-major [STC_JAC_NY][STC_JAC_NU] tables are
+      !> dYdu(STC_JAC_NU, STC_JAC_NY, n_points) here, so d y_r / d u_c is dYdu(c+1, r+1, i) with the
+      !> 0-based offsets STC_JAC_U_*, STC_JAC_Y_*.  c_null_ptr-able tables are passed by c_loc.
+      integer(c_int) function stcc_JacobianPInput(t, u, p, x, m, dYdu, dXdu, msg) bind(C, name="StC_JacobianPInput")
+         import :: c_int, c_double, c_char, c_ptr, stcc_InputType, stcc_ParameterType, &
+                   stcc_ContinuousStateType, stcc_MiscVarType
+         real(c_double), value :: t
+         type(stcc_InputType), intent(in) :: u(*)
+         type(stcc_ParameterType), intent(in) :: p
+         type(stcc_ContinuousStateType), intent(in) :: x(*)
+         type(stcc_MiscVarType), intent(inout) :: m(*)
+         type(c_ptr), value :: dYdu, dXdu
+         character(kind=c_char), intent(out) :: msg(*)
+      end function
+
+      integer(c_int) function stcc_JacobianPContState(t, u, p, x, m, dYdx, dXdx, msg) &
+            bind(C, name="StC_JacobianPContState")
+         import :: c_int, c_double, c_char, c_ptr, stcc_InputType, stcc_ParameterType, &
+                   stcc_ContinuousStateType, stcc_MiscVarType
+         real(c_double), value :: t
+         type(stcc_InputType), intent(in) :: u(*)
+         type(stcc_ParameterType), intent(in) :: p
+         type(stcc_ContinuousStateType), intent(in) :: x(*)
+         type(stcc_MiscVarType), intent(inout) :: m(*)
+         type(c_ptr), value :: dYdx, dXdx
+         character(kind=c_char), intent(out) :: msg(*)
+      end function
+
+      !> name: a C string (c_f_pointer it, or copy up to the NUL)
+      integer(c_int) function stcc_JacobianName(table, k, name, msg) bind(C, name="StC_JacobianName")
+         import :: c_int, c_char, c_ptr
+         integer(c_int), value :: table, k
+         type(c_ptr), intent(out) :: name
          character(kind=c_char), intent(out) :: msg(*)
       end function
 
