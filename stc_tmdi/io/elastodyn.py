@@ -131,3 +131,73 @@ def read_elastodyn_values(path):
             if len(parts) >= 2 and not line.lstrip().startswith(("---", "!", "#")):
                 values.setdefault(parts[1], parts[0])
     return values
+
+
+def _lines(path):
+    try:
+        with open(path, encoding="utf-8", errors="replace") as fh:
+            return fh.read().splitlines()
+    except OSError as exc:
+        raise DeckError(path, None, "", f"cannot read: {exc.strerror or exc}") from None
+
+
+def _numbers(path, names):
+    """{name: float} of ``VALUE NAME`` lines; DeckError naming the first missing or bad one."""
+    found = _scan(path, set(names))
+    out = {}
+    for name in names:
+        if name not in found:
+            raise DeckError(path, None, name, "missing", expected="an ElastoDyn input file")
+        text, line = found[name]
+        try:
+            out[name] = fortran_number(text)
+        except ValueError:
+            raise DeckError(path, line, name, f"not a number: {text!r}", expected="a real") from None
+    return out
+
+
+def read_tower_properties(path):
+    """The distributed tower properties of an ElastoDyn tower file, adjustment factors applied.
+
+    Returns {"HtFract": (n,), "TMassDen": (n,) kg/m, "TwFAStif": (n,), "TwSSStif": (n,) N m^2,
+    "damping": {"FA1": .., "FA2": .., "SS1": .., "SS2": ..} (ratios, not %)}.  TMassDen is scaled
+    by AdjTwMa and the stiffnesses by AdjFASt / AdjSSSt, as ElastoDyn does.
+    """
+    scalars = ["NTwInpSt", "TwrFADmp(1)", "TwrFADmp(2)", "TwrSSDmp(1)", "TwrSSDmp(2)",
+               "AdjTwMa", "AdjFASt", "AdjSSSt"]
+    v = _numbers(path, scalars)
+    n = int(v["NTwInpSt"])
+    lines = _lines(path)
+    start = next((i for i, line in enumerate(lines) if "DISTRIBUTED TOWER PROPERTIES" in line.upper()), None)
+    if start is None:
+        raise DeckError(path, None, "DISTRIBUTED TOWER PROPERTIES", "section not found",
+                        expected="an ElastoDyn tower file")
+    rows = []
+    for k in range(n):   # two header lines (names, units) follow the section line
+        i = start + 3 + k
+        try:
+            rows.append([fortran_number(s) for s in lines[i].split()[:4]])
+        except (IndexError, ValueError):
+            raise DeckError(path, i + 1, "TMassDen", f"tower station {k + 1} of {n} is not 4 numbers",
+                            expected="HtFract TMassDen TwFAStif TwSSStif") from None
+    t = np.array(rows)
+    if t.shape != (n, 4) or np.any(np.diff(t[:, 0]) < 0) or np.any(t[:, 1:] <= 0):
+        raise DeckError(path, start + 4, "HtFract",
+                        "stations must have increasing HtFract and positive properties")
+    return {"HtFract": t[:, 0], "TMassDen": t[:, 1] * v["AdjTwMa"], "TwFAStif": t[:, 2] * v["AdjFASt"],
+            "TwSSStif": t[:, 3] * v["AdjSSSt"],
+            "damping": {"FA1": v["TwrFADmp(1)"] / 100, "FA2": v["TwrFADmp(2)"] / 100,
+                        "SS1": v["TwrSSDmp(1)"] / 100, "SS2": v["TwrSSDmp(2)"] / 100}}
+
+
+RNA_FIELDS = ("HubMass", "NacMass", "YawBrMass", "NacCMxn", "NacCMzn", "NacYIner", "Twr2Shft",
+              "OverHang", "HubCM", "TipRad", "ShftTilt", "PtfmRefzt")
+
+
+def read_rna(path):
+    """The tower-top masses and geometry of an ElastoDyn main file: {field: float} of RNA_FIELDS
+    (kg, m, kg m^2, degrees) plus TowerHt and TowerBsHt.  Blade masses are in the blade files,
+    which the caller supplies (they are not always next to the main file)."""
+    out = _numbers(path, RNA_FIELDS)
+    out.update({k: v for k, v in read_elastodyn(path).items() if k != "TwrFile"})
+    return out

@@ -1,0 +1,100 @@
+"""``ModalStructure``: a structure as uncoupled modes with mode-shape values at named points.
+
+Mode j has natural frequency f_j (Hz), damping ratio zeta_j, generalised mass M_j (kg), a global
+direction d_j (unit vector: a bending mode of a tower moves every point along one horizontal
+axis) and values phi_j(point) at named points, so a point's displacement is
+sum_j phi_j(point) q_j d_j for modal coordinates q (the tower-top displacement of each mode when
+the shapes are normalised to 1 at the top).  The equations of motion are
+M_j q_j'' + 2 zeta_j w_j M_j q_j' + w_j^2 M_j q_j = f_j, the modal force of a load F at a point
+being phi_j(point) d_j . F.
+"""
+import numpy as np
+
+from ..errors import StcError
+
+AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
+
+
+def _vector(name, value, n):
+    try:
+        a = np.asarray(value, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise StcError(f"{name}: expected {n} numbers, got {value!r}", field=name) from None
+    if a.size == 1 and n > 1:
+        a = np.full(n, a[0])
+    if a.shape != (n,) or not np.all(np.isfinite(a)):
+        raise StcError(f"{name}: expected {n} finite numbers, got {value!r}", field=name)
+    return a
+
+
+class ModalStructure:
+    """Modes of a structure given directly or built from files (see ``from_openfast``).
+
+    Parameters
+    ----------
+    freq : (n,) natural frequencies (Hz), > 0
+    zeta : (n,) or one damping ratio (-), >= 0
+    mass : (n,) generalised masses (kg), > 0, for the shapes' normalisation
+    direction : list of n axis names ("x", "y", "z") or an (n, 3) array of global directions
+    shapes : {point name: (n,) mode-shape values}
+    heights : {point name: height (m)}, optional, for reports and plots
+    labels : n names ("FA1", ...), optional
+    profile : optional {"z": (k,), "disp": (n, k), "slope": (n, k)}: the shapes along the
+        structure, for distributed loads (waves on a monopile, a moment at the top)
+    """
+
+    def __init__(self, freq, zeta, mass, direction, shapes, *, heights=None, labels=None, profile=None):
+        self.freq = _vector("freq", freq, np.size(freq))
+        n = self.n_modes = len(self.freq)
+        self.zeta = _vector("zeta", zeta, n)
+        self.mass = _vector("mass", mass, n)
+        if np.any(self.freq <= 0) or np.any(self.mass <= 0) or np.any(self.zeta < 0):
+            raise StcError("freq and mass must be > 0 and zeta >= 0", field="freq")
+        if isinstance(direction, str) or (len(direction) and isinstance(direction[0], str)):
+            names = [direction] * n if isinstance(direction, str) else list(direction)
+            try:
+                direction = [AXES[d.lower()] for d in names]
+            except (KeyError, AttributeError):
+                raise StcError(f"direction: expected axis names x, y, z, got {names!r}", field="direction") from None
+        d = np.asarray(direction, dtype=float).reshape(n, 3)
+        self.direction = d / np.linalg.norm(d, axis=1, keepdims=True)
+        if not shapes:
+            raise StcError("shapes: give the mode-shape values of at least one point", field="shapes")
+        self.shapes = {str(k): _vector(f"shapes[{k!r}]", v, n) for k, v in shapes.items()}
+        self.heights = dict(heights or {})
+        self.labels = list(labels) if labels is not None else [f"mode{j + 1}" for j in range(n)]
+        self.profile = profile
+
+    @property
+    def omega(self):
+        return 2 * np.pi * self.freq
+
+    def matrices(self):
+        """Diagonal modal mass, damping and stiffness matrices (n, n)."""
+        w = self.omega
+        return np.diag(self.mass), np.diag(2 * self.zeta * w * self.mass), np.diag(w * w * self.mass)
+
+    def point(self, name):
+        """(3, n): the global displacement of point ``name`` per unit of each modal coordinate."""
+        if name not in self.shapes:
+            raise StcError(f"no point {name!r}; points: {', '.join(self.shapes)}", field="point")
+        return self.direction.T * self.shapes[name]
+
+    def with_damping(self, extra):
+        """A copy with extra damping ratios (n,) added (aerodynamic damping, say)."""
+        return ModalStructure(self.freq, self.zeta + _vector("extra", extra, self.n_modes), self.mass,
+                              self.direction, self.shapes, heights=self.heights, labels=self.labels,
+                              profile=self.profile)
+
+    def select(self, labels):
+        """A copy with only the modes named in ``labels``."""
+        idx = [self.labels.index(k) for k in labels]
+        prof = None if self.profile is None else {
+            "z": self.profile["z"], "disp": self.profile["disp"][idx], "slope": self.profile["slope"][idx]}
+        return ModalStructure(self.freq[idx], self.zeta[idx], self.mass[idx], self.direction[idx],
+                              {k: v[idx] for k, v in self.shapes.items()}, heights=self.heights,
+                              labels=[self.labels[i] for i in idx], profile=prof)
+
+    def __repr__(self):
+        modes = ", ".join(f"{lab} {f:.3f} Hz" for lab, f in zip(self.labels, self.freq))
+        return f"<ModalStructure {modes}; points {', '.join(self.shapes)}>"
