@@ -86,6 +86,18 @@ class ModalStructure:
                               self.direction, self.shapes, heights=self.heights, labels=self.labels,
                               profile=self.profile)
 
+    def with_point(self, name, height):
+        """A copy with point ``name`` at ``height`` (m), its shapes interpolated in the profile."""
+        if self.profile is None:
+            raise StcError(f"point {name!r} by height needs the structure's profile", field="points")
+        z = self.profile["z"]
+        if not z[0] - 1e-9 <= height <= z[-1] + 1e-9:
+            raise StcError(f"point {name!r} at z = {height:g} m is outside [{z[0]:g}, {z[-1]:g}]",
+                           field="points")
+        shapes = {**self.shapes, name: np.array([np.interp(height, z, d) for d in self.profile["disp"]])}
+        return ModalStructure(self.freq, self.zeta, self.mass, self.direction, shapes,
+                              heights={**self.heights, name: height}, labels=self.labels, profile=self.profile)
+
     def select(self, labels):
         """A copy with only the modes named in ``labels``."""
         idx = [self.labels.index(k) for k in labels]
