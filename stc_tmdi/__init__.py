@@ -4,7 +4,8 @@
 (``st.read_deck``, ``st.write_deck``, ``st.new_deck``, ``st.deck_to_namelist``,
 ``st.deck_from_namelist``) and the errors; the tools load on first use: ``st.reference``,
 ``st.kinematics``, ``st.tuning``, ``st.modeshape``, ``st.motion``, ``st.channels``, ``st.outfile``,
-``st.run``.
+``st.run``; the coupled structure: ``st.ModalStructure``, ``st.couple``, ``st.sweep`` (and the
+layer ``st.structure``).
 """
 import importlib
 import types
@@ -46,7 +47,18 @@ def _namespace(name, paths):
     return ns
 
 
+# public functions and classes of the structure layer (loaded on first use: scipy, FE)
+_LAZY_NAMES = {"ModalStructure": ".structure.modal", "couple": ".structure.couple",
+               "sweep": ".structure.sweep"}
+
+
 def __getattr__(name):
+    if name in _LAZY_NAMES:
+        value = getattr(importlib.import_module(_LAZY_NAMES[name], __name__), name)
+        globals()[name] = value
+        return value
+    if name == "structure":
+        return importlib.import_module(".structure", __name__)
     if name in _LAZY:
         value = _namespace(name, _LAZY[name])
         globals()[name] = value   # built once

@@ -10,7 +10,7 @@ import warnings
 
 from ..errors import StcError
 
-SUBCOMMANDS = ["validate", "run", "verify", "tune", "convert", "plot"]
+SUBCOMMANDS = ["validate", "run", "verify", "tune", "convert", "plot", "study", "sweep"]
 
 
 def _load(name):

@@ -76,8 +76,9 @@ def run_case(structure, device, dlc, seed, *, loads=None, transient=TRANSIENT, k
     return row
 
 
-def run(structure, devices, dlcs=("1.2", "6.1"), seeds=range(6), **kw):
-    """Every (device, DLC, seed) run, "none" included once per (DLC, seed): a list of rows."""
+def run(structure, devices, dlcs=("1.2", "6.1"), seeds=range(6), *, series_seed=None, **kw):
+    """Every (device, DLC, seed) run, "none" included once per (DLC, seed): a list of rows (the
+    runs of ``series_seed`` keep their tower-top series under "series", for the PSD figure)."""
     if not devices:
         raise StcError("no devices", field="devices")
     names = {("none" if d is None else d.name) for d in devices}
@@ -86,8 +87,8 @@ def run(structure, devices, dlcs=("1.2", "6.1"), seeds=range(6), **kw):
     for dl in dlcs:
         for sd in seeds:
             loads = case_loads(structure, dl, sd, **{k: v for k, v in kw.items() if k != "transient"})
-            rows += [run_case(structure, d, dl, sd, loads=loads, transient=kw.get("transient", TRANSIENT))
-                     for d in todo]
+            rows += [run_case(structure, d, dl, sd, loads=loads, transient=kw.get("transient", TRANSIENT),
+                              keep_series=sd == series_seed) for d in todo]
     return rows
 
 
