@@ -38,7 +38,8 @@ def add_arguments(p):
     g.add_argument("--mass", type=float, default=None, help="generalized mass M of the structure (kg)")
     s = p.add_argument_group("mode shape (instead of --phi)")
     s.add_argument("--mode-shape", nargs="+", metavar="FILE",
-                   help="ElastoDyn main file and/or tower file, or a table of height and shape")
+                   help="ElastoDyn main file and/or tower file (with a SubDyn file for a monopile; "
+                        "the main file also gives the generalised mass), or a table of height and shape")
     s.add_argument("--mode", default="FA1", help="ElastoDyn mode: FA1 (default), SS1, FA2, SS2")
     s.add_argument("--chi", type=float, default=None,
                    help="height of T in the mode shape's heights (m); omitted: optimised")
@@ -109,7 +110,10 @@ def _tune_all(args):
         if args.phi is not None:
             raise StcError("give --phi or --mode-shape, not both", field="phi")
         from ..analysis import modeshape
-        shape = modeshape.load(args.mode_shape, mode=args.mode)
+        from ..structure.openfast_model import check_mass, mode_shape_mass
+        modal, files = mode_shape_mass(args.mode_shape, args.mode)
+        args.mass = check_mass(args.mass, modal, args.mode.upper())
+        shape = modeshape.load(files, mode=args.mode)
     elif args.chi is not None or args.chi_range is not None:
         raise StcError("--chi and --chi-range need --mode-shape", field="chi")
     kw = dict(zeta1=args.zeta1, method=args.method, mass=args.mass, f1=args.f1,

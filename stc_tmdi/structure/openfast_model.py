@@ -124,3 +124,53 @@ def polynomial_frequencies(elastodyn, *, tower_file=None, blade_mass=BLADE_MASS,
         m = np.trapezoid(mu * shape_polynomial(a, x) ** 2, x * length) + m_rna
         out[mode] = float(np.sqrt(k / m) / (2 * np.pi))
     return out
+
+
+def is_subdyn_file(path):
+    """True when the file's first line names SubDyn."""
+    try:
+        with open(path, encoding="utf-8", errors="replace") as fh:
+            return "subdyn" in fh.readline().lower()
+    except OSError:
+        return False
+
+
+def mode_shape_mass(paths, mode="FA1", *, blade_mass=BLADE_MASS):
+    """The generalised mass (kg) of ``mode`` (tower-top normalised) from mode-shape files, and the
+    files other than SubDyn's (for ``analysis.modeshape.load``).
+
+    paths: an ElastoDyn main file (its tower file next to it or among the paths) and optionally a
+    SubDyn file (the monopile: the mass is then the tower-plus-monopile mode's).  The mass is
+    None when no ElastoDyn main file is among them (a table or a tower file alone).
+    """
+    from ..io.elastodyn import is_main_file, is_tower_file
+    paths = [paths] if isinstance(paths, str) else list(paths)
+    sub = [p for p in paths if is_subdyn_file(p)]
+    rest = [p for p in paths if p not in sub]
+    mains = [p for p in rest if is_main_file(p) and not is_tower_file(p)]
+    if not mains or len(sub) > 1:
+        return None, rest
+    towers = [p for p in rest if is_tower_file(p)]
+    s = from_openfast(mains[0], sub[0] if sub else None, tower_file=towers[0] if towers else None,
+                      blade_mass=blade_mass)
+    label = str(mode).upper()
+    if label not in s.labels:
+        raise StcError(f"mode {mode!r}: the structure has {', '.join(s.labels)}", field="mode")
+    return float(s.mass[s.labels.index(label)]), rest
+
+
+def check_mass(mass, modal, label="FA1", rtol=0.25):
+    """The mass to tune with: ``modal`` when ``mass`` is None; else ``mass``, with a warning when it
+    is more than rtol away from the modal mass (the paper's 3222 t total mass is 2.7 times the
+    first mode's generalised mass: its devices are then detuned)."""
+    import warnings
+    from ..errors import StcWarning
+    if modal is None:
+        return mass
+    if mass is None:
+        return modal
+    if abs(mass / modal - 1.0) > rtol:
+        warnings.warn(f"--mass {mass:.4g} kg is {mass / modal:.2f} times the generalised mass "
+                      f"{modal:.4g} kg of mode {label} from the mode shape: the tuning assumes the "
+                      "mass of the tower-top-normalised mode", StcWarning, stacklevel=2)
+    return mass
