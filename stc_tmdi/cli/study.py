@@ -16,6 +16,7 @@ from ..errors import StcError
 HELP = "the Section 4.3 study: Table 2 devices on the reduced-order IEA 15 MW under DLC 1.2 / 6.1"
 DEFAULT_DEVICES = ("tmd,tmdi:0.05,tmdi:0.1,tmdi:0.2,tmdi:0.3,tmdi:0.4,"
                    "tmd+modal,tmdi:0.05+modal,tmdi:0.1+modal,tmdi:0.2+modal,tmdi:0.3+modal,tmdi:0.4+modal")
+TABLE1 = {"FA1": 0.179, "SS1": 0.175, "FA2": 1.225, "SS2": 1.276}   # the paper's OpenFAST column (Hz)
 KEYS = ("device", "dlc", "mu", "beta", "std_fa", "std_ss", "peak_fa", "peak_ss", "stroke_fa",
         "stroke_ss", "inerter_force_fa", "inerter_force_ss")
 
@@ -32,7 +33,10 @@ def add_arguments(p):
     p.add_argument("--plot", metavar="DIR", help="write PSD and bar-chart PNGs into DIR")
 
 
-def _print(rows, out):
+def _print(rows, structure, out):
+    modes = ", ".join(f"{lab} {f:.3f} Hz (Table 1: {TABLE1.get(lab, float('nan')):.3f})"
+                      for lab, f in zip(structure.labels, structure.freq))
+    out.write(f"structure: {modes}; first-mode generalised mass {structure.mass[0] / 1e3:.0f} t\n")
     out.write(f"{'dlc':4} {'device':16} {'std FA m':>9} {'red%':>6} {'std SS m':>9} {'red%':>6} "
               f"{'peak FA':>8} {'red%':>6} {'peak SS':>8} {'red%':>6} {'stroke FA/SS m':>15} {'F_inr FA/SS kN':>15}\n")
     for r in rows:
@@ -66,5 +70,5 @@ def run(args):
                    for r in summary], sys.stdout, indent=1)
         sys.stdout.write("\n")
     else:
-        _print(summary, sys.stdout)
+        _print(summary, structure, sys.stdout)
     return 0
