@@ -103,11 +103,30 @@ def sweep(devices, *, elastodyn, subdyn=None, dlcs=("1.2", "6.1"), seeds=range(2
         for t in tasks:
             collect(_task(t))
     else:
-        from concurrent.futures import ProcessPoolExecutor, as_completed
-        with ProcessPoolExecutor(max_workers=workers) as pool:
+        _pool(tasks, workers, collect)
+    return rows
+
+
+# one BLAS thread per worker: a run's matrix products are small, and BLAS threads in every
+# process oversubscribe the CPUs (twice the CPU time per run measured with two per process)
+_ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+
+
+def _pool(tasks, workers, collect):
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    saved = {k: os.environ.get(k) for k in _ONE_THREAD}
+    os.environ.update(_ONE_THREAD)          # read by the workers' numpy when they start (spawn)
+    try:
+        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
             for fut in as_completed([pool.submit(_task, t) for t in tasks]):
                 collect(fut.result())
-    return rows
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
 
 
 def _dask(tasks, scheduler, collect):
