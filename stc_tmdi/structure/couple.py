@@ -8,7 +8,8 @@ accelerations (the inerter's b (a_P - a_T), the mass's m a_P), so each evaluatio
   acceleration come from the core (``output``) and their acceleration feedthrough from
   ``jacobian.stc_jacobian``; the structure's accelerations solve
   (M - L Y_a S) q'' = f - C q' - K q + L y(x, q, q', 0) (the added-mass form), then the core's
-  ``deriv`` gets the consistent accelerations.  Any deck the core runs (stops, semi-active).
+  ``deriv`` gets the consistent accelerations.  Any deck the core runs (stops, semi-active);
+  three core calls per stage from Python, so a 700 s run at 20 Hz takes about 10 s.
 * ``method="loose"``: the StC gets the structure's acceleration of the previous evaluation.
   The lagged loop multiplies an acceleration error by -kappa / M per evaluation, with
   kappa = m b / (m + b) (phi_P - phi_T)^2 the inerter's added mass on a mode of generalised

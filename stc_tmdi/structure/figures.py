@@ -29,6 +29,8 @@ def psd(series, path, f1=None):
                 ax.semilogy(f, p, label=name, lw=1)
             if f1 is not None:
                 ax.axvline(f1, ls="--", color="k", lw=0.8)
+            top = max(line.get_ydata().max() for line in ax.get_lines() if len(line.get_ydata()) > 2)
+            ax.set_ylim(top * 1e-7, top * 3)     # seven decades: the loads stop at f_max
             ax.set(xlim=(0, 1.5), xlabel="frequency (Hz)", ylabel="PSD (m$^2$/Hz)", title=f"DLC {dl} {axis}")
     axes[0, 0].legend(fontsize=7)
     fig.tight_layout()
@@ -58,7 +60,7 @@ def bars(summary, out_dir):
                 for x, r in enumerate(rows):
                     red = r.get("red_" + key)
                     if red is not None and r["device"] != "none":
-                        ax.text(x, r[key], f"{red:.1f}%", ha="center", va="bottom", fontsize=6)
+                        ax.text(x, r[key], f"{red:.1f}%", ha="center", va="bottom", fontsize=6, rotation=90)
                 ax.set_xticks(range(len(rows)), names, rotation=70, fontsize=7)
                 ax.set_title(key, fontsize=9)
             fig.suptitle(f"DLC {dl}: {group.replace('_', ' ')}")

@@ -27,7 +27,6 @@ import math
 
 import numpy as np
 
-from ..constants import G
 from ..errors import StcError
 from ..signals.spectra import jonswap, kaimal, wavenumber
 

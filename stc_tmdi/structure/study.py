@@ -52,7 +52,7 @@ def run_case(structure, device, dlc, seed, *, loads=None, transient=TRANSIENT, k
     row = {"device": "none" if device is None else device.name, "dlc": str(dlc), "seed": int(seed),
            "mu": 0.0 if device is None else device.mu, "beta": 0.0 if device is None else device.beta}
     if device is None:
-        q, qd, qdd = _free(s, t, f)
+        q, _, qdd = _free(s, t, f)
         stroke = inerter = np.zeros((len(t), 3))
     else:
         terminal = None
@@ -60,7 +60,7 @@ def run_case(structure, device, dlc, seed, *, loads=None, transient=TRANSIENT, k
             terminal = "T"
             s = s.with_point("T", dev.terminal_height(s, device.chi))
         res = couple(s, Model(dev.fields(device, s)), t, loads=f, terminal=terminal, method="linear")
-        q, qd, qdd = res.q, res.qd, res.qdd
+        q, qdd = res.q, res.qdd
         stroke, inerter = res.x[:, [0, 2, 4]], res.inerter_force
     top = s.point("top")
     keep = t >= transient
