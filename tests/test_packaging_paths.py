@@ -66,3 +66,17 @@ def test_a_missing_build_is_one_error_line_naming_the_fix(monkeypatch, capsys, i
     assert main(["config", item]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "build_ext --inplace" in err[0]
+
+
+def test_pyproject_lists_every_subpackage_of_the_checkout():
+    """A subpackage missing from pyproject's explicit list installs from a checkout (editable) but is
+    absent from the wheel; the wheel test would only notice for the commands it runs."""
+    import tomllib  # Python 3.11+; the test environment has it
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    with open(os.path.join(root, "pyproject.toml"), "rb") as fh:
+        listed = set(tomllib.load(fh)["tool"]["setuptools"]["packages"])
+    found = set()
+    for folder, _, files in os.walk(os.path.join(root, "stc_tmdi")):
+        if "__init__.py" in files:
+            found.add(os.path.relpath(folder, root).replace(os.sep, "."))
+    assert found <= listed, f"not in pyproject's packages: {sorted(found - listed)}"

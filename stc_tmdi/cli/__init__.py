@@ -10,7 +10,7 @@ import warnings
 
 from ..errors import StcError
 
-SUBCOMMANDS = ["validate", "run", "verify", "tune", "convert", "plot", "examples", "config"]
+SUBCOMMANDS = ["validate", "run", "verify", "tune", "convert", "plot", "study", "sweep", "examples", "config"]
 
 
 def _load(name):
