@@ -1,7 +1,8 @@
 """The one checker of scalar arguments: a finite number, optionally within bounds."""
 import math
+import numbers
 
-from .errors import StcError
+from .errors import StcError, clip  # noqa: F401  (clip: for the callers of the checks)
 
 
 def real(name, value, *, lo=None, lo_open=False, hi=None, where=""):
@@ -22,3 +23,38 @@ def real(name, value, *, lo=None, lo_open=False, hi=None, where=""):
     if hi is not None and x > hi:
         raise StcError(f"{where}{name} must be <= {hi:g}, got {x:g}", field=name)
     return x
+
+
+def text(name, value, length, *, where=""):
+    """``str(value)`` when it fits a C ``char[length + 1]`` field whole (UTF-8 bytes) and has no
+    control character (a NUL would end the C string early, hiding what follows), else StcError:
+    a text field is never cut, so what C reads is what was given."""
+    s = str(value)
+    if any(ord(c) < 32 or ord(c) == 127 for c in s):
+        raise StcError(f"{where}{name}: control character in {clip(s)!r}", field=name)
+    size = len(s.encode("utf-8", "surrogateescape"))
+    if size > length:
+        raise StcError(f"{where}{name}: {size} characters in {clip(s)!r}; at most {length}", field=name)
+    return s
+
+
+C_INT = (-2 ** 31, 2 ** 31 - 1)     # what a C int argument holds
+
+
+def whole(name, value, *, lo=C_INT[0], hi=C_INT[1], where=""):
+    """``int(value)`` when ``value`` is a whole number (an int, or a float with no fraction; not a
+    bool) in [lo, hi] (by default a C int), else StcError: never rounded, never wrapped."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise StcError(f"{where}{name} must be a whole number, got {clip(repr(value))}", field=name)
+    if isinstance(value, numbers.Integral):
+        v = int(value)
+    else:
+        x = float(value)
+        if not (math.isfinite(x) and x.is_integer()):
+            raise StcError(f"{where}{name} must be a whole number, got {value!r}", field=name)
+        v = int(x)
+    if not lo <= v <= hi:
+        # str() of an int of 4,300 digits or more raises: name its size instead
+        shown = str(v) if v.bit_length() <= 64 else f"an integer of {v.bit_length()} bits"
+        raise StcError(f"{where}{name} must be {lo} to {hi}, got {shown}", field=name)
+    return v

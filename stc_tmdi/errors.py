@@ -1,10 +1,21 @@
 """Exceptions of stc_tmdi: every one says what was wrong and where."""
 
 
-class StcError(Exception):
+CLIP = 60                  # characters of a file's text quoted in a message (chosen: one screen line)
+
+
+def clip(text, width=CLIP):
+    """``text`` (any value, as str) cut to ``width`` characters with "..." when longer: a message
+    quotes what it refuses, but a 1 MB token must not make a 1 MB message."""
+    s = str(text)
+    return s if len(s) <= width else s[:width - 3] + "..."
+
+
+class StcError(ValueError):
     """An error reported by the C core (status >= 2) or by the Python layer around it.
 
-    Attributes: ``status`` (the C status code, or None), ``field`` (the deck field to blame, or "").
+    A ValueError, so that ``except ValueError`` catches a bad argument as it does in numpy and
+    scipy (DeckError, a bad deck, too).  Attributes: ``status`` (the C status code, or None), ``field`` (the deck field to blame, or "").
     """
 
     def __init__(self, message, status=None, field=""):
@@ -22,7 +33,7 @@ class DeckError(StcError):
 
     def __init__(self, path, line, field, message, expected=""):
         where = f"{path}:{line}" if line else f"{path}"
-        text = f"{where}: {field}: {message}" if field else f"{where}: {message}"
+        text = f"{where}: {clip(field)}: {message}" if field else f"{where}: {message}"
         if expected:
             text += f"; expected {expected}"
         super().__init__(text, field=field)

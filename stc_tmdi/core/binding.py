@@ -5,9 +5,11 @@ packed into the C struct ``StC_InputFile``; every validation rule lives in the C
 (``StC_ValidateInputFile``), so Python and C callers get the same answer.
 """
 import warnings
+from collections.abc import Mapping
 
 import numpy as np
 
+from .. import _checks as checks
 from .._core import ffi, lib
 from .._registry import ALIASES, TYPES
 from ..errors import StcError, StcWarning
@@ -62,7 +64,11 @@ def check(status, buf, what=""):
 
 
 def _as_fields(params):
-    return params.fields() if hasattr(params, "fields") and callable(params.fields) else dict(params)
+    if hasattr(params, "fields") and callable(params.fields):
+        return params.fields()
+    if not isinstance(params, Mapping):
+        raise StcError(f"params: expected a dict of deck fields or a Deck, got {type(params).__name__}")
+    return dict(params)
 
 
 def pack_input_file(params):
@@ -88,7 +94,9 @@ def pack_input_file(params):
                 keep.append(table)
                 rec[0]["F_TBL"] = int(ffi.cast("uintptr_t", ffi.from_buffer(table))) if table.size else 0
             elif ftype.upper().startswith("CHARACTER("):
-                rec[0][name] = str(value).encode()[: int(ftype[10:-1]) - 1]
+                # the whole text or an error: never cut (one byte is the C terminator)
+                limit = int(ftype[10:-1]) - 1
+                rec[0][name] = checks.text(name, value, limit).encode("utf-8", "surrogateescape")
             elif dims:
                 items = [_int(v) if ftype in ("IntKi", "LOGICAL") else float(v)
                          for v in np.atleast_1d(np.asarray(value, dtype=object)).ravel()]
@@ -101,8 +109,10 @@ def pack_input_file(params):
                 rec[0][name] = _int(value)
             else:
                 rec[0][name] = float(value)
+        except StcError:
+            raise
         except (TypeError, ValueError, OverflowError) as exc:
-            raise StcError(f"{name}: {value!r} is not a valid {ftype} ({exc})", field=name) from None
+            raise StcError(f"{name}: {checks.clip(value)!r} is not a valid {ftype} ({exc})", field=name) from None
     n_rows = len(keep[0]) if keep else 0
     if "F_TBL" in values and "NKInpSt" not in fields:
         rec[0]["NKInpSt"] = n_rows

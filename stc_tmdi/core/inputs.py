@@ -9,6 +9,7 @@ the fields a study really prescribes.
 """
 import numpy as np
 
+from .. import _checks as checks
 from .._registry import INPUT_FIELDS
 from ..errors import StcError
 from .structs import dtype
@@ -35,13 +36,12 @@ class Inputs:
     """
 
     def __init__(self, n_points=1, n_times=None):
-        n_points = int(n_points)
-        if n_points < 1:
-            raise StcError(f"Inputs: n_points must be >= 1, got {n_points}")
-        if n_times is not None and int(n_times) < 1:
-            raise StcError(f"Inputs: n_times must be >= 1, got {n_times}")
+        # the counts go to C as ints: whole numbers of at least 1 that fit one
+        n_points = checks.whole("n_points", n_points, lo=1, where="Inputs: ")
+        if n_times is not None:
+            n_times = checks.whole("n_times", n_times, lo=1, where="Inputs: ")
         object.__setattr__(self, "n_points", n_points)
-        object.__setattr__(self, "n_times", None if n_times is None else int(n_times))
+        object.__setattr__(self, "n_times", n_times)
         object.__setattr__(self, "_series", {})
         if self.n_times is None:
             struct = np.zeros(n_points, dtype=dtype("InputType"))
@@ -113,6 +113,7 @@ class Inputs:
         """Time level k of a history as a one-level Inputs (a copy)."""
         if self.n_times is None:
             raise StcError("Inputs.at: these inputs are one time level, not a history")
+        k = checks.whole("k", k, where="Inputs.at: ")
         if not -self.n_times <= k < self.n_times:
             raise StcError(f"Inputs.at({k}): the history has {self.n_times} samples")
         one = Inputs(self.n_points)

@@ -8,6 +8,7 @@ layout (C-contiguous, float64).
 import numpy as np
 
 from . import binding as core
+from .. import _checks as checks
 from .._core import ffi, lib
 from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
@@ -145,6 +146,7 @@ class Model:
 
     def deriv(self, x, u, t=0.0):
         """dx/dt (n_points, 6) of Eqs. 19-22 at states x (n_points, 6) and inputs u (Inputs)."""
+        t = _time(t, "t")
         x = self._states(x)
         dxdt = np.empty_like(x)
         status = lib.StC_CalcContStateDeriv(float(t), self._inputs(u), self._p,
@@ -156,6 +158,7 @@ class Model:
 
     def output(self, x, u, t=0.0):
         """Loads at P (Eq. 23) and T (Eq. 24) and the inerter force: an ``Outputs``."""
+        t = _time(t, "t")
         x = self._states(x)
         y = np.zeros(self.n_points, dtype=dtype("OutputType"))
         status = lib.StC_CalcOutput(float(t), self._inputs(u), self._p,
@@ -173,6 +176,13 @@ class Model:
         every call pushes one derivative into it, so a caller that repeats a step (a glue code's
         correction iterations) saves ``self.other.copy()`` before and restores it.
         """
+        t, dt, interp_order = _time(t, "t"), _time(dt, "dt"), _whole(interp_order, "interp_order")
+        if not isinstance(u_levels, (list, tuple)):
+            raise StcError(f"u_levels: expected a list of 2 or 3 one-level Inputs, got {type(u_levels).__name__}")
+        try:
+            u_times = np.ascontiguousarray(u_times, dtype=np.float64).ravel()
+        except (TypeError, ValueError):
+            raise StcError(f"u_times: expected {len(u_levels)} times (s), got {checks.clip(repr(u_times))}") from None
         x = np.asarray(x)
         if x.dtype != np.float64 or not x.flags.c_contiguous or x.shape != (self.n_points, 6):
             raise StcError(f"x: expected a C-contiguous float64 array ({self.n_points}, 6) to update "
@@ -224,9 +234,10 @@ class Model:
 
         Returns a ``SimResult``: t, x and the outputs of ``output`` with a leading record axis.
         """
+        samples_per_step, every = _whole(samples_per_step, "samples_per_step"), _whole(every, "every")
+        interp_order = _whole(interp_order, "interp_order")
         try:
             t = np.ascontiguousarray(t, dtype=np.float64)
-            samples_per_step, every = _whole(samples_per_step, "samples_per_step"), _whole(every, "every")
         except (TypeError, ValueError):
             raise StcError("t: expected an array of sample times (s)") from None
         if t.ndim != 1 or len(t) < 2:
@@ -304,12 +315,12 @@ def _array(v, shape, name):
 
 
 def _whole(v, name):
-    try:
-        if isinstance(v, bool) or float(v) != int(float(v)):
-            raise ValueError
-        return int(float(v))
-    except (TypeError, ValueError, OverflowError):
-        raise StcError(f"{name}: expected a whole number, got {v!r}") from None
+    """A whole number that fits the C int it is passed as (StcError otherwise, never wrapped)."""
+    return checks.whole(name, v)
+
+
+def _time(v, name):
+    return checks.real(name, v)
 
 
 def _method(method):

@@ -13,7 +13,7 @@ import numpy as np
 
 from . import deck_text as tx
 from .deck_layout import ALIASES, B_FIELDS, LAYOUT, MATCH, MAX_POINTS, PATH_LEN, PRELD_LEN, T_FIELDS, TMDI_FIELDS
-from ..errors import DeckError
+from ..errors import DeckError, clip
 
 _R = "real"
 
@@ -115,7 +115,7 @@ class _Parser:
         if len(toks) < 2:
             if toks and tx.clean_name(toks[0][2]).lower() in names:
                 raise self.error(i, field, "no value before the name", self._expect(kind, field))
-            raise self.error(i, field, f"no field name after the value {toks[0][2]!r}" if toks else "empty line",
+            raise self.error(i, field, f"no field name after the value {clip(toks[0][2])!r}" if toks else "empty line",
                              f"`VALUE  {field}  - description`")
         (s, e, vtok), (ns, _, ntok) = toks
         name = tx.clean_name(ntok)
@@ -124,7 +124,7 @@ class _Parser:
                 raise self.error(i, field, "no value before the name", self._expect(kind, field))
             if vtok[:1] in "\"'" and any(w.lower() in names for w in vtok.split()[1:]):
                 # the quote of the value runs over the name: its closing quote is missing
-                raise self.error(i, field, f"unterminated quote in {vtok.split()[0]!r}", self._expect(kind, field))
+                raise self.error(i, field, f"unterminated quote in {clip(vtok.split()[0])!r}", self._expect(kind, field))
             self._wrong_name(i, name, field)
         value, quoted = self._convert(i, kind, field, vtok)
         self.p.raw[field] = value
@@ -136,7 +136,7 @@ class _Parser:
         if other is not None or name in TMDI_FIELDS:
             raise self.error(i, field, f"found {name} where {field} belongs "
                              "(a line is missing, extra or out of order)", field)
-        raise self.error(i, field, f"wrong field name {name!r}" if name else "no field name", field)
+        raise self.error(i, field, f"wrong field name {clip(name)!r}" if name else "no field name", field)
 
     @staticmethod
     def _expect(kind, field):
@@ -148,13 +148,13 @@ class _Parser:
     def _convert(self, i, kind, field, tok):
         text, quoted, closed = tx.unquote(tok)
         if not closed:
-            raise self.error(i, field, f"unterminated quote in {tok!r}", self._expect(kind, field))
+            raise self.error(i, field, f"unterminated quote in {clip(tok)!r}", self._expect(kind, field))
         if kind in ("preld", "file"):
             if any(ord(c) < 32 for c in text):
                 raise self.error(i, field, "control character in the text", self._expect(kind, field))
             if kind == "preld":
                 if len(text) > PRELD_LEN or not text.isascii():
-                    raise self.error(i, field, f"{text!r} is not readable as a pre-load",
+                    raise self.error(i, field, f"{clip(text)!r} is not readable as a pre-load",
                                      self._expect(kind, field))
                 if not quoted and tx.parse_real(text) is not None:
                     return tx.parse_real(text), False
@@ -163,7 +163,7 @@ class _Parser:
                 raise self.error(i, field, f"file name of {len(text)} characters", f"at most {PATH_LEN}")
             return text, quoted
         if quoted:
-            raise self.error(i, field, f"quoted text {tok!r} where a value belongs", self._expect(kind, field))
+            raise self.error(i, field, f"quoted text {clip(tok)!r} where a value belongs", self._expect(kind, field))
         if kind == "bool":
             v = tx.parse_bool(text)
         elif kind in ("int", "dof", "cmode"):
@@ -172,7 +172,7 @@ class _Parser:
             v = tx.parse_real(text)
         if v is None:
             what = {"bool": "a flag", "real": "a finite number"}.get(kind, "an integer")
-            raise self.error(i, field, f"{text!r} is not {what}", self._expect(kind, field))
+            raise self.error(i, field, f"{clip(text)!r} is not {what}", self._expect(kind, field))
         return v, False
 
     def _chan(self, i, body, field):
@@ -187,7 +187,7 @@ class _Parser:
             first = toks[0][2] if toks else ""
             if tx.clean_name(first).lower() == "stc_cchan":
                 raise self.error(i, field, "no value before the name", self._expect("chan", field))
-            raise self.error(i, field, f"{first!r} is not an integer", self._expect("chan", field))
+            raise self.error(i, field, f"{clip(first)!r} is not an integer", self._expect("chan", field))
         if len(vals) > MAX_POINTS:
             raise self.error(i, field, f"more than {MAX_POINTS} control channels",
                              f"at most {MAX_POINTS} (one per mesh point)")
@@ -224,7 +224,7 @@ class _Parser:
             vals = tx.row_numbers(body)
             if vals is None:
                 bad = [t for _, _, t in tx.tokens(body, 6) if tx.parse_real(t) is None]
-                msg = f"{bad[0]!r} is not a number" if bad else "fewer than 6 numbers"
+                msg = f"{clip(bad[0])!r} is not a number" if bad else "fewer than 6 numbers"
                 raise self.error(i, "F_TBL", f"row {r + 1}: {msg}", "6 numbers: X F_X Y F_Y Z F_Z")
             self.pos += 1
             rows.append(vals)

@@ -4,7 +4,7 @@ import os
 import numpy as np
 
 from . import deck_text as tx
-from ..errors import DeckError
+from ..errors import DeckError, clip
 
 _EXPECTED = "a time series file of 7 columns: time, FX, FY, FZ, MX, MY, MZ"
 
@@ -26,7 +26,7 @@ def read_series(path, text, line, where):
             continue
         vals = tx.row_numbers(tx.body(ln), 7)
         if vals is None:
-            raise DeckError(path, n, "PrescribedForcesFile", f"{tx.body(ln).strip()[:40]!r} is not 7 numbers",
+            raise DeckError(path, n, "PrescribedForcesFile", f"{clip(tx.body(ln).strip())!r} is not 7 numbers",
                             "time, FX, FY, FZ, MX, MY, MZ (comment lines start with ! # or %)")
         if rows and vals[0] < rows[-1][0]:
             raise DeckError(path, n, "PrescribedForcesFile", f"time {vals[0]:g} s after {rows[-1][0]:g} s",

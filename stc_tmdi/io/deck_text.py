@@ -12,16 +12,20 @@ from .deck_layout import INT32
 # A value is a quoted string (an unterminated quote runs to the end of the line) or a run of
 # characters other than blanks and commas (Fortran list-directed input separates with both).
 _TOKEN = re.compile(r'"[^"]*"?|\'[^\']*\'?|[^\s,]+')
-_REAL = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eEdD][+-]?[0-9]+)?\Z")
+# The integer part, the point and the fraction do not overlap ([0-9]+(\.[0-9]*)?, not
+# [0-9]+\.?[0-9]*): a run of digits then any other character fails in linear time, not quadratic.
+_REAL = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eEdD][+-]?[0-9]+)?\Z")
 _INT = re.compile(r"[+-]?[0-9]+\Z")
 _BOOL = re.compile(r"\.?(t|f|true|false)\.?\Z", re.I)
 _COMMENT_CHARS = "!#%"
+_INT_DIGITS = len(str(INT32[1]))
 
 
 # -- lines ----------------------------------------------------------------------------------
 def split_lines(text):
-    """The lines of a text, each with its end-of-line characters."""
-    return [ln for ln in re.split(r"(?<=\n)", text) if ln]
+    """The lines of a text, each with its end-of-line characters (LF, CRLF or CR alone, as
+    Fortran's formatted reads on the platforms OpenFAST runs on)."""
+    return [ln for ln in re.split(r"(?<=\n)|(?<=\r)(?!\n)", text) if ln]
 
 
 def body(line):
@@ -82,7 +86,10 @@ def parse_int(tok):
     """The 32-bit integer a token reads as, or None."""
     if not _INT.match(tok):
         return None
-    v = int(tok)
+    digits = tok.lstrip("+-").lstrip("0") or "0"
+    if len(digits) > _INT_DIGITS:
+        return None         # more digits than any 32-bit value (and int() refuses 4,300 or more)
+    v = -int(digits) if tok[0] == "-" else int(digits)
     return v if INT32[0] <= v <= INT32[1] else None
 
 

@@ -79,7 +79,7 @@ import re
 import numpy as np
 
 from ..core.inputs import Inputs
-from ..errors import DeckError, StcError
+from ..errors import DeckError, StcError, clip
 from ..signals.rotations import euler_to_dcm
 from .motion_columns import (_CMD_FIELDS, _NODE_FIELDS, _UNITS, AXES, DT_TOL, ORTHO_TOL, STEP_TOL,
                              _canonical_units, _example_names, _parse_name, command_columns, node_columns)  # noqa: F401
@@ -119,7 +119,7 @@ def _locate_bad_field(path, rows, lines_no, names, csv):
             raise DeckError(path, lno, "row", f"{len(fields)} fields, but the names line has {n} columns")
         for f, name in zip(fields, names):
             if not _is_number(f):
-                raise DeckError(path, lno, name, f"not a number: {f!r}")
+                raise DeckError(path, lno, name, f"not a number: {clip(f)!r}")
     raise DeckError(path, None, "data", "the data rows could not be read as numbers")
 
 
@@ -209,7 +209,7 @@ def read_motion(path, *, n_points=None, fill_zeros=False, dt=None, nodes="PT"):
         if c == 0 and key != ("time",):
             raise DeckError(path, names_lno, name, "the first column must be Time")
         if key in seen:
-            raise DeckError(path, names_lno, name, f"duplicate column (also column {seen[key] + 1}: {names[seen[key]]})")
+            raise DeckError(path, names_lno, name, f"duplicate column (also column {seen[key] + 1}: {clip(names[seen[key]])})")
         seen[key] = c
         keys.append(key)
 
@@ -220,7 +220,7 @@ def read_motion(path, *, n_points=None, fill_zeros=False, dt=None, nodes="PT"):
             canon = _canonical_units(key)
             ok = _UNITS[canon]
             if u.lower() not in ok:
-                raise DeckError(path, names_lno + 1, names[c], f"unit ({u}) does not fit this column",
+                raise DeckError(path, names_lno + 1, names[c], f"unit ({clip(u)}) does not fit this column",
                                 expected=" or ".join(f"({v})" for v in ok if v) or "(-)")
             factors[c] = ok[u.lower()]
 

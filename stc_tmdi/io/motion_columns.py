@@ -27,9 +27,11 @@ _UNITS = {
     "N": {"n": 1.0},
     "N-m": {"n-m": 1.0, "nm": 1.0, "n.m": 1.0},
 }
-_RE_NODE = re.compile(r"^([PT])(\d+)_(TD|TV|TA|RD|RV|RA)([XYZ])$", re.I)
-_RE_DCM = re.compile(r"^([PT])(\d+)_R([123])([123])$", re.I)
-_RE_CMD = re.compile(r"^CMD(\d+)_([KCBFM])([XYZ])$", re.I)
+# Mesh point numbers of at most 6 digits (leading zeros aside): int() of a longer run is costly
+# or refused (4,300 digits), and no mesh has that many points.
+_RE_NODE = re.compile(r"^([PT])0*(\d{1,6})_(TD|TV|TA|RD|RV|RA)([XYZ])$", re.I)
+_RE_DCM = re.compile(r"^([PT])0*(\d{1,6})_R([123])([123])$", re.I)
+_RE_CMD = re.compile(r"^CMD0*(\d{1,6})_([KCBFM])([XYZ])$", re.I)
 ORTHO_TOL = 1e-3      # max |R R^T - I| accepted for DCM entries read from a file
 STEP_TOL = 1e-2       # max |dt_i - median dt| / median dt for a uniform time column
 DT_TOL = 1e-4         # max relative difference between the file's step and the requested dt
