@@ -2,7 +2,7 @@
 import math
 import numbers
 
-from .errors import StcError, clip  # noqa: F401  (clip: for the callers of the checks)
+from .errors import StcError, clip, shown
 
 
 def real(name, value, *, lo=None, lo_open=False, hi=None, where=""):
@@ -14,9 +14,9 @@ def real(name, value, *, lo=None, lo_open=False, hi=None, where=""):
     try:
         x = float(value)
     except (TypeError, ValueError, OverflowError):
-        raise StcError(f"{where}{name} must be a number, got {value!r}", field=name) from None
+        raise StcError(f"{where}{name} must be a number, got {shown(value)}", field=name) from None
     if not math.isfinite(x):
-        raise StcError(f"{where}{name} must be finite, got {value!r}", field=name)
+        raise StcError(f"{where}{name} must be finite, got {shown(value)}", field=name)
     if lo is not None and (x < lo or (lo_open and x == lo)):
         rel = ">" if lo_open else ">="
         raise StcError(f"{where}{name} must be {rel} {lo:g}, got {x:g}", field=name)
@@ -45,16 +45,14 @@ def whole(name, value, *, lo=C_INT[0], hi=C_INT[1], where=""):
     """``int(value)`` when ``value`` is a whole number (an int, or a float with no fraction; not a
     bool) in [lo, hi] (by default a C int), else StcError: never rounded, never wrapped."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise StcError(f"{where}{name} must be a whole number, got {clip(repr(value))}", field=name)
+        raise StcError(f"{where}{name} must be a whole number, got {shown(value)}", field=name)
     if isinstance(value, numbers.Integral):
         v = int(value)
     else:
         x = float(value)
         if not (math.isfinite(x) and x.is_integer()):
-            raise StcError(f"{where}{name} must be a whole number, got {value!r}", field=name)
+            raise StcError(f"{where}{name} must be a whole number, got {shown(value)}", field=name)
         v = int(x)
     if not lo <= v <= hi:
-        # str() of an int of 4,300 digits or more raises: name its size instead
-        shown = str(v) if v.bit_length() <= 64 else f"an integer of {v.bit_length()} bits"
-        raise StcError(f"{where}{name} must be {lo} to {hi}, got {shown}", field=name)
+        raise StcError(f"{where}{name} must be {lo} to {hi}, got {clip(v)}", field=name)
     return v

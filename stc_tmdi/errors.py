@@ -7,8 +7,18 @@ CLIP = 60                  # characters of a file's text quoted in a message (ch
 def clip(text, width=CLIP):
     """``text`` (any value, as str) cut to ``width`` characters with "..." when longer: a message
     quotes what it refuses, but a 1 MB token must not make a 1 MB message."""
+    if isinstance(text, int) and text.bit_length() > 64:
+        return f"an integer of {text.bit_length()} bits"    # str() refuses 4,300 digits or more
     s = str(text)
     return s if len(s) <= width else s[:width - 3] + "..."
+
+
+def shown(value, width=CLIP):
+    """``repr(value)`` for a message, cut like clip (a str is quoted, an integer too long for
+    repr is named by its size)."""
+    if isinstance(value, int) and value.bit_length() > 64:
+        return clip(value, width)
+    return clip(repr(value), width)
 
 
 class StcError(ValueError):

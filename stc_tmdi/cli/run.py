@@ -2,9 +2,12 @@
 
 Writes OpenFAST output channels (ServoDyn's StC channels plus the TMDI's loads at T and inerter
 force) to <root>.out or <root>.outb, a summary <root>.sum, and <root>.ech when the deck's Echo is
-true.  Ctrl-C stops cleanly: what was written stays readable, its header marked incomplete.
+true.  Ctrl-C, kill (SIGTERM) and SIGHUP stop cleanly: what was written stays readable, its
+header marked incomplete (a run stopped before its first rows leaves no output).
 """
+import signal
 import sys
+import threading
 
 from ..signals.spec import motion_help
 from ..driver.run import run_deck
@@ -39,7 +42,23 @@ def add_arguments(p):
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar, no report")
 
 
+def _stop(signum, frame):
+    raise KeyboardInterrupt     # kill (SIGTERM) and a closed terminal stop like Ctrl-C: cleanly
+
+
 def run(args):
+    # a kill gives the output the same clean end as Ctrl-C: whole rows, header INCOMPLETE
+    caught = [s for s in (signal.SIGTERM, getattr(signal, "SIGHUP", None)) if s is not None]
+    before = {s: signal.signal(s, _stop) for s in caught} \
+        if threading.current_thread() is threading.main_thread() else {}
+    try:
+        return _run(args)
+    finally:
+        for s, handler in before.items():
+            signal.signal(s, handler)
+
+
+def _run(args):
     try:
         r = run_deck(args.deck, args.motion, out=args.out, fmt=args.format, dt=args.dt, tmax=args.tmax,
                      method=args.method, interp=args.interp, every=args.every,

@@ -12,7 +12,7 @@ import numpy as np
 from .. import _checks as checks
 from .._core import ffi, lib
 from .._registry import ALIASES, TYPES
-from ..errors import StcError, StcWarning
+from ..errors import StcError, StcWarning, shown
 from .structs import MAX_POINTS, dtype
 
 MSG_LEN = lib.STC_MSG_LEN
@@ -82,7 +82,7 @@ def pack_input_file(params):
             continue  # the series go to the init input (pack_prescribed_forces)
         name = ALIASES.get(str(key).lower())   # deck names and older spellings, any case
         if name is None:
-            raise StcError(f"unknown StC field {key!r}; fields are: {', '.join(_INPUT_FILE)}",
+            raise StcError(f"unknown StC field {shown(key)}; fields are: {', '.join(_INPUT_FILE)}",
                            field=key)
         values[name] = value
     for name, value in values.items():
@@ -112,7 +112,7 @@ def pack_input_file(params):
         except StcError:
             raise
         except (TypeError, ValueError, OverflowError) as exc:
-            raise StcError(f"{name}: {checks.clip(value)!r} is not a valid {ftype} ({exc})", field=name) from None
+            raise StcError(f"{name}: {shown(value)} is not a valid {ftype} ({exc})", field=name) from None
     n_rows = len(keep[0]) if keep else 0
     if "F_TBL" in values and "NKInpSt" not in fields:
         rec[0]["NKInpSt"] = n_rows

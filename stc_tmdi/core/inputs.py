@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import _checks as checks
 from .._registry import INPUT_FIELDS
-from ..errors import StcError
+from ..errors import StcError, shown
 from .structs import dtype
 
 # name -> (node or None, C field, shape per point, units, what it is), from the registry
@@ -62,7 +62,7 @@ class Inputs:
 
     def __getattr__(self, name):
         if name not in FIELDS:
-            raise AttributeError(f"Inputs has no field {name!r}; fields: {', '.join(FIELDS)}")
+            raise AttributeError(f"Inputs has no field {shown(name)}; fields: {', '.join(FIELDS)}")
         if self.n_times is None:
             return self._struct_view(name)
         arr = self._series.get(name)
@@ -75,11 +75,11 @@ class Inputs:
 
     def __setattr__(self, name, value):
         if name not in FIELDS:
-            raise AttributeError(f"Inputs has no field {name!r}; fields: {', '.join(FIELDS)}")
+            raise AttributeError(f"Inputs has no field {shown(name)}; fields: {', '.join(FIELDS)}")
         shape = self._shape(name)
         try:
             value = np.asarray(value, dtype=np.float64)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise StcError(f"Inputs.{name}: expected numbers of shape {shape}") from None
         if self.n_times is not None and value.shape == shape and value.flags.c_contiguous:
             self._series[name] = value  # an array of the right shape is kept, not copied

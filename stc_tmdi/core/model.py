@@ -12,7 +12,7 @@ from .. import _checks as checks
 from .._core import ffi, lib
 from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
-from ..errors import StcError
+from ..errors import StcError, shown
 from .inputs import Inputs
 from .structs import MAX_POINTS, dtype
 
@@ -127,7 +127,7 @@ class Model:
     def _states(self, x, name="x"):
         try:
             x = np.ascontiguousarray(x, dtype=np.float64)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise StcError(f"{name}: expected numbers, shape ({self.n_points}, 6)") from None
         if x.shape == (6,) and self.n_points == 1:
             x = x.reshape(1, 6)
@@ -181,8 +181,8 @@ class Model:
             raise StcError(f"u_levels: expected a list of 2 or 3 one-level Inputs, got {type(u_levels).__name__}")
         try:
             u_times = np.ascontiguousarray(u_times, dtype=np.float64).ravel()
-        except (TypeError, ValueError):
-            raise StcError(f"u_times: expected {len(u_levels)} times (s), got {checks.clip(repr(u_times))}") from None
+        except (TypeError, ValueError, OverflowError):
+            raise StcError(f"u_times: expected {len(u_levels)} times (s), got {shown(u_times)}") from None
         x = np.asarray(x)
         if x.dtype != np.float64 or not x.flags.c_contiguous or x.shape != (self.n_points, 6):
             raise StcError(f"x: expected a C-contiguous float64 array ({self.n_points}, 6) to update "
@@ -238,7 +238,7 @@ class Model:
         interp_order = _whole(interp_order, "interp_order")
         try:
             t = np.ascontiguousarray(t, dtype=np.float64)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise StcError("t: expected an array of sample times (s)") from None
         if t.ndim != 1 or len(t) < 2:
             raise StcError(f"t: expected at least two sample times, got shape {t.shape}")
@@ -307,10 +307,10 @@ def _array(v, shape, name):
     """A finite float array of the given shape, or StcError naming the argument."""
     try:
         a = np.asarray(v, dtype=np.float64).reshape(shape)
-    except (TypeError, ValueError):
-        raise StcError(f"{name}: expected finite numbers of shape {shape}, got {v!r}") from None
+    except (TypeError, ValueError, OverflowError):
+        raise StcError(f"{name}: expected finite numbers of shape {shape}, got {shown(v)}") from None
     if not np.all(np.isfinite(a)):
-        raise StcError(f"{name}: expected finite numbers, got {v!r}")
+        raise StcError(f"{name}: expected finite numbers, got {shown(v)}")
     return a
 
 
@@ -325,6 +325,6 @@ def _time(v, name):
 
 def _method(method):
     try:
-        return METHODS[str(method).lower()]
-    except KeyError:
-        raise StcError(f"method {method!r}; expected 'rk4' or 'abm4'") from None
+        return METHODS[method.lower()]
+    except (KeyError, AttributeError):
+        raise StcError(f"method {shown(method)}; expected 'rk4' or 'abm4'") from None

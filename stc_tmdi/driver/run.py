@@ -21,6 +21,7 @@ from ..core.model import Model, SimResult
 from ..io.motion import read_motion
 from ..signals.spec import generate_motion
 from ..io.outfile import OutWriter
+from ..io.outfile_target import is_special
 from .summary import write_echo, write_summary
 
 CHUNK_STEPS = 20000  # about 20 ms of C per chunk: the granularity of progress and Ctrl-C
@@ -38,9 +39,12 @@ class RunResult:
 
 
 def output_path(out, deck_path, fmt):
-    """The output file: ``out`` as given (root or file; a folder takes the deck's name), else the
-    deck's root; extension by format."""
+    """(file, root, format) of the output: ``out`` as given (root or file; a folder takes the
+    deck's name), else the deck's root; extension by format.  A device or FIFO (``/dev/null``) is
+    the file itself, with no root (the summary and echo go to it too)."""
     deck_root = os.path.splitext(os.path.basename(deck_path))[0]
+    if out and is_special(out):
+        return out, None, fmt or "outb"
     if not out:
         root = os.path.splitext(deck_path)[0]
     elif out.endswith(os.sep) or os.path.isdir(out):
@@ -197,7 +201,8 @@ def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, metho
         raise StcError(f"{deck_path}: no such deck file")
     deck = read_deck(deck_path, dof_codes=dof_codes)
     path, root, fmt = output_path(out, deck_path, fmt)
-    check_not_inputs([path, root + ".sum", root + ".ech"],
+    sum_path, echo_path = (root + ".sum", root + ".ech") if root else (path, path)
+    check_not_inputs([path, sum_path, echo_path],
                      [deck_path] + ([] if motion.lower().startswith(GENERATORS) else [motion]))
     if n_points is None and motion.lower().startswith(GENERATORS):
         n_points = 3 if component == "blade" else 1
@@ -249,7 +254,7 @@ def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, metho
         writer.close()
     except KeyboardInterrupt:
         status = f"interrupted at t = {t[done]:.6g} s"
-        writer.close()  # keeps what was written, header complete and marked INCOMPLETE
+        writer.abort(status)  # keeps what was written, header marked INCOMPLETE; no rows: no file
         raise
     except BaseException as exc:
         status = f"failed: {exc}"
@@ -264,6 +269,6 @@ def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, metho
                            component=component, instance=instance, motion=motion, status=status,
                            peak_stroke=peak_stroke, peak_inerter=peak_inerter, n_points=n_points,
                            channels=len(names))
-        result.sum_path = write_summary(root + ".sum", result)
-        result.echo_path = write_echo(root + ".ech", deck) if deck["Echo"] else None
+        result.sum_path = write_summary(sum_path, result)
+        result.echo_path = write_echo(echo_path, deck) if deck["Echo"] else None
     return result

@@ -5,6 +5,7 @@ import math
 import numpy as np
 
 from .. import __version__
+from ..io.outfile_target import io_error
 
 AXES = "XYZ"
 DEVICES = {0: "no StC", 1: "TMD", 2: "omni-directional XY TMD", 3: "omni-directional XYZ TMD",
@@ -79,9 +80,7 @@ def write_summary(path, r):
         if name == "F_TBL":
             continue
         L.append(f"  {name:<26} {_show(value)}")
-    with open(path, "w") as fh:
-        fh.write("\n".join(L) + "\n")
-    return path
+    return _write(path, L)
 
 
 def write_echo(path, deck):
@@ -95,8 +94,15 @@ def write_echo(path, deck):
     table = np.asarray(deck.spring_table)
     L += ["", f"Spring force table ({len(table)} rows): X F_X Y F_Y Z F_Z"]
     L += ["  " + "  ".join(f"{v:14.7E}" for v in row) for row in table]
-    with open(path, "w") as fh:
-        fh.write("\n".join(L) + "\n")
+    return _write(path, L)
+
+
+def _write(path, lines):
+    try:
+        with open(path, "w") as fh:
+            fh.write("\n".join(lines) + "\n")
+    except OSError as exc:     # a full disk: name the file (the OSError of a write does not)
+        raise io_error(path, exc) from None
     return path
 
 

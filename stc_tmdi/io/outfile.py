@@ -1,19 +1,24 @@
 """OpenFAST output files: text ``.out`` and binary ``.outb``, written as a run proceeds.
 
-``OutWriter`` streams rows (time first) to disk chunk by chunk; after every chunk the file on
-disk is complete and valid (an interrupted run keeps what it wrote, and ``close()`` marks it
-complete or not); ``read_out`` reads both formats (ours, OpenFAST's and openfast-io's).
+``OutWriter`` streams rows (time first) to disk chunk by chunk, in place: the header says
+"Status: INCOMPLETE" from the first write and ``close()`` patches it to "complete" (or to
+INCOMPLETE with the reason), so a file is either complete or marked INCOMPLETE, and after every
+chunk it holds whole rows only (an interrupted run keeps what it wrote); ``read_out`` reads both
+formats (ours, OpenFAST's and openfast-io's).  The file appears with its first rows (a run
+stopped before them leaves none); stc_tmdi.io.outfile_target says where the stream goes.
 
 The formats: stc_tmdi.io.outfile_text (text ``.out``, OpenFAST's layout) and
 stc_tmdi.io.outfile_binary (binary ``.outb``, OpenFAST's ``WrBinFAST`` layout, FileID 3 streamed,
 FileID 4 packed on close); this module checks what is written and keeps the file valid.
 """
+import io
 import os
 import re
 
 import numpy as np
 
 from . import outfile_binary as outb
+from . import outfile_target as target
 from . import outfile_text as outt
 from .outfile_binary import FILEID_CHANLEN_IN, FILEID_NOCOMPRESS, FILEID_WITH_TIME, FILEID_WITHOUT_TIME
 from ..errors import StcError
@@ -118,39 +123,43 @@ class OutWriter:
                                f"{', '.join(long_names)} (use file_id=4 or the text format)")
         self.file_id = file_id if fmt == "outb" else None
         self._nchan = nchan
-        self._f = open(self.path, "wb")
-        try:
-            if fmt == "out":
-                self._write_text_header()
-            else:
-                self._write_binary_header()
-        except BaseException:
-            self._f.close()
-            os.remove(self.path)
-            raise
-        self._good_size = self._f.tell()
+        self._stream = target.prepare(self.path, fmt)
+        self._f = None            # opened by the first rows (or close): no file holds a header alone
+        self._good_size = 0
 
     # -- headers ---------------------------------------------------------------------------
     def _status_bytes(self, status):
         return _one_line(status)[:STATUS_WIDTH].ljust(STATUS_WIDTH).encode("ascii", "replace")
 
-    def _write_text_header(self):
-        self._status_at = outt.write_header(self._f, self.names, self.units, self.description,
-                                            self._status_bytes(self._initial_status()), _version())
-        self._f.flush()
+    def _header(self):
+        """The header's bytes (status INCOMPLETE), written with the first rows in one write."""
+        buf = io.BytesIO()
+        if self.fmt == "out":
+            self._status_at = outt.write_header(buf, self.names, self.units, self.description,
+                                                self._status_bytes(self._initial_status()), _version())
+        else:
+            # streamed as FileID 3 (FileID 4 is packed from it on close) with names cut to 10
+            # characters but kept distinct, so that a reader of an unpacked file sees every column
+            names = outb.short_names(self.names) if self.file_id == FILEID_CHANLEN_IN else self.names
+            desc_end, self._data_at = outb.write_header(buf, names, self.units,
+                                                        self._binary_desc(self._initial_status()))
+            self._status_at = desc_end - STATUS_WIDTH
+        return buf.getvalue()
+
+    def _open(self):
+        try:
+            self._f = open(self._stream, "wb")
+        except OSError as exc:
+            raise target.io_error(self.path, exc) from None
 
     def _initial_status(self):
+        if self.file_id == FILEID_CHANLEN_IN:
+            return ("Status: INCOMPLETE - run in progress, or stopped before the output was closed "
+                    "and packed (names cut)")
         return "Status: INCOMPLETE - run in progress, or stopped before the output was closed"
 
     def _binary_desc(self, status):
         return self.description.encode("ascii", "replace") + b" | " + self._status_bytes(status)
-
-    def _write_binary_header(self):
-        # streamed as FileID 3 (FileID 4 is packed from it on close)
-        desc_end, self._data_at = outb.write_header(self._f, self.names, self.units,
-                                                    self._binary_desc(self._initial_status()))
-        self._status_at = desc_end - STATUS_WIDTH
-        self._f.flush()
 
     # -- rows --------------------------------------------------------------------------------
     def write(self, rows):
@@ -172,20 +181,29 @@ class OutWriter:
             raise StcError(f"OutWriter {self.path}: time must increase from row to row")
         if self.fmt == "outb":
             self._check_uniform(t)
-        f = self._f
-        f.seek(self._good_size)
         if self.fmt == "out":
-            f.write(outt.rows_bytes(rows, self.digits))
+            data = outt.rows_bytes(rows, self.digits)
         else:
-            f.write(np.ascontiguousarray(rows[:, 1:], dtype="<f8").tobytes())
-        f.flush()
-        self._good_size = f.tell()
-        self.rows_written += rows.shape[0]
-        if self._t0 is None:
-            self._t0 = float(t[0])
-        self._t_last = float(t[-1])
-        if self.fmt == "outb":
-            self._patch_counts()
+            data = np.ascontiguousarray(rows[:, 1:], dtype="<f8").tobytes()
+        if self._f is None:
+            self._open()
+            data = self._header() + data
+        try:
+            f = self._f
+            f.seek(self._good_size)
+            f.write(data)
+            f.flush()
+            # a binary file counts its rows in the header (patched after the data): its readers
+            # never see a half-written chunk
+            self._good_size = f.tell()
+            self.rows_written += rows.shape[0]
+            if self._t0 is None:
+                self._t0 = float(t[0])
+            self._t_last = float(t[-1])
+            if self.fmt == "outb":
+                self._patch_counts()
+        except OSError as exc:
+            raise target.io_error(self.path, exc) from None
 
     def _check_uniform(self, t):
         t0 = self._t0 if self._t0 is not None else float(t[0])
@@ -212,23 +230,41 @@ class OutWriter:
         return f"Status: complete, {w} rows ({span})"
 
     def close(self, _reason=None):
-        """Finish the file: truncate anything past the last complete chunk, patch the header."""
+        """Finish the file: truncate anything past the last complete chunk, patch the header.
+
+        FileID 4 is packed from the streamed FileID 3 file into a new file that replaces it; until
+        then the streamed file says INCOMPLETE (an interrupted packing leaves it so)."""
         if self.closed:
             return
         self.closed = True
-        f = self._f
+        status = self._final_status(_reason)
+        packed = self.fmt == "outb" and self.file_id == FILEID_CHANLEN_IN
         try:
-            f.truncate(self._good_size)
-            f.seek(self._status_at)
-            f.write(self._status_bytes(self._final_status(_reason)))
-            if self.fmt == "outb":
-                self._patch_counts()
-            f.flush()
-        finally:
-            f.close()
-        if self.fmt == "outb" and self.file_id == FILEID_CHANLEN_IN:
-            outb.pack_fileid4(self.path, self._data_at, self.rows_written, self._nchan, self._t0, self._step,
-                              self.names, self.units, self._binary_desc(self._final_status(_reason)))
+            if self._f is None:          # no row: the header alone, as the file's whole content
+                self._open()
+                self._f.write(self._header())
+                self._good_size = self._f.tell()
+            f = self._f
+            try:
+                f.truncate(self._good_size)
+                f.seek(self._status_at)
+                f.write(self._status_bytes(self._unpacked_status() if packed else status))
+                if self.fmt == "outb":
+                    self._patch_counts()
+                f.flush()
+            finally:
+                f.close()
+            if packed:
+                outb.pack_fileid4(self._stream, self._data_at, self.rows_written, self._nchan, self._t0,
+                                  self._step, self.names, self.units, self._binary_desc(status))
+        except OSError as exc:
+            raise target.io_error(self.path, exc) from None
+        target.finish(self._stream, self.path)
+
+    def _unpacked_status(self):
+        w = self.rows_written
+        return (f"Status: INCOMPLETE - {w} rows written, but packing them into FileID 4 did not finish "
+                "(names cut)")
 
     def abort(self, reason="aborted"):
         """Stop: remove the file if no row was written, else close it marked INCOMPLETE."""
@@ -236,11 +272,9 @@ class OutWriter:
             return
         if self.rows_written == 0:
             self.closed = True
-            self._f.close()
-            try:
-                os.remove(self.path)
-            except FileNotFoundError:
-                pass
+            if self._f is not None:
+                self._f.close()
+            target.discard(self._stream)
             return
         self.close(_reason=_one_line(reason) or "aborted")
 

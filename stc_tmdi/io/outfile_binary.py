@@ -14,7 +14,8 @@ TimeIncr patched after every chunk).  Its names are 10 characters, so when a cha
 longer (blades: ``BStC1_B1_XQD``) the writer uses FileID 4 (FileFmtID_ChanLen_In, OpenFAST's
 default packed binary, any name length): int16 with per-channel float32 scale and offset, which
 need the whole record, so the file is streamed as FileID 3 (a valid file, names cut to 10
-characters) and packed into FileID 4 on close.  FileID 4 precision: one quantum
+characters, made distinct by short_names, header marked INCOMPLETE) and packed into FileID 4
+on close.  FileID 4 precision: one quantum
 (max - min)/65535 of the channel, plus float32 round-off of the offset (~2.4e-7 max|value|).
 Both read back with openfast-io's ``FASTOutputFile``.
 """
@@ -52,6 +53,22 @@ def write_header(f, names, units, desc):
     f.write(b"".join(s[:NAME_LEN].ljust(NAME_LEN).encode() for s in names))
     f.write(b"".join(f"({u})"[:NAME_LEN].ljust(NAME_LEN).encode() for u in units))
     return desc_end, f.tell()
+
+
+def short_names(names, width=NAME_LEN):
+    """Names of at most ``width`` characters, distinct (case-insensitively) as the full names are:
+    the first ``width`` characters, or, when those repeat an earlier name, fewer and a tag ``~k``
+    (``BStC1_B1_XQ``, ``BStC1_B1_XQD`` -> ``BStC1_B1_X``, ``BStC1_B1~1``)."""
+    out, seen = [], set()
+    for name in names:
+        short, k = name[:width], 0
+        while short.lower() in seen:
+            k += 1
+            tag = f"~{k}"
+            short = name[:width - len(tag)] + tag
+        seen.add(short.lower())
+        out.append(short)
+    return out
 
 
 def patch_counts(f, nt, t0, dt):
