@@ -11,7 +11,7 @@ CHDR := $(wildcard csrc/include/*.h csrc/src/*.h)
 INC := -Icsrc/include -Icsrc/src
 LIB := $(BUILD)/libstc_tmdi.so
 
-.PHONY: all lib python regen check-regen test test-c test-asan fortran bench clean setup
+.PHONY: all lib python regen check-regen test test-c test-asan fortran bench clean setup fuzz
 
 all: lib python
 
@@ -51,6 +51,12 @@ fortran: lib
 
 test:
 	$(PYTHON) -m pytest -q
+
+# The fuzz test of the suite (3000 cases) at length: FUZZ_CASES in all, FUZZ_SEED to vary them.
+FUZZ_CASES ?= 100000
+FUZZ_SEED ?= 13
+fuzz:
+	STC_FUZZ_CASES=$(FUZZ_CASES) STC_FUZZ_SEED=$(FUZZ_SEED) $(PYTHON) -m pytest -q tests/test_fuzz.py
 
 bench: lib
 	$(CC) -O2 -std=c11 $(INC) tests/c/bench_core.c $(CSRC) -lm -o $(BUILD)/bench_core && $(BUILD)/bench_core

@@ -4,8 +4,8 @@ never a hang.
 
 The mutations are the classes the fault campaign found: long digit runs, integers of thousands
 of digits, NaN/Inf text, CR and CRLF endings, truncation, garbage after a value, wrong types,
-lines deleted, repeated and swapped.  ``STC_FUZZ_CASES`` sets the number of cases of each kind
-(default 1000, a few thousand in all in well under a minute; ``make fuzz`` runs 100,000) and
+lines deleted, repeated and swapped.  ``STC_FUZZ_CASES`` sets the number of cases in all, shared
+by the three kinds (default 3000, well under a minute; ``make fuzz`` runs 100,000) and
 ``STC_FUZZ_SEED`` the seed; a failure names the seed and case that reproduce it.
 """
 import math
@@ -26,9 +26,9 @@ from stc_tmdi.io.motion import read_motion, write_motion
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared" / "decks"
-CASES = int(os.environ.get("STC_FUZZ_CASES", "1000"))
+CASES = int(os.environ.get("STC_FUZZ_CASES", "3000")) // 3      # per kind: decks, motion files, API
 SEED = int(os.environ.get("STC_FUZZ_SEED", "13"))
-TIMEOUT = 60 + CASES // 100     # s for a whole test: a guard against a hang, not a measure of speed
+TIMEOUT = 60 + CASES // 20      # s for a whole test: a guard against a hang, not a measure of speed
 
 _DECKS = sorted((ROOT / "inputs").glob("*.dat"))
 if SHARED.is_dir():
