@@ -135,8 +135,8 @@ def test_default_n_is_the_next_step_and_simulate_counts_its_own_steps():
     assert model.other["n_step"].tolist() == [20]
 
 
-@pytest.mark.parametrize("n, words", [(2 ** 31, "step counter is a C int"), ("a", "n: expected a whole number"),
-                                      (1.5, "n: expected a whole number")])
+@pytest.mark.parametrize("n, words", [(2 ** 31, "step counter is a C int"), ("a", "n must be a whole number"),
+                                      (1.5, "n must be a whole number")])
 def test_a_step_counter_that_is_not_a_c_int_is_an_error(n, words):
     u = st.Inputs(1)
     with pytest.raises(st.StcError, match=words):

@@ -9,8 +9,9 @@ the fields a study really prescribes.
 """
 import numpy as np
 
+from .. import _checks as checks
 from .._registry import INPUT_FIELDS
-from ..errors import StcError
+from ..errors import StcError, shown
 from .structs import dtype
 
 # name -> (node or None, C field, shape per point, units, what it is), from the registry
@@ -35,13 +36,12 @@ class Inputs:
     """
 
     def __init__(self, n_points=1, n_times=None):
-        n_points = int(n_points)
-        if n_points < 1:
-            raise StcError(f"Inputs: n_points must be >= 1, got {n_points}")
-        if n_times is not None and int(n_times) < 1:
-            raise StcError(f"Inputs: n_times must be >= 1, got {n_times}")
+        # the counts go to C as ints: whole numbers of at least 1 that fit one
+        n_points = checks.whole("n_points", n_points, lo=1, where="Inputs: ")
+        if n_times is not None:
+            n_times = checks.whole("n_times", n_times, lo=1, where="Inputs: ")
         object.__setattr__(self, "n_points", n_points)
-        object.__setattr__(self, "n_times", None if n_times is None else int(n_times))
+        object.__setattr__(self, "n_times", n_times)
         object.__setattr__(self, "_series", {})
         if self.n_times is None:
             struct = np.zeros(n_points, dtype=dtype("InputType"))
@@ -62,7 +62,7 @@ class Inputs:
 
     def __getattr__(self, name):
         if name not in FIELDS:
-            raise AttributeError(f"Inputs has no field {name!r}; fields: {', '.join(FIELDS)}")
+            raise AttributeError(f"Inputs has no field {shown(name)}; fields: {', '.join(FIELDS)}")
         if self.n_times is None:
             return self._struct_view(name)
         arr = self._series.get(name)
@@ -75,11 +75,11 @@ class Inputs:
 
     def __setattr__(self, name, value):
         if name not in FIELDS:
-            raise AttributeError(f"Inputs has no field {name!r}; fields: {', '.join(FIELDS)}")
+            raise AttributeError(f"Inputs has no field {shown(name)}; fields: {', '.join(FIELDS)}")
         shape = self._shape(name)
         try:
             value = np.asarray(value, dtype=np.float64)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise StcError(f"Inputs.{name}: expected numbers of shape {shape}") from None
         if self.n_times is not None and value.shape == shape and value.flags.c_contiguous:
             self._series[name] = value  # an array of the right shape is kept, not copied
@@ -113,6 +113,7 @@ class Inputs:
         """Time level k of a history as a one-level Inputs (a copy)."""
         if self.n_times is None:
             raise StcError("Inputs.at: these inputs are one time level, not a history")
+        k = checks.whole("k", k, where="Inputs.at: ")
         if not -self.n_times <= k < self.n_times:
             raise StcError(f"Inputs.at({k}): the history has {self.n_times} samples")
         one = Inputs(self.n_points)

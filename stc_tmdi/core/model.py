@@ -5,14 +5,17 @@ in C.  All arrays are numpy float64 and go to C without copies when they already
 layout (C-contiguous, float64).
 """
 
+import math
+
 import numpy as np
 
 from . import binding as core
 from . import jacobian as _jacobian
+from .. import _checks as checks
 from .._core import ffi, lib
 from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
-from ..errors import StcError
+from ..errors import StcError, shown
 from .inputs import Inputs
 from .structs import MAX_POINTS, dtype
 
@@ -127,7 +130,7 @@ class Model:
     def _states(self, x, name="x"):
         try:
             x = np.ascontiguousarray(x, dtype=np.float64)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise StcError(f"{name}: expected numbers, shape ({self.n_points}, 6)") from None
         if x.shape == (6,) and self.n_points == 1:
             x = x.reshape(1, 6)
@@ -146,6 +149,7 @@ class Model:
 
     def deriv(self, x, u, t=0.0):
         """dx/dt (n_points, 6) of Eqs. 19-22 at states x (n_points, 6) and inputs u (Inputs)."""
+        t = _time(t, "t")
         x = self._states(x)
         dxdt = np.empty_like(x)
         status = lib.StC_CalcContStateDeriv(float(t), self._inputs(u), self._p,
@@ -157,6 +161,7 @@ class Model:
 
     def output(self, x, u, t=0.0):
         """Loads at P (Eq. 23) and T (Eq. 24) and the inerter force: an ``Outputs``."""
+        t = _time(t, "t")
         x = self._states(x)
         y = np.zeros(self.n_points, dtype=dtype("OutputType"))
         status = lib.StC_CalcOutput(float(t), self._inputs(u), self._p,
@@ -183,6 +188,13 @@ class Model:
         that never corrects need not count.  ``self.other`` holds the step counter and the ABM4
         derivative history; a failed call leaves x and ``self.other`` unchanged.
         """
+        t, dt, interp_order = _time(t, "t"), _time(dt, "dt"), _whole(interp_order, "interp_order")
+        if not isinstance(u_levels, (list, tuple)):
+            raise StcError(f"u_levels: expected a list of 2 or 3 one-level Inputs, got {type(u_levels).__name__}")
+        try:
+            u_times = np.ascontiguousarray(u_times, dtype=np.float64).ravel()
+        except (TypeError, ValueError, OverflowError):
+            raise StcError(f"u_times: expected {len(u_levels)} times (s), got {shown(u_times)}") from None
         x = np.asarray(x)
         if x.dtype != np.float64 or not x.flags.c_contiguous or x.shape != (self.n_points, 6):
             raise StcError(f"x: expected a C-contiguous float64 array ({self.n_points}, 6) to update "
@@ -195,7 +207,7 @@ class Model:
             raise StcError(f"u_times: {len(times)} times for {len(u_levels)} input levels")
         if n is None:
             n = int(self.other[0]["n_step"]) + 1 if self.other[0]["n_hist"] else 0
-        n = _whole(n, "n")
+        n = checks.whole("n", n, lo=-math.inf, hi=math.inf)
         if not -2 ** 31 <= n < 2 ** 31:
             raise StcError(f"n = {n}: the step counter is a C int")
         status = lib.StC_UpdateStates(float(t), n, float(dt),
@@ -241,10 +253,11 @@ class Model:
 
         Returns a ``SimResult``: t, x and the outputs of ``output`` with a leading record axis.
         """
+        samples_per_step, every = _whole(samples_per_step, "samples_per_step"), _whole(every, "every")
+        interp_order = _whole(interp_order, "interp_order")
         try:
             t = np.ascontiguousarray(t, dtype=np.float64)
-            samples_per_step, every = _whole(samples_per_step, "samples_per_step"), _whole(every, "every")
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise StcError("t: expected an array of sample times (s)") from None
         if t.ndim != 1 or len(t) < 2:
             raise StcError(f"t: expected at least two sample times, got shape {t.shape}")
@@ -313,24 +326,24 @@ def _array(v, shape, name):
     """A finite float array of the given shape, or StcError naming the argument."""
     try:
         a = np.asarray(v, dtype=np.float64).reshape(shape)
-    except (TypeError, ValueError):
-        raise StcError(f"{name}: expected finite numbers of shape {shape}, got {v!r}") from None
+    except (TypeError, ValueError, OverflowError):
+        raise StcError(f"{name}: expected finite numbers of shape {shape}, got {shown(v)}") from None
     if not np.all(np.isfinite(a)):
-        raise StcError(f"{name}: expected finite numbers, got {v!r}")
+        raise StcError(f"{name}: expected finite numbers, got {shown(v)}")
     return a
 
 
 def _whole(v, name):
-    try:
-        if isinstance(v, bool) or float(v) != int(float(v)):
-            raise ValueError
-        return int(float(v))
-    except (TypeError, ValueError, OverflowError):
-        raise StcError(f"{name}: expected a whole number, got {v!r}") from None
+    """A whole number that fits the C int it is passed as (StcError otherwise, never wrapped)."""
+    return checks.whole(name, v)
+
+
+def _time(v, name):
+    return checks.real(name, v)
 
 
 def _method(method):
     try:
-        return METHODS[str(method).lower()]
-    except KeyError:
-        raise StcError(f"method {method!r}; expected 'rk4' or 'abm4'") from None
+        return METHODS[method.lower()]
+    except (KeyError, AttributeError):
+        raise StcError(f"method {shown(method)}; expected 'rk4' or 'abm4'") from None
