@@ -56,6 +56,7 @@ bench: lib
 	$(CC) -O2 -std=c11 $(INC) tests/c/bench_core.c $(CSRC) -lm -o $(BUILD)/bench_core && $(BUILD)/bench_core
 	$(PYTHON) tests/bench_simulate.py
 	$(PYTHON) tests/bench_run.py
+	$(PYTHON) tests/bench_threads.py
 
 clean:
 	rm -rf build stc_tmdi/_core*.so stc_tmdi/_core.c stc_tmdi/_core.o *.egg-info

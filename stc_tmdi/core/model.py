@@ -3,7 +3,14 @@
 Per-step calls mirror OpenFAST's framework routines; ``simulate`` runs a whole prescribed history
 in C.  All arrays are numpy float64 and go to C without copies when they already have the C
 layout (C-contiguous, float64).
+
+Threads: the C calls release the GIL, so every call gets its own work arrays (misc, the message
+buffer, simulate's ABM4 history) and one Model may serve any number of threads, in parallel.  The
+one piece shared on purpose, the ABM4 history of ``update_states`` and ``resume``, is read and
+written under a lock.
 """
+
+import threading
 
 import numpy as np
 
@@ -89,7 +96,8 @@ class Model:
         self.p = np.zeros(1, dtype=dtype("ParameterType"))
         self.x0 = np.zeros((n_points, 6))
         self.other = np.zeros(n_points, dtype=dtype("OtherStateType"))
-        self.misc = np.zeros(n_points, dtype=dtype("MiscVarType"))
+        self.misc, _ = self._scratch()
+        self._history = threading.Lock()  # guards self.other (the ABM4 history)
         initout = np.zeros(1, dtype=dtype("InitOutputType"))
         msg = ffi.new("char[]", core.MSG_LEN)
         status = lib.StC_Init(core.ptr("StC_InputFile *", inp), core.ptr("StC_InitInputType *", init),
@@ -101,7 +109,11 @@ class Model:
         self.num_nodes = int(initout[0]["NumNodes"])
         self.ref_pos_p = initout[0]["RefPosP"][:n_points].copy()
         self.ref_pos_t = initout[0]["RefPosT"][:n_points].copy() if self.num_nodes == 2 else None
-        self._msg = msg
+
+    def _scratch(self):
+        """Work arrays of one call: misc (n_points) and a message buffer.  Per call, never shared,
+        because the C call runs without the GIL (see the module's docstring)."""
+        return np.zeros(self.n_points, dtype=dtype("MiscVarType")), ffi.new("char[]", core.MSG_LEN)
 
     @property
     def _p(self):
@@ -147,22 +159,26 @@ class Model:
         """dx/dt (n_points, 6) of Eqs. 19-22 at states x (n_points, 6) and inputs u (Inputs)."""
         x = self._states(x)
         dxdt = np.empty_like(x)
+        misc, msg = self._scratch()
         status = lib.StC_CalcContStateDeriv(float(t), self._inputs(u), self._p,
                                             core.ptr("StC_ContinuousStateType *", x),
-                                            core.ptr("StC_MiscVarType *", self.misc),
-                                            core.ptr("StC_ContinuousStateType *", dxdt), self._msg)
-        core.check(status, self._msg)
+                                            core.ptr("StC_MiscVarType *", misc),
+                                            core.ptr("StC_ContinuousStateType *", dxdt), msg)
+        core.check(status, msg)
+        self.misc = misc  # the terms of the last call, for inspection
         return dxdt
 
     def output(self, x, u, t=0.0):
         """Loads at P (Eq. 23) and T (Eq. 24) and the inerter force: an ``Outputs``."""
         x = self._states(x)
         y = np.zeros(self.n_points, dtype=dtype("OutputType"))
+        misc, msg = self._scratch()
         status = lib.StC_CalcOutput(float(t), self._inputs(u), self._p,
                                     core.ptr("StC_ContinuousStateType *", x),
-                                    core.ptr("StC_MiscVarType *", self.misc),
-                                    core.ptr("StC_OutputType *", y), self._msg)
-        core.check(status, self._msg)
+                                    core.ptr("StC_MiscVarType *", misc),
+                                    core.ptr("StC_OutputType *", y), msg)
+        core.check(status, msg)
+        self.misc = misc
         return Outputs(y)
 
     def update_states(self, t, dt, x, u_levels, u_times, method="rk4", interp_order=1):
@@ -183,13 +199,16 @@ class Model:
         times = np.ascontiguousarray(u_times, dtype=np.float64)
         if len(times) != len(u_levels):
             raise StcError(f"u_times: {len(times)} times for {len(u_levels)} input levels")
-        status = lib.StC_UpdateStates(float(t), float(dt), core.ptr("StC_InputType *", levels),
-                                      core.ptr("double *", times), len(u_levels), int(interp_order),
-                                      _method(method), self._p,
-                                      core.ptr("StC_ContinuousStateType *", x),
-                                      core.ptr("StC_OtherStateType *", self.other),
-                                      core.ptr("StC_MiscVarType *", self.misc), self._msg)
-        core.check(status, self._msg)
+        misc, msg = self._scratch()
+        with self._history:  # ABM4 pushes into the model's one history; RK4 leaves it alone
+            status = lib.StC_UpdateStates(float(t), float(dt), core.ptr("StC_InputType *", levels),
+                                          core.ptr("double *", times), len(u_levels),
+                                          int(interp_order), _method(method), self._p,
+                                          core.ptr("StC_ContinuousStateType *", x),
+                                          core.ptr("StC_OtherStateType *", self.other),
+                                          core.ptr("StC_MiscVarType *", misc), msg)
+        core.check(status, msg)
+        self.misc = misc
         return x
 
     def _level(self, u):
@@ -198,7 +217,8 @@ class Model:
 
     def reset_history(self):
         """Forget the ABM4 derivative history (after a change of step)."""
-        self.other[:] = 0
+        with self._history:
+            self.other[:] = 0
 
     # -- a whole history ----------------------------------------------------------------------
     def simulate(self, t, u, x0=None, method="rk4", interp_order=1, every=1, samples_per_step=1,
@@ -265,8 +285,9 @@ class Model:
         if x0 is not None:
             x0 = self._states(x0, "x0")
             x0p = core.ptr("StC_ContinuousStateType *", x0)
-        if not resume:
-            self.other[:] = 0
+        with self._history:  # this call's own history: a copy to resume, else a fresh start
+            other = self.other.copy() if resume else np.zeros_like(self.other)
+        misc, msg = self._scratch()
         t_out = np.empty(n_keep)
         x_out = np.empty((n_keep, self.n_points, 6))
         x_last = np.empty((self.n_points, 6))
@@ -276,9 +297,11 @@ class Model:
                                   core.ptr("StC_ContinuousStateType *", x_out),
                                   core.ptr("StC_OutputType *", y_out),
                                   core.ptr("StC_ContinuousStateType *", x_last),
-                                  core.ptr("StC_OtherStateType *", self.other),
-                                  core.ptr("StC_MiscVarType *", self.misc), self._msg)
-        core.check(status, self._msg, "simulate: ")
+                                  core.ptr("StC_OtherStateType *", other),
+                                  core.ptr("StC_MiscVarType *", misc), msg)
+        core.check(status, msg, "simulate: ")
+        with self._history:
+            self.other = other  # the history the next call with resume=True continues
         res = SimResult(y_out, t=t_out, x=x_out)
         res.x_last = x_last
         return res
