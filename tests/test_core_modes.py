@@ -726,7 +726,7 @@ def test_external_force_is_the_command_at_p_in_global_coordinates(cmode):
     for i in range(n):
         np.testing.assert_allclose(y.force_p_local[i], u.orient_p[i] @ u.cmd_force[i], rtol=1e-14)
     u.cmd_moment[1, 2] = np.nan
-    with pytest.raises(st.StcError, match="mesh point 2: controller commands is not finite"):
+    with pytest.raises(st.StcError, match="mesh point 2: CmdMoment is not finite"):
         model.output(x, u)
 
 

@@ -1,5 +1,6 @@
-/* Which input or state of a mesh point is not finite, by registry field name (stc_fields.h), so
- * an error message can point at it.  Only on the error path. */
+/* Finiteness checks by registry field (the X-macro tables of stc_fields.h), so that every message
+ * names the field: "P Orientation", "state StC_x 3", "parameter K 2".  A plain isfinite loop: a
+ * few dozen numbers per call, next to hundreds of operations in a derivative. */
 #include <stddef.h>
 
 #include "stc_diagnose.h"
@@ -14,40 +15,128 @@ typedef struct {
 #define NODE_FIELD(name, rows, cols) {offsetof(StC_NodeMotionType, name), rows, cols, #name},
 static const field_t node_fields[] = {STC_NODEMOTIONTYPE_REALS(NODE_FIELD)};
 #undef NODE_FIELD
-#define N_NODE_FIELDS ((int)(sizeof node_fields / sizeof node_fields[0]))
-
 #define COMMAND(name, rows, cols) {offsetof(StC_InputType, name), rows, cols, #name},
 static const field_t commands[] = {STC_INPUTTYPE_REALS(COMMAND)};
 #undef COMMAND
+#define PARAM(name, rows, cols) {offsetof(StC_ParameterType, name), rows, cols, #name},
+static const field_t params[] = {STC_PARAMETERTYPE_REALS(PARAM)};
+#undef PARAM
+#define STATE(name, rows, cols) {offsetof(StC_ContinuousStateType, name), rows, cols, #name},
+static const field_t states[] = {STC_CONTINUOUSSTATETYPE_REALS(STATE)};
+#undef STATE
+#define HISTORY(name, rows, cols) {offsetof(StC_OtherStateType, name), rows, cols, #name},
+static const field_t history[] = {STC_OTHERSTATETYPE_REALS(HISTORY)};
+#undef HISTORY
+#define COUNT(table) ((int)(sizeof table / sizeof table[0]))
 
-static int row_finite(const void *base, const field_t *f, int row)
+/* Index of the first non-finite of the first `rows` rows of field f in base, or -1. */
+static int first_bad(const void *base, const field_t *f, int rows)
 {
-    const double *v = (const double *)((const char *)base + f->offset) + (size_t)row * f->cols;
-    for (int k = 0; k < f->cols; ++k) if (!isfinite(v[k])) return 0;
-    return 1;
+    const double *v = (const double *)((const char *)base + f->offset);
+    for (int k = 0; k < rows * f->cols; ++k)
+        if (!isfinite(v[k])) return k;
+    return -1;
 }
 
-const char *stc_first_bad(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
-                          char *buf, size_t size)
+/* "name", "name 3" (a vector's component) or "name 2 5" (a matrix's row and column), 1-based. */
+static void component(const field_t *f, int k, char *buf, size_t size)
 {
-    for (int k = 0; k < 6; ++k) if (!isfinite(x[k])) return "state StC_x";
-#define NODE(name, type) &u->name,
-    const StC_NodeMotionType *nodes[] = {STC_INPUTTYPE_STRUCTS(NODE)};
+    if (f->rows * f->cols == 1) snprintf(buf, size, "%s", f->name);
+    else if (f->cols == 1 || f->rows == 1) snprintf(buf, size, "%s %d", f->name, k + 1);
+    else snprintf(buf, size, "%s %d %d", f->name, k / f->cols + 1, k % f->cols + 1);
+}
+
+static int bad_point(char *msg, const char *who, const char *label, int index, double t, int i,
+                     const char *what, const char *name)
+{
+    char where[64];
+    if (!label) snprintf(where, sizeof where, "t = %g s", t);
+    else if (index < 0) snprintf(where, sizeof where, "%s (t = %g s)", label, t);
+    else snprintf(where, sizeof where, "%s %d (t = %g s)", label, index, t);
+    return stc_fail(msg, STC_SEVERE, "%s: %s, mesh point %d: %s%s is not finite", who, where, i + 1,
+                    what, name);
+}
+
+int stc_check_params(const StC_ParameterType *p, const char *who, char *msg)
+{
+    char name[64];
+    for (int f = 0; f < COUNT(params); ++f) {
+        const int k = first_bad(p, &params[f], params[f].rows);
+        if (k >= 0) {
+            component(&params[f], k, name, sizeof name);
+            return stc_fail(msg, STC_SEVERE, "%s: parameter %s is not finite (changed after StC_Init?)",
+                            who, name);
+        }
+    }
+    /* the spring table is read through a pointer: the registry's tables do not list it */
+    if (p->Use_F_TBL && p->F_TBL)
+        for (int k = 0; k < 6 * p->NKInpSt; ++k)
+            if (!isfinite(p->F_TBL[k]))
+                return stc_fail(msg, STC_SEVERE, "%s: parameter F_TBL row %d column %d is not finite "
+                                "(changed after StC_Init?)", who, k / 6 + 1, k % 6 + 1);
+    return STC_OK;
+}
+
+/* The rule of stc_diagnose.h: mode 0 reads no input, but node P is always there to check. */
+static int reads_commands(const StC_ParameterType *p)
+{
+    return p->StC_CMODE == STC_CMODE_ACTIVE_EXTERN || p->StC_CMODE == STC_CMODE_ACTIVE_DLL ||
+           p->StC_DOF_MODE == STC_DOF_MODE_FORCE_DLL;
+}
+
+int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const char *who,
+                     const char *label, int index, double t, char *msg)
+{
+#define NODE(name, type) &u[i].name,
+#define NODE_NAME(name, type) #name " ",
+    static const char *const node_names[] = {STC_INPUTTYPE_STRUCTS(NODE_NAME)};
+    for (int i = 0; i < p->NumMeshPts; ++i) {
+        const StC_NodeMotionType *nodes[] = {STC_INPUTTYPE_STRUCTS(NODE)};
+        /* nodes in registry order, P then T */
+        for (int nd = 0; nd < p->NumNodes; ++nd)
+            for (int f = 0; f < COUNT(node_fields); ++f)
+                if (first_bad(nodes[nd], &node_fields[f], node_fields[f].rows) >= 0)
+                    return bad_point(msg, who, label, index, t, i, node_names[nd], node_fields[f].name);
+        if (reads_commands(p))
+            for (int f = 0; f < COUNT(commands); ++f)
+                if (first_bad(&u[i], &commands[f], commands[f].rows) >= 0)
+                    return bad_point(msg, who, label, index, t, i, "", commands[f].name);
+    }
 #undef NODE
-#define NODE(name, type) #name,
-    static const char *const node_names[] = {STC_INPUTTYPE_STRUCTS(NODE)};
-#undef NODE
-    /* nodes in registry order, P then T; node T is read only for a TMDI (NumNodes 2).  Row by
-     * row, so the first bad component of any field names it. */
-    for (int nd = 0; nd < p->NumNodes; ++nd)
-        for (int j = 0; j < 3; ++j)
-            for (int f = 0; f < N_NODE_FIELDS; ++f)
-                if (j < node_fields[f].rows && !row_finite(nodes[nd], &node_fields[f], j)) {
-                    snprintf(buf, size, "%s %s", node_names[nd], node_fields[f].name);
-                    return buf;
-                }
-    for (size_t f = 0; f < sizeof commands / sizeof commands[0]; ++f)
-        for (int j = 0; j < commands[f].rows; ++j)
-            if (!row_finite(u, &commands[f], j)) return "controller commands";
-    return "an intermediate result (overflow)";
+#undef NODE_NAME
+    return STC_OK;
+}
+
+int stc_check_states(const StC_ParameterType *p, const StC_ContinuousStateType *x, const char *who,
+                     const char *label, int index, double t, char *msg)
+{
+    char name[64];
+    for (int i = 0; i < p->NumMeshPts; ++i)
+        for (int f = 0; f < COUNT(states); ++f) {
+            const int k = first_bad(&x[i], &states[f], states[f].rows);
+            if (k >= 0) {
+                component(&states[f], k, name, sizeof name);
+                return bad_point(msg, who, label, index, t, i, "state ", name);
+            }
+        }
+    return STC_OK;
+}
+
+int stc_check_history(const StC_ParameterType *p, const StC_OtherStateType *other, const char *who,
+                      char *msg)
+{
+    char name[64];
+    for (int i = 0; i < p->NumMeshPts; ++i) {
+        /* the step pushes a new level and drops the oldest: it reads n_hist levels, at most 3 */
+        const int n = other[i].n_hist < 0 ? 0 : other[i].n_hist > 3 ? 3 : other[i].n_hist;
+        for (int f = 0; f < COUNT(history); ++f) {
+            const int k = first_bad(&other[i], &history[f], n);
+            if (k >= 0) {
+                component(&history[f], k, name, sizeof name);
+                return stc_fail(msg, STC_SEVERE, "%s: mesh point %d: other state %s is not finite",
+                                who, i + 1, name);
+            }
+        }
+    }
+    return STC_OK;
 }

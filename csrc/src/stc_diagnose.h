@@ -1,11 +1,30 @@
-/* Names the first non-finite input or state of a mesh point, for error messages (slow path). */
+/* Finiteness of everything a computation reads (parameters, inputs, states, the ABM4 history),
+ * checked at the public entry points before anything is computed, so a NaN or an Inf is an error
+ * naming its field whatever branch it would have taken (a comparison with NaN is just false). */
 #ifndef STC_DIAGNOSE_H
 #define STC_DIAGNOSE_H
 
 #include "stc_internal.h"
 
-/* Returns a name like "P TranslationAcc" (written into buf of `size` bytes) or a fixed text. */
-const char *stc_first_bad(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
-                          char *buf, size_t size);
+/* Each returns STC_OK, or STC_SEVERE with "<who>: <where>, mesh point i: <field> is not finite"
+ * in msg.  <where> is "t = ... s", or "<label> <index> (t = ... s)" for a label (index < 0: none),
+ * so a caller can say "input level 2" or "sample 17". */
+
+/* The parameter struct's numbers (stc_fields.h) and the spring table: "parameter K 2". */
+int stc_check_params(const StC_ParameterType *p, const char *who, char *msg);
+
+/* The inputs of p->NumMeshPts points that p's mode reads: node P always; node T with an inerter
+ * (p->NumNodes 2); the commands under active control or in DOF mode 7.  "P Orientation". */
+int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const char *who,
+                     const char *label, int index, double t, char *msg);
+
+/* All six states of every point, used or not (a locked axis' state is still an output): "state
+ * StC_x 3". */
+int stc_check_states(const StC_ParameterType *p, const StC_ContinuousStateType *x, const char *who,
+                     const char *label, int index, double t, char *msg);
+
+/* The ABM4 derivative levels the next step reads: "other state xdot_hist 1 4". */
+int stc_check_history(const StC_ParameterType *p, const StC_OtherStateType *other, const char *who,
+                      char *msg);
 
 #endif

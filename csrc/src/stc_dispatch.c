@@ -2,6 +2,7 @@
  * the loop over mesh points, and the choice of the DOF mode's equations (stc_modes.h). */
 #include "stc_diagnose.h"
 #include "stc_dispatch.h"
+#include "stc_fields.h"
 #include "stc_modes.h"
 
 int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
@@ -51,48 +52,58 @@ static int output_point(double t, int i, const StC_ParameterType *p, const StC_I
     }
 }
 
-static int check_args(const StC_ParameterType *p, const void *u, const void *x, const void *m,
-                      const void *out, const char *who, char *msg)
+static int check_args(double t, const StC_ParameterType *p, const void *u, const void *x,
+                      const void *m, const void *out, const char *who, char *msg)
 {
     if (!p || !u || !x || !m || !out)
         return stc_fail(msg, STC_FATAL, "%s: parameters, inputs, states, misc and result are required", who);
     if (p->NumMeshPts < 1 || p->NumMeshPts > STC_MAX_POINTS)
         return stc_fail(msg, STC_FATAL, "%s: parameters not initialised (NumMeshPts = %d)", who,
                         p->NumMeshPts);
-    return STC_OK;
+    if (!isfinite(t)) return stc_fail(msg, STC_SEVERE, "%s: time t = %g s is not finite", who, t);
+    return stc_check_params(p, who, msg);
 }
 
-/* The error of mesh point i: which input or state is not finite. */
-static int not_finite(const char *who, double t, int i, const StC_ParameterType *p,
-                      const StC_InputType *u, const double x[6], char *msg)
+/* Everything the equations read is checked first (stc_diagnose.h), so a result that is still not
+ * finite comes from an overflow inside them. */
+static int overflow(const char *who, double t, int i, char *msg)
 {
-    char name[96];
-    return stc_fail(msg, STC_SEVERE, "%s: t = %g s, mesh point %d: %s is not finite", who, t, i + 1,
-                    stc_first_bad(p, u, x, name, sizeof name));
+    return stc_fail(msg, STC_SEVERE, "%s: t = %g s, mesh point %d: the result is not finite (an "
+                    "intermediate result overflowed)", who, t, i + 1);
 }
 
 int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_ParameterType *p,
                            const StC_ContinuousStateType *x, StC_MiscVarType *m,
                            StC_ContinuousStateType *dxdt, char *msg)
 {
-    int status = check_args(p, u, x, m, dxdt, "StC_CalcContStateDeriv", msg);
+    static const char who[] = "StC_CalcContStateDeriv";
+    int status = check_args(t, p, u, x, m, dxdt, who, msg);
+    if (status == STC_OK) status = stc_check_inputs(p, u, who, NULL, -1, t, msg);
+    if (status == STC_OK) status = stc_check_states(p, x, who, NULL, -1, t, msg);
     if (status != STC_OK) return status;
     for (int i = 0; i < p->NumMeshPts; ++i)
         if (stc_deriv_point(p, &u[i], x[i].StC_x, &m[i], dxdt[i].StC_x) != STC_OK)
-            return not_finite("StC_CalcContStateDeriv", t, i, p, &u[i], x[i].StC_x, msg);
+            return overflow(who, t, i, msg);
     stc_clear(msg);
     return STC_OK;
 }
+
+_Static_assert(sizeof(StC_OutputType) == STC_OUTPUTTYPE_N_DOUBLES * sizeof(double),
+               "StC_OutputType is its registry's doubles, without padding");
 
 int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
                    const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
                    char *msg)
 {
-    int status = check_args(p, u, x, m, y, "StC_CalcOutput", msg);
+    static const char who[] = "StC_CalcOutput";
+    int status = check_args(t, p, u, x, m, y, who, msg);
+    if (status == STC_OK) status = stc_check_inputs(p, u, who, NULL, -1, t, msg);
+    if (status == STC_OK) status = stc_check_states(p, x, who, NULL, -1, t, msg);
     if (status != STC_OK) return status;
     for (int i = 0; i < p->NumMeshPts; ++i)
-        if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK)
-            return not_finite("StC_CalcOutput", t, i, p, &u[i], x[i].StC_x, msg);
+        if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK ||
+            !stc_finite_sum((const double *)&y[i], STC_OUTPUTTYPE_N_DOUBLES))  /* every output */
+            return overflow(who, t, i, msg);
     stc_clear(msg);
     return STC_OK;
 }

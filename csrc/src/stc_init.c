@@ -10,14 +10,14 @@
 /* The prescribed force series of StC_DOF_MODE 6 (OpenFAST reads them in StC_Init from
  * PrescribedForcesFile, one per mesh point, or takes PassedPrescribeFrcData from the init input;
  * here the caller passes the rows, NumPrescribed per mesh point, one point after another). */
-static int check_prescribed(const StC_InitInputType *init, int n, char *msg)
+int stc_check_prescribed(const double *series, const int *counts, int n, char *msg)
 {
-    if (!init->PrescribedForces)
+    if (!series)
         return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: StC_DOF_MODE 6 (prescribed force) needs "
                         "the time series of every mesh point (init input PrescribedForces, NumPrescribed)");
-    const double *row = init->PrescribedForces;
+    const double *row = series;
     for (int i = 0; i < n; ++i) {
-        const int rows = init->NumPrescribed[i];
+        const int rows = counts[i];
         if (rows < 1)
             return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: mesh point %d: %d rows; expected at "
                             "least one row of time, FX, FY, FZ, MX, MY, MZ", i + 1, rows);
@@ -59,7 +59,7 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
         }
     const int dm = inp->StC_DOF_MODE;
     if (dm == STC_DOF_MODE_PRESCRIBED) {
-        int s = check_prescribed(init, n, msg);
+        int s = stc_check_prescribed(init->PrescribedForces, init->NumPrescribed, n, msg);
         if (s != STC_OK) return s;
     }
 

@@ -1,6 +1,7 @@
 /* StC_UpdateStates: one step of classical RK4 or ABM4, with the inputs interpolated between the
  * glue code's input time levels (OpenFAST's StC_RK4 / StC_ABM4; the interpolation in
  * stc_interp.c). */
+#include "stc_diagnose.h"
 #include "stc_dispatch.h"
 #include "stc_fields.h"
 #include "stc_integrate.h"
@@ -47,7 +48,7 @@ static int eval(const step_ctx *c, double tau, const StC_InputType *ui, const do
     int bad = deriv_all(c->p, ui, x, c->m, f);
     if (bad)
         return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: t = %g s, mesh point %d: the derivative is "
-                        "not finite (NaN or Inf in the inputs or states)", tau, bad);
+                        "not finite (the states overflowed: is the step too large?)", tau, bad);
     return STC_OK;
 }
 
@@ -141,6 +142,14 @@ int StC_UpdateStates(double t, double dt, const StC_InputType *u, const double *
                         method, STC_METHOD_RK4, STC_METHOD_ABM4);
     if (method == STC_METHOD_ABM4 && !other)
         return stc_fail(msg, STC_FATAL, "StC_UpdateStates: ABM4 needs the other states");
+    /* every number the step reads is finite (stc_diagnose.h): the levels, the states, the history */
+    static const char who[] = "StC_UpdateStates";
+    int s = stc_check_params(p, who, msg);
+    for (int k = 0; k < interp_order + 1 && s == STC_OK; ++k)
+        s = stc_check_inputs(p, &u[k * p->NumMeshPts], who, "input level", k + 1, u_times[k], msg);
+    if (s == STC_OK) s = stc_check_states(p, x, who, NULL, -1, t, msg);
+    if (s == STC_OK && method == STC_METHOD_ABM4) s = stc_check_history(p, other, who, msg);
+    if (s != STC_OK) return s;
 
     return stc_step(t, dt, u, u_times, interp_order, method, p, x, other, m, msg);
 }

@@ -1,7 +1,9 @@
 /* StC_Simulate: a whole prescribed-motion history in C, through the same per-step routines a glue
  * code calls (StC_UpdateStates, StC_CalcOutput), writing only the kept records. */
+#include "stc_diagnose.h"
 #include "stc_fields.h"
 #include "stc_integrate.h"
+#include "stc_validate.h"
 
 /* n doubles of sample `at` of a series field into dst; NULL means zeros, or the identity for an
  * orientation (n = 9). */
@@ -69,6 +71,16 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
         return stc_fail(msg, STC_SEVERE, "StC_Simulate: method %d; expected %d (RK4) or %d (ABM4)",
                         method, STC_METHOD_RK4, STC_METHOD_ABM4);
 
+    /* every number the run reads is finite (stc_diagnose.h): the parameters and their tables,
+     * x0, the history it continues, and each input sample as it is taken (below) */
+    static const char who[] = "StC_Simulate";
+    int status = stc_check_params(p, who, msg);
+    if (status == STC_OK && p->StC_DOF_MODE == STC_DOF_MODE_PRESCRIBED)
+        status = stc_check_prescribed(p->PrescribedForces, p->NumPrescribed, np, msg);
+    if (status == STC_OK && x0) status = stc_check_states(p, x0, who, "x0", -1, u->t0, msg);
+    if (status == STC_OK && method == STC_METHOD_ABM4) status = stc_check_history(p, other, who, msg);
+    if (status != STC_OK) return status;
+
     StC_ContinuousStateType x[STC_MAX_POINTS];
     for (int i = 0; i < np; ++i) {
         if (x0) memcpy(x[i].StC_x, x0[i].StC_x, sizeof x[i].StC_x);
@@ -107,6 +119,8 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
                 if (have != l) memcpy(&lev[l * np], &lev[have * np], np * sizeof lev[0]);
             } else {
                 StC_SeriesSample(u, np, want, &lev[l * np]);
+                int s = stc_check_inputs(p, &lev[l * np], who, "sample", want, u->t0 + want * u->dt, msg);
+                if (s != STC_OK) return s;
             }
             lev_t[l] = u->t0 + want * u->dt;
         }

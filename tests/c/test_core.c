@@ -269,6 +269,45 @@ int main(void)
               "TLCD without lengths");
     }
 
+    /* non-finite numbers reach no computation (stc_diagnose.c): a series sample, the prescribed
+     * series changed after StC_Init, an Inf orientation in mode 7 (once returned as loads) */
+    {
+        tmdi_deck(&in);
+        init_input(&init, 1);
+        CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_OK, msg);
+        static double acc[11 * 3];
+        acc[3 * 6 + 1] = NAN;
+        memset(&s, 0, sizeof s);
+        s.n_times = 11;
+        s.dt = 0.01;
+        s.acc_p = acc;
+        memset(other, 0, sizeof other);
+        CHECK(StC_Simulate(&p, &s, NULL, STC_METHOD_RK4, 1, 1, 1, t_out, x_out, y_out, NULL, other, m,
+                           msg) == STC_SEVERE && strstr(msg, "sample 6 (t = 0.06 s), mesh point 1: P "
+                                                        "TranslationAcc is not finite"), msg);
+        static double rows[2 * 7] = {0.0, 1, 2, 3, 4, 5, 6, 1.0, 1, 2, 3, 4, 5, 6};
+        memset(&in, 0, sizeof in);
+        strcpy(in.StC_Z_PreLdC, "none");
+        in.StC_DOF_MODE = STC_DOF_MODE_PRESCRIBED;
+        in.PrescribedForcesCoordSys = 1;
+        init.NumPrescribed[0] = 2;
+        init.PrescribedForces = rows;
+        CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_OK, msg);
+        rows[7 + 3] = INFINITY;  /* the caller's series, kept by pointer */
+        s.acc_p = NULL;
+        CHECK(StC_Simulate(&p, &s, NULL, STC_METHOD_RK4, 1, 1, 1, t_out, x_out, y_out, NULL, other, m,
+                           msg) == STC_SEVERE && strstr(msg, "row 2, column 4 is not finite"), msg);
+        in.StC_DOF_MODE = STC_DOF_MODE_FORCE_DLL;
+        in.StC_CMODE = STC_CMODE_ACTIVE_EXTERN;
+        CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_OK, msg);
+        identity_inputs(u, 1);
+        u[0].CmdForce[0] = 1.0;
+        u[0].P.Orientation[0][1] = INFINITY;
+        StC_OutputType y1;
+        CHECK(StC_CalcOutput(0.0, u, &p, x, m, &y1, msg) == STC_SEVERE &&
+              strstr(msg, "P Orientation is not finite"), "Inf orientation in mode 7");
+    }
+
     printf("C core tests: %d passed, %d failed\n", passed, failed);
     return failed ? 1 : 0;
 }
