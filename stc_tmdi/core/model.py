@@ -11,6 +11,7 @@ written under a lock.
 """
 
 import threading
+import warnings
 
 import numpy as np
 
@@ -18,8 +19,9 @@ from . import binding as core
 from .._core import ffi, lib
 from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
-from ..errors import StcError
+from ..errors import StcError, StcWarning
 from .inputs import Inputs
+from .stability import stability_note
 from .structs import MAX_POINTS, dtype
 
 METHODS = {"rk4": lib.STC_METHOD_RK4, "abm4": lib.STC_METHOD_ABM4}
@@ -242,6 +244,9 @@ class Model:
             Continue the ABM4 history of the previous call (a run in chunks: pass the previous
             result's ``x_last`` as x0 and t starting at its last time); False starts afresh.
 
+        A run that starts afresh warns (``StcWarning``) when the step is past the method's
+        stability limit on the deck's own modes (``stc_tmdi.core.stability``).
+
         Returns a ``SimResult``: t, x and the outputs of ``output`` with a leading record axis.
         """
         try:
@@ -281,6 +286,11 @@ class Model:
         series.dt = float(dt)
         for name, arr in arrays.items():
             setattr(series, name, core.ptr("double *", arr))
+        code = _method(method)
+        if not resume:  # once per run: a run in chunks continues with resume=True
+            note = stability_note(self, dt * samples_per_step, method)
+            if note:
+                warnings.warn(note, StcWarning, stacklevel=2)
         x0p = ffi.NULL
         if x0 is not None:
             x0 = self._states(x0, "x0")
@@ -292,7 +302,7 @@ class Model:
         x_out = np.empty((n_keep, self.n_points, 6))
         x_last = np.empty((self.n_points, 6))
         y_out = np.zeros((n_keep, self.n_points), dtype=dtype("OutputType"))
-        status = lib.StC_Simulate(self._p, series, x0p, _method(method), int(interp_order),
+        status = lib.StC_Simulate(self._p, series, x0p, code, int(interp_order),
                                   int(samples_per_step), every, core.ptr("double *", t_out),
                                   core.ptr("StC_ContinuousStateType *", x_out),
                                   core.ptr("StC_OutputType *", y_out),

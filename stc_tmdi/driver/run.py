@@ -8,16 +8,16 @@ asks for it, an echo (``<root>.ech``).
 import os
 import sys
 import time
-import warnings
 
 import numpy as np
 
 from .channels import PREFIX, channel_data, channel_table
 from ..constants import GRAVITY
 from ..io.deck import read_deck
-from ..errors import StcError, StcWarning
+from ..errors import StcError
 from ..core.inputs import Inputs
 from ..core.model import Model, SimResult
+from ..core.stability import stability_note
 from ..io.motion import read_motion
 from ..signals.spec import generate_motion
 from ..io.outfile import OutWriter
@@ -27,7 +27,6 @@ CHUNK_STEPS = 20000  # about 20 ms of C per chunk: the granularity of progress a
 GENERATORS = ("harmonic:", "spectrum:")
 DEFAULT_DT = 5e-4          # a generator's step without --dt (s)
 MAX_SAMPLES = 20_000_000   # a generated history of P and T takes 144 bytes a sample
-RK4_LIMIT = 2.5            # omega dt beyond which RK4 is near its stability limit (2.83)
 
 
 class RunResult:
@@ -113,20 +112,6 @@ def check_not_inputs(outputs, inputs):
                 raise StcError(f"{out}: the output would overwrite the input {given}; choose another -o")
 
 
-def stability_note(model, dt):
-    """A warning text when RK4 at dt is near its stability limit on the stiffest axis, else ''."""
-    me = model.mass + model.inertance
-    k = np.where(model.dof, model.stiffness, 0.0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        w = np.where(me > 0, np.sqrt(np.abs(k) / np.where(me > 0, me, 1.0)), 0.0)
-    wdt = float(w.max() * dt) if w.size else 0.0
-    if wdt > RK4_LIMIT:
-        return (f"dt = {dt:g} s is large for this deck: omega dt = {wdt:.2f} on its stiffest axis "
-                f"(f = {w.max() / 2 / np.pi:.4g} Hz), beyond {RK4_LIMIT} RK4 is unstable; use "
-                f"dt < {RK4_LIMIT / w.max():.3g} s")
-    return ""
-
-
 def _head(u, n, start=0):
     part = Inputs(u.n_points, n_times=n)
     for name, arr in u.series_arrays().items():
@@ -210,9 +195,8 @@ def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, metho
     model = Model(deck, n_points=n_points, gravity=gravity)
     if len(t) < 2:
         raise StcError(f"--motion {motion}: {len(t)} sample(s); a run needs at least two")
-    unstable = stability_note(model, t[1] - t[0])
-    if unstable:
-        warnings.warn(unstable, StcWarning, stacklevel=2)
+    # simulate warns on the first chunk (RK4 and ABM4); the note also explains a failure
+    unstable = stability_note(model, t[1] - t[0], method)
 
     names, units = zip(*channel_table(component, instance, n_points, model.is_tmdi))
     n_steps = len(t) - 1
