@@ -11,7 +11,7 @@ CHDR := $(wildcard csrc/include/*.h csrc/src/*.h)
 INC := -Icsrc/include -Icsrc/src
 LIB := $(BUILD)/libstc_tmdi.so
 
-.PHONY: all lib python regen check-regen test test-c test-asan fortran bench clean setup
+.PHONY: all lib python regen check-regen test test-c test-asan test-valgrind fortran bench clean setup
 
 all: lib python
 
@@ -42,6 +42,13 @@ test-c: lib
 test-asan: | $(BUILD)
 	$(CC) -O1 -g -std=c11 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all \
 	    $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_asan && $(BUILD)/test_core_asan
+
+# The C test program under valgrind's memcheck: uninitialised reads and leaks (ASan sees neither
+# every uninitialised read nor a program built without it).
+test-valgrind: | $(BUILD)
+	$(CC) -O1 -g -std=c11 $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_vg && \
+	    valgrind -q --error-exitcode=1 --leak-check=full \
+	    $(BUILD)/test_core_vg
 
 fortran: lib
 	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_types.f90 -o $(BUILD)/stc_types.o

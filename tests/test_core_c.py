@@ -1,4 +1,5 @@
-"""The C test program (plain and under AddressSanitizer + UBSan) and the Fortran shim's program."""
+"""The C test program (plain, under AddressSanitizer + UBSan, under valgrind) and the Fortran shim's
+program."""
 import os
 import shutil
 import subprocess
@@ -21,6 +22,12 @@ def test_c_program():
 def test_c_program_under_address_and_undefined_sanitizers():
     out = make("test-asan")
     assert " 0 failed" in out and "runtime error" not in out
+
+
+@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is not installed (CI installs it)")
+def test_c_program_under_valgrind_memcheck():
+    """Uninitialised reads and leaks: valgrind exits 1 on any (make test-valgrind)."""
+    assert " 0 failed" in make("test-valgrind")
 
 
 @pytest.mark.skipif(shutil.which("gfortran") is None, reason="gfortran is not installed (CI installs it)")
