@@ -1,6 +1,7 @@
 /* Finiteness checks by registry field (the X-macro tables of stc_fields.h), so that every message
- * names the field: "P Orientation", "state StC_x 3", "parameter K 2".  A plain isfinite loop: a
- * few dozen numbers per call, next to hundreds of operations in a derivative. */
+ * names the field: "P Orientation", "state StC_x 3", "parameter K 2".  Each check first tests its
+ * numbers in bulk (stc_all_finite: a few nanoseconds, at every public entry point and every
+ * StC_Simulate sample) and looks for the field only when that fails. */
 #include <stddef.h>
 
 #include "stc_diagnose.h"
@@ -59,6 +60,12 @@ static int bad_point(char *msg, const char *who, const char *label, int index, d
 
 int stc_check_params(const StC_ParameterType *p, const char *who, char *msg)
 {
+    uint64_t bits = 0;
+#define BITS(name, rows, cols) bits |= stc_nonfinite_bits((const double *)&p->name, (rows) * (cols));
+    STC_PARAMETERTYPE_REALS(BITS)
+#undef BITS
+    if (p->Use_F_TBL && p->F_TBL) bits |= stc_nonfinite_bits(p->F_TBL, 6 * p->NKInpSt);
+    if (!(bits >> 63)) return STC_OK;
     char name[64];
     for (int f = 0; f < COUNT(params); ++f) {
         const int k = first_bad(p, &params[f], params[f].rows);
@@ -84,9 +91,30 @@ static int reads_commands(const StC_ParameterType *p)
            p->StC_DOF_MODE == STC_DOF_MODE_FORCE_DLL;
 }
 
+/* The input struct is node P, node T, then the commands, all doubles (stc_interp.c asserts the
+ * size), so each part is one run of doubles for the bulk test. */
+_Static_assert(offsetof(StC_InputType, T) == sizeof(StC_NodeMotionType) &&
+               offsetof(StC_InputType, CmdStiff) == 2 * sizeof(StC_NodeMotionType),
+               "StC_InputType is P, T, then the commands");
+enum { NODE_DOUBLES = STC_NODEMOTIONTYPE_N_DOUBLES,
+       COMMAND_DOUBLES = STC_INPUTTYPE_N_DOUBLES - 2 * STC_NODEMOTIONTYPE_N_DOUBLES };
+
+static int inputs_finite(const StC_ParameterType *p, const StC_InputType *u)
+{
+    uint64_t bits = 0;
+    const int commands = reads_commands(p);
+    for (int i = 0; i < p->NumMeshPts; ++i) {
+        const double *v = (const double *)&u[i];
+        bits |= stc_nonfinite_bits(v, p->NumNodes * NODE_DOUBLES);
+        if (commands) bits |= stc_nonfinite_bits(v + 2 * NODE_DOUBLES, COMMAND_DOUBLES);
+    }
+    return !(bits >> 63);
+}
+
 int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const char *who,
                      const char *label, int index, double t, char *msg)
 {
+    if (inputs_finite(p, u)) return STC_OK;
 #define NODE(name, type) &u[i].name,
 #define NODE_NAME(name, type) #name " ",
     static const char *const node_names[] = {STC_INPUTTYPE_STRUCTS(NODE_NAME)};
@@ -110,6 +138,8 @@ int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const c
 int stc_check_states(const StC_ParameterType *p, const StC_ContinuousStateType *x, const char *who,
                      const char *label, int index, double t, char *msg)
 {
+    if (stc_all_finite((const double *)x, p->NumMeshPts * STC_CONTINUOUSSTATETYPE_N_DOUBLES))
+        return STC_OK;
     char name[64];
     for (int i = 0; i < p->NumMeshPts; ++i)
         for (int f = 0; f < COUNT(states); ++f) {

@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -49,6 +50,28 @@ static inline int stc_finite_sum(const double *v, int n)
     double s = 0.0;
     for (int k = 0; k < n; ++k) s += v[k];
     return isfinite(s);
+}
+
+/* Bit 63 of the result is set when one of n numbers is NaN or Inf.  On the bits: a double is not
+ * finite exactly when its magnitude bits are at least those of Inf (0x7ff0...), and adding
+ * 0x0010... to them then carries into the sign bit.  An OR of those sums has no chain of
+ * comparisons or additions to wait for, and ORs of several arrays make one test (the checks of
+ * stc_diagnose.c run at every public entry point and every StC_Simulate sample). */
+static inline uint64_t stc_nonfinite_bits(const double *v, int n)
+{
+    uint64_t carry = 0;
+    for (int k = 0; k < n; ++k) {
+        uint64_t b;
+        memcpy(&b, &v[k], sizeof b);
+        carry |= (b & UINT64_C(0x7fffffffffffffff)) + UINT64_C(0x0010000000000000);
+    }
+    return carry;
+}
+
+/* 1 when every one of n numbers is finite. */
+static inline int stc_all_finite(const double *v, int n)
+{
+    return !(stc_nonfinite_bits(v, n) >> 63);
 }
 
 #endif
