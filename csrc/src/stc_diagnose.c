@@ -84,7 +84,7 @@ int stc_check_params(const StC_ParameterType *p, const char *who, char *msg)
     return STC_OK;
 }
 
-/* The rule of stc_diagnose.h: mode 0 reads no input, but node P is always there to check. */
+/* The commands enter only under active control (stc_gains) and in DOF mode 7 (stc_force.c). */
 static int reads_commands(const StC_ParameterType *p)
 {
     return p->StC_CMODE == STC_CMODE_ACTIVE_EXTERN || p->StC_CMODE == STC_CMODE_ACTIVE_DLL ||
