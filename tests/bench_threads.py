@@ -55,8 +55,8 @@ def threaded(jobs):
 def main():
     jobs = [case(0.18), case(0.9)]
     run(jobs[0])  # warm up
-    one = min(serial(jobs)[0] for _ in range(3))
-    two, out = min((threaded(jobs) for _ in range(3)), key=lambda r: r[0])
+    one = min(serial(jobs)[0] for _ in range(5))
+    two, out = min((threaded(jobs) for _ in range(5)), key=lambda r: r[0])
     same = all(np.array_equal(a.x, run(j).x) for a, j in zip(out, jobs))
     print(f"threads, two models of the tower TMDI, {T_END:g} s at dt = {DT:g} each (RK4, every 10th kept), "
           f"{os.cpu_count()} CPUs:")
