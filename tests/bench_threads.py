@@ -44,24 +44,27 @@ def threaded(jobs):
         out[k] = run(jobs[k])
 
     threads = [threading.Thread(target=work, args=(k,)) for k in range(len(jobs))]
-    t0 = time.perf_counter()
+    t0, cpu0 = time.perf_counter(), time.process_time()
     for th in threads:
         th.start()
     for th in threads:
         th.join()
-    return time.perf_counter() - t0, out
+    wall = time.perf_counter() - t0
+    return wall, out, (time.process_time() - cpu0) / wall
 
 
 def main():
     jobs = [case(0.18), case(0.9)]
     run(jobs[0])  # warm up
     one = min(serial(jobs)[0] for _ in range(5))
-    two, out = min((threaded(jobs) for _ in range(5)), key=lambda r: r[0])
+    two, out, busy = min((threaded(jobs) for _ in range(5)), key=lambda r: r[0])
     same = all(np.array_equal(a.x, run(j).x) for a, j in zip(out, jobs))
     print(f"threads, two models of the tower TMDI, {T_END:g} s at dt = {DT:g} each (RK4, every 10th kept), "
           f"{os.cpu_count()} CPUs:")
     print(f"  one after the other {one:.3f} s, two threads {two:.3f} s: speed-up {one / two:.2f}x "
           f"(2 on two free cores); threads give the serial results: {same}")
+    print(f"  CPU time / wall time of the threaded run: {busy:.2f} (2: both threads in C at once; "
+          f"less when other processes hold a core, os.getloadavg() = {os.getloadavg()[0]:.1f})")
 
 
 if __name__ == "__main__":
