@@ -10,6 +10,7 @@ one piece shared on purpose, the ABM4 history of ``update_states`` and ``resume`
 written under a lock.
 """
 
+import contextlib
 import threading
 import warnings
 
@@ -189,7 +190,8 @@ class Model:
         u_levels: list of one-level Inputs at u_times (s), interpolated at interp_order 1 or 2.
         method "abm4" keeps its derivative history in ``self.other`` (reset by ``reset_history``):
         every call pushes one derivative into it, so a caller that repeats a step (a glue code's
-        correction iterations) saves ``self.other.copy()`` before and restores it.
+        correction iterations) saves ``self.other.copy()`` before and restores it.  Threads: ABM4
+        steps of one model take turns on that history (a lock); RK4 steps run side by side.
         """
         x = np.asarray(x)
         if x.dtype != np.float64 or not x.flags.c_contiguous or x.shape != (self.n_points, 6):
@@ -202,10 +204,12 @@ class Model:
         if len(times) != len(u_levels):
             raise StcError(f"u_times: {len(times)} times for {len(u_levels)} input levels")
         misc, msg = self._scratch()
-        with self._history:  # ABM4 pushes into the model's one history; RK4 leaves it alone
+        code = _method(method)
+        # ABM4 pushes into the model's one history; RK4 never touches it
+        with self._history if code == lib.STC_METHOD_ABM4 else contextlib.nullcontext():
             status = lib.StC_UpdateStates(float(t), float(dt), core.ptr("StC_InputType *", levels),
                                           core.ptr("double *", times), len(u_levels),
-                                          int(interp_order), _method(method), self._p,
+                                          int(interp_order), code, self._p,
                                           core.ptr("StC_ContinuousStateType *", x),
                                           core.ptr("StC_OtherStateType *", self.other),
                                           core.ptr("StC_MiscVarType *", misc), msg)
