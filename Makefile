@@ -11,7 +11,7 @@ CHDR := $(wildcard csrc/include/*.h csrc/src/*.h)
 INC := -Icsrc/include -Icsrc/src
 LIB := $(BUILD)/libstc_tmdi.so
 
-.PHONY: all lib python regen check-regen test test-c test-asan fortran coupled bench clean setup fuzz
+.PHONY: all lib python regen check-regen test test-c test-asan test-valgrind fortran coupled bench clean setup fuzz
 
 all: lib python
 
@@ -43,6 +43,13 @@ test-asan: | $(BUILD)
 	$(CC) -O1 -g -std=c11 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all \
 	    $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_asan && $(BUILD)/test_core_asan
 
+# The C test program under valgrind's memcheck: uninitialised reads and leaks (ASan sees neither
+# every uninitialised read nor a program built without it).
+test-valgrind: | $(BUILD)
+	$(CC) -O1 -g -std=c11 $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_vg && \
+	    valgrind -q --error-exitcode=1 --leak-check=full \
+	    $(BUILD)/test_core_vg
+
 fortran: lib
 	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_tmdi_c_types.f90 -o $(BUILD)/stc_tmdi_c_types.o
 	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_tmdi_c.f90 -o $(BUILD)/stc_tmdi_c.o
@@ -73,6 +80,7 @@ bench: lib
 	$(PYTHON) tests/bench_simulate.py
 	$(PYTHON) tests/bench_run.py
 	$(PYTHON) tests/bench_sweep.py
+	$(PYTHON) tests/bench_threads.py
 
 clean:
 	rm -rf build dist stc_tmdi/lib stc_tmdi/_core*.so stc_tmdi/_core.c stc_tmdi/_core.o *.egg-info

@@ -62,11 +62,12 @@ def evaluate(model, x, u, t=0.0):
     dxdt_dx, dxdt_du = np.empty((n, NX, NX)), np.empty((n, NX, NU))
     y_dx, y_du = np.empty((n, NY, NX)), np.empty((n, NY, NU))
     up, xp = model._inputs(u), core.ptr("StC_ContinuousStateType *", x)
-    misc = core.ptr("StC_MiscVarType *", model.misc)
+    work, msg = model._scratch()  # per call: the C calls run without the GIL (thread-safe Model)
+    misc = core.ptr("StC_MiscVarType *", work)
     status = lib.StC_JacobianPInput(float(t), up, model._p, xp, misc, core.ptr("double *", y_du),
-                                    core.ptr("double *", dxdt_du), model._msg)
-    core.check(status, model._msg)
+                                    core.ptr("double *", dxdt_du), msg)
+    core.check(status, msg)
     status = lib.StC_JacobianPContState(float(t), up, model._p, xp, misc, core.ptr("double *", y_dx),
-                                        core.ptr("double *", dxdt_dx), model._msg)
-    core.check(status, model._msg)
+                                        core.ptr("double *", dxdt_dx), msg)
+    core.check(status, msg)
     return Jacobian(dxdt_dx, dxdt_du, y_dx, y_du)

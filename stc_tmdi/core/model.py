@@ -3,9 +3,16 @@
 Per-step calls mirror OpenFAST's framework routines; ``simulate`` runs a whole prescribed history
 in C.  All arrays are numpy float64 and go to C without copies when they already have the C
 layout (C-contiguous, float64).
+
+Threads: the C calls release the GIL, so every call gets its own work arrays (misc, the message
+buffer, simulate's ABM4 history) and one Model may serve any number of threads, in parallel.  The
+one piece shared on purpose, the ABM4 history of ``update_states`` and ``resume``, is read and
+written under a lock.
 """
 
 import math
+import threading
+import warnings
 
 import numpy as np
 
@@ -15,8 +22,9 @@ from .. import _checks as checks
 from .._core import ffi, lib
 from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
-from ..errors import StcError, shown
+from ..errors import StcError, StcWarning, shown
 from .inputs import Inputs
+from .stability import stability_note
 from .structs import MAX_POINTS, dtype
 
 METHODS = {"rk4": lib.STC_METHOD_RK4, "abm4": lib.STC_METHOD_ABM4}
@@ -93,7 +101,8 @@ class Model:
         self.p = np.zeros(1, dtype=dtype("ParameterType"))
         self.x0 = np.zeros((n_points, 6))
         self.other = np.zeros(n_points, dtype=dtype("OtherStateType"))
-        self.misc = np.zeros(n_points, dtype=dtype("MiscVarType"))
+        self.misc, _ = self._scratch()
+        self._history = threading.Lock()  # guards self.other (the ABM4 history)
         initout = np.zeros(1, dtype=dtype("InitOutputType"))
         msg = ffi.new("char[]", core.MSG_LEN)
         status = lib.StC_Init(core.ptr("StC_InputFile *", inp), core.ptr("StC_InitInputType *", init),
@@ -105,7 +114,11 @@ class Model:
         self.num_nodes = int(initout[0]["NumNodes"])
         self.ref_pos_p = initout[0]["RefPosP"][:n_points].copy()
         self.ref_pos_t = initout[0]["RefPosT"][:n_points].copy() if self.num_nodes == 2 else None
-        self._msg = msg
+
+    def _scratch(self):
+        """Work arrays of one call: misc (n_points) and a message buffer.  Per call, never shared,
+        because the C call runs without the GIL (see the module's docstring)."""
+        return np.zeros(self.n_points, dtype=dtype("MiscVarType")), ffi.new("char[]", core.MSG_LEN)
 
     @property
     def _p(self):
@@ -152,11 +165,13 @@ class Model:
         t = _time(t, "t")
         x = self._states(x)
         dxdt = np.empty_like(x)
+        misc, msg = self._scratch()
         status = lib.StC_CalcContStateDeriv(float(t), self._inputs(u), self._p,
                                             core.ptr("StC_ContinuousStateType *", x),
-                                            core.ptr("StC_MiscVarType *", self.misc),
-                                            core.ptr("StC_ContinuousStateType *", dxdt), self._msg)
-        core.check(status, self._msg)
+                                            core.ptr("StC_MiscVarType *", misc),
+                                            core.ptr("StC_ContinuousStateType *", dxdt), msg)
+        core.check(status, msg)
+        self.misc = misc  # the terms of the last call, for inspection
         return dxdt
 
     def output(self, x, u, t=0.0):
@@ -164,11 +179,13 @@ class Model:
         t = _time(t, "t")
         x = self._states(x)
         y = np.zeros(self.n_points, dtype=dtype("OutputType"))
+        misc, msg = self._scratch()
         status = lib.StC_CalcOutput(float(t), self._inputs(u), self._p,
                                     core.ptr("StC_ContinuousStateType *", x),
-                                    core.ptr("StC_MiscVarType *", self.misc),
-                                    core.ptr("StC_OutputType *", y), self._msg)
-        core.check(status, self._msg)
+                                    core.ptr("StC_MiscVarType *", misc),
+                                    core.ptr("StC_OutputType *", y), msg)
+        core.check(status, msg)
+        self.misc = misc
         return Outputs(y)
 
     def jacobian(self, x, u, t=0.0):
@@ -187,6 +204,8 @@ class Model:
         None (default) is the next step after the last call (0 after a reset), so a caller
         that never corrects need not count.  ``self.other`` holds the step counter and the ABM4
         derivative history; a failed call leaves x and ``self.other`` unchanged.
+        Threads: steps of one model take turns on that state (a lock); deriv, output and
+        simulate of one model run side by side.
         """
         t, dt, interp_order = _time(t, "t"), _time(dt, "dt"), _whole(interp_order, "interp_order")
         if not isinstance(u_levels, (list, tuple)):
@@ -205,19 +224,23 @@ class Model:
         times = np.ascontiguousarray(u_times, dtype=np.float64)
         if len(times) != len(u_levels):
             raise StcError(f"u_times: {len(times)} times for {len(u_levels)} input levels")
-        if n is None:
-            n = int(self.other[0]["n_step"]) + 1 if self.other[0]["n_hist"] else 0
-        n = checks.whole("n", n, lo=-math.inf, hi=math.inf)
-        if not -2 ** 31 <= n < 2 ** 31:
-            raise StcError(f"n = {n}: the step counter is a C int")
-        status = lib.StC_UpdateStates(float(t), n, float(dt),
-                                      core.ptr("StC_InputType *", levels),
-                                      core.ptr("double *", times), len(u_levels), int(interp_order),
-                                      _method(method), self._p,
-                                      core.ptr("StC_ContinuousStateType *", x),
-                                      core.ptr("StC_OtherStateType *", self.other),
-                                      core.ptr("StC_MiscVarType *", self.misc), self._msg)
-        core.check(status, self._msg)
+        misc, msg = self._scratch()
+        # the step counter and the ABM4 history are the model's one shared state: one step at a time
+        with self._history:
+            if n is None:
+                n = int(self.other[0]["n_step"]) + 1 if self.other[0]["n_hist"] else 0
+            n = checks.whole("n", n, lo=-math.inf, hi=math.inf)
+            if not -2 ** 31 <= n < 2 ** 31:
+                raise StcError(f"n = {n}: the step counter is a C int")
+            status = lib.StC_UpdateStates(float(t), n, float(dt),
+                                          core.ptr("StC_InputType *", levels),
+                                          core.ptr("double *", times), len(u_levels), int(interp_order),
+                                          _method(method), self._p,
+                                          core.ptr("StC_ContinuousStateType *", x),
+                                          core.ptr("StC_OtherStateType *", self.other),
+                                          core.ptr("StC_MiscVarType *", misc), msg)
+        core.check(status, msg)
+        self.misc = misc
         return x
 
     def _level(self, u):
@@ -226,7 +249,8 @@ class Model:
 
     def reset_history(self):
         """Forget the step counter and the ABM4 derivative history (after a change of step)."""
-        self.other[:] = 0
+        with self._history:
+            self.other[:] = 0
 
     # -- a whole history ----------------------------------------------------------------------
     def simulate(self, t, u, x0=None, method="rk4", interp_order=1, every=1, samples_per_step=1,
@@ -250,6 +274,9 @@ class Model:
             Continue the step counter and ABM4 history of the previous call (a run in chunks:
             pass the previous result's ``x_last`` as x0 and t starting at its last time); False
             starts afresh.
+
+        A run that starts afresh warns (``StcWarning``) when the step is past the method's
+        stability limit on the deck's own modes (``stc_tmdi.core.stability``).
 
         Returns a ``SimResult``: t, x and the outputs of ``output`` with a leading record axis.
         """
@@ -276,8 +303,8 @@ class Model:
             raise StcError(f"u: {u.n_times} samples of {u.n_points} mesh points; expected {len(t)} "
                            f"samples of {self.n_points}")
         every = int(every)
-        n_keep = ffi.new("int *")
-        core.check(lib.StC_NumKept(len(t), int(samples_per_step), every, n_keep, self._msg), self._msg,
+        n_keep, keep_msg = ffi.new("int *"), ffi.new("char[]", core.MSG_LEN)
+        core.check(lib.StC_NumKept(len(t), int(samples_per_step), every, n_keep, keep_msg), keep_msg,
                    "simulate: ")
         n_keep = n_keep[0]
         arrays = u.series_arrays()
@@ -291,24 +318,32 @@ class Model:
         series.dt = float(dt)
         for name, arr in arrays.items():
             setattr(series, name, core.ptr("double *", arr))
+        code = _method(method)
+        if not resume:  # once per run: a run in chunks continues with resume=True
+            note = stability_note(self, dt * samples_per_step, method)
+            if note:
+                warnings.warn(note, StcWarning, stacklevel=2)
         x0p = ffi.NULL
         if x0 is not None:
             x0 = self._states(x0, "x0")
             x0p = core.ptr("StC_ContinuousStateType *", x0)
-        if not resume:
-            self.other[:] = 0
+        with self._history:  # this call's own history: a copy to resume, else a fresh start
+            other = self.other.copy() if resume else np.zeros_like(self.other)
+        misc, msg = self._scratch()
         t_out = np.empty(n_keep)
         x_out = np.empty((n_keep, self.n_points, 6))
         x_last = np.empty((self.n_points, 6))
         y_out = np.zeros((n_keep, self.n_points), dtype=dtype("OutputType"))
-        status = lib.StC_Simulate(self._p, series, x0p, _method(method), int(interp_order),
+        status = lib.StC_Simulate(self._p, series, x0p, code, int(interp_order),
                                   int(samples_per_step), every, core.ptr("double *", t_out),
                                   core.ptr("StC_ContinuousStateType *", x_out),
                                   core.ptr("StC_OutputType *", y_out),
                                   core.ptr("StC_ContinuousStateType *", x_last),
-                                  core.ptr("StC_OtherStateType *", self.other),
-                                  core.ptr("StC_MiscVarType *", self.misc), self._msg)
-        core.check(status, self._msg, "simulate: ")
+                                  core.ptr("StC_OtherStateType *", other),
+                                  core.ptr("StC_MiscVarType *", misc), msg)
+        core.check(status, msg, "simulate: ")
+        with self._history:
+            self.other = other  # the history the next call with resume=True continues
         res = SimResult(y_out, t=t_out, x=x_out)
         res.x_last = x_last
         return res
