@@ -420,6 +420,13 @@ ALIASES = {
     'prescribedforcesfile': 'PrescribedForcesFile',
 }
 
+# InputFile fields with a default (the registry's init column): what a parameter dict may omit
+DEFAULTS = {
+    'StC_Z_PreLdC': 'none',
+    'StC_SA_MODE': 1,
+    'PrescribedForcesCoordSys': 1,
+}
+
 # Python name -> (node or None, field, shape per mesh point, units, description) of StC_InputType
 INPUT_FIELDS = {
     'disp_p': ('P', 'TranslationDisp', (3,), 'm', 'P: Displacement from the reference position'),

@@ -32,8 +32,8 @@ F_SCALAR = {"LOGICAL": "integer(c_int)", "IntKi": "integer(c_int)", "ReKi": "rea
 
 
 class Field:
-    def __init__(self, type_name, ftype, name, dims, ctrl, desc, units, line_no):
-        self.type_name, self.ftype, self.name = type_name, ftype, name
+    def __init__(self, type_name, ftype, name, dims, ctrl, desc, units, line_no, init="-"):
+        self.type_name, self.ftype, self.name, self.init = type_name, ftype, name, init
         self.dims, self.ctrl, self.desc, self.units, self.line_no = dims, ctrl, desc, units, line_no
 
     @property
@@ -92,7 +92,7 @@ def parse(path=REGISTRY):
                 types[type_name] = []
                 order.append(type_name)
             types[type_name].append(Field(type_name, ftype, name, parse_dims(dims, params, where),
-                                          ctrl, desc, units, line_no))
+                                          ctrl, desc, units, line_no, init))
     return params, types, order
 
 
@@ -328,6 +328,12 @@ def py_tables(params, types, order):
         for s in (field,) + spell:
             seen.setdefault(s.lower(), field)
     out += [f"    {k!r}: {v!r}," for k, v in seen.items()]
+    out += ["}", "", "# InputFile fields with a default (the registry's init column): what a parameter dict may omit",
+            "DEFAULTS = {"]
+    for f in types["InputFile"]:
+        if f.init != "-":
+            value = f.init if f.char_len else int(f.init) if f.ftype in ("IntKi", "LOGICAL") else float(f.init)
+            out.append(f"    {f.name!r}: {value!r},")
     out += ["}", "", "# Python name -> (node or None, field, shape per mesh point, units, description) of StC_InputType",
             "INPUT_FIELDS = {"]
     for f in types["InputType"]:

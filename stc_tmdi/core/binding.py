@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import _checks as checks
 from .._core import ffi, lib
-from .._registry import ALIASES, PARAMS, TYPES
+from .._registry import ALIASES, DEFAULTS, PARAMS, TYPES
 from ..errors import StcError, StcWarning, shown
 from .structs import MAX_POINTS, dtype
 
@@ -19,8 +19,6 @@ MSG_LEN = lib.STC_MSG_LEN
 FIELD_LEN = lib.STC_FIELD_LEN
 
 # Defaults of fields a hand-written parameter dict leaves out (a deck gives them all).
-DEFAULTS = {"StC_Z_PreLdC": "none", "PrescribedForcesCoordSys": 1, "StC_SA_MODE": 1}
-
 _INPUT_FILE = {f[0]: f for f in TYPES["InputFile"]}
 
 # The key of a parameter dict that carries the prescribed-force series of StC_DOF_MODE 6 (a deck
