@@ -6,15 +6,17 @@ accelerations (the inerter's b (a_P - a_T), the mass's m a_P), so each evaluatio
 
 * ``method="jacobian"`` (default): RK4 on (q, q', x).  At each stage the StC's loads at zero
   acceleration come from the core (``output``) and their acceleration feedthrough from
-  ``jacobian.stc_jacobian``; the structure's accelerations solve
+  ``jacobian.stc_jacobian`` (the core's analytic Jacobians); the structure's accelerations solve
   (M - L Y_a S) q'' = f - C q' - K q + L y(x, q, q', 0) (the added-mass form), then the core's
   ``deriv`` gets the consistent accelerations.  Any deck the core runs (stops, semi-active);
   three core calls per stage from Python, so a 700 s run at 20 Hz takes about 10 s.
 * ``method="loose"``: the StC gets the structure's acceleration of the previous evaluation.
   The lagged loop multiplies an acceleration error by -kappa / M per evaluation, with
-  kappa = m b / (m + b) (phi_P - phi_T)^2 the inerter's added mass on a mode of generalised
-  mass M (phi: the mode's values at P and T), so it diverges once kappa > M (a TMDI with its
-  terminal low on the tower, where the inerter works best).  It is here to show that.
+  kappa = m b / (m + b) phi_T^2 (phi_T: the mode's value at T; the loads feel the accelerations
+  only through the terminal T, dF_T/da_T = -m b / (m + b), nothing from a_P), so it diverges once
+  kappa > M, which needs a device mass above the modal mass (m b / (m + b) < m): for the paper's
+  TMDIs kappa / M is about 1e-4 and the lag is only a small error per step.
+  It is here to show that.
 * ``method="linear"``: the fast path for studies.  The StC's linear maps (``stc_jacobian``) and the
   modal equations make one linear system z' = A z + B f, solved exactly for loads linear
   between samples (first-order hold, per eigenvalue by a recursive filter); the StC's outputs

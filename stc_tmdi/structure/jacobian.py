@@ -1,13 +1,10 @@
 """The StC's linear maps for the coupled solve: d(dx/dt) and d(loads) by states and node motion.
 
 The coupled solve needs the loads' feedthrough from the node accelerations (the inerter's
-b (a_P - a_T) and the mass's m a_P: the added-mass term of the structure's equation).  Until
-the core's analytic ``model.jacobian(x, u, t)`` is in this tree, ``stc_jacobian`` takes them
-by central differences of the core's own ``deriv`` and ``output``: the loads and derivatives of
-DOF mode 1 are affine in the states and the translational inputs at zero rotation, so the
-differences are exact up to round-off whatever the step.  Switching to the analytic Jacobian is
-a change of this one function (pick J.dxdt_dx, J.dxdt_du, J.y_dx, J.y_du's columns U_FIELDS and
-rows Y_FIELDS by their names).
+b (a_P - a_T) and the mass's m a_P: the added-mass term of the structure's equation).
+``stc_jacobian`` takes them from the core's analytic Jacobians (``model.jacobian``, the C core's
+StC_JacobianPInput / StC_JacobianPContState) at rest, picking the columns of U_FIELDS and the rows
+of Y_FIELDS by their names; the constant terms are the core's own ``deriv`` and ``output`` at rest.
 """
 from dataclasses import dataclass
 
@@ -47,18 +44,18 @@ def _evaluate(model, x, u_vec, t):
     return model.deriv(x.reshape(1, 6), u, t).ravel(), y
 
 
-def stc_jacobian(model, t=0.0, step=1e-3):
-    """The ``Linear`` maps of a one-point model at rest (x = 0, u = 0), by central differences."""
+# the core's Jacobian names of U_FIELDS (columns) and Y_FIELDS (rows), three axes each
+_U_NAMES = {"disp_p": "P TranslationDisp", "vel_p": "P TranslationVel", "acc_p": "P TranslationAcc",
+            "disp_t": "T TranslationDisp", "vel_t": "T TranslationVel", "acc_t": "T TranslationAcc"}
+_Y_NAMES = {"force_p": "ForceP", "force_t": "ForceT"}
+
+
+def stc_jacobian(model, t=0.0):
+    """The ``Linear`` maps of a one-point model at rest (x = 0, u = 0), from its analytic Jacobians."""
     x0, u0 = np.zeros(6), np.zeros(18)
     d0, y0 = _evaluate(model, x0, u0, t)
-    cols = {"x": [], "u": []}
-    for kind, base, n in (("x", x0, 6), ("u", u0, 18)):
-        for k in range(n):
-            e = np.zeros(n)
-            e[k] = step
-            args = [(base + e, u0) if kind == "x" else (x0, base + e), (base - e, u0) if kind == "x" else (x0, base - e)]
-            (dp, yp), (dm, ym) = (_evaluate(model, xa, ua, t) for xa, ua in args)
-            cols[kind].append(((dp - dm) / (2 * step), (yp - ym) / (2 * step)))
-    dx = np.array([c[0] for c in cols["x"]]).T, np.array([c[1] for c in cols["x"]]).T
-    du = np.array([c[0] for c in cols["u"]]).T, np.array([c[1] for c in cols["u"]]).T
-    return Linear(d0, dx[0], du[0], y0, dx[1], du[1])
+    J = model.jacobian(x0.reshape(1, 6), inputs_from(u0), t=t)
+    cols = [J.column(f"{_U_NAMES[f]} {axis}") for f in U_FIELDS for axis in "XYZ"]
+    rows = [J.row(f"{_Y_NAMES[f]} {axis}") for f in Y_FIELDS for axis in "XYZ"]
+    return Linear(d0, J.dxdt_dx[0], J.dxdt_du[0][:, cols], y0, J.y_dx[0][rows, :],
+                  J.y_du[0][np.ix_(rows, cols)])
