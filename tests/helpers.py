@@ -1,7 +1,13 @@
 """Helpers common to the tests (imported by name: pytest puts tests/ on sys.path)."""
+import importlib.util
+import shutil
+import warnings
 from pathlib import Path
 
 import numpy as np
+
+from stc_tmdi.errors import StcWarning
+from stc_tmdi.io.deck import read_deck
 
 
 def random_rotation(rng):
@@ -21,3 +27,20 @@ def rel_err(a, b):
 # The real decks the tests read: copies of decks written by others (provenance in data/README.md), so that a
 # fresh clone runs every test with nothing beside it.
 DATA = Path(__file__).resolve().parent / "data"
+
+
+def read_quiet(path, **kw):
+    """read_deck with its StcWarnings (older mode codes, the core's checks) silenced."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", StcWarning)
+        return read_deck(path, **kw)
+
+
+def copy_deck(src, tmp_path):
+    """A writable copy of a real deck with the force files of its folder."""
+    for f in src.parent.iterdir():
+        shutil.copy(f, tmp_path / f.name)
+    return tmp_path / src.name
+
+
+HAVE_CORE = importlib.util.find_spec("stc_tmdi._core") is not None
