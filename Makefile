@@ -63,7 +63,7 @@ coupled: lib
 	    -Wl,-rpath,$(CURDIR)/$(BUILD) -lm -o $(BUILD)/coupled_modal
 	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_tmdi_c_types.f90 -o $(BUILD)/stc_tmdi_c_types.o
 	$(FC) -O2 -J $(BUILD) -c csrc/fortran/stc_tmdi_c.f90 -o $(BUILD)/stc_tmdi_c.o
-	$(FC) -O2 -I$(BUILD) tests/c/coupled_modal.f90 $(BUILD)/stc_tmdi_c.o $(BUILD)/stc_tmdi_c_types.o \
+	$(FC) -O2 -J $(BUILD) -I$(BUILD) tests/c/coupled_modal.f90 $(BUILD)/stc_tmdi_c.o $(BUILD)/stc_tmdi_c_types.o \
 	    -L$(BUILD) -lstc_tmdi -Wl,-rpath,$(CURDIR)/$(BUILD) -o $(BUILD)/coupled_modal_f
 
 test:
