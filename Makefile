@@ -12,6 +12,7 @@ INC := -Icsrc/include -Icsrc/src
 LIB := $(BUILD)/libstc_tmdi.so
 
 .PHONY: all lib python regen check-regen test test-c test-asan fortran bench clean setup
+.PHONY: openfast openfast-vendor openfast-servodyn test-openfast-openloop test-openfast
 
 all: lib python
 
@@ -59,3 +60,44 @@ bench: lib
 
 clean:
 	rm -rf build dist stc_tmdi/lib stc_tmdi/_core*.so stc_tmdi/_core.c stc_tmdi/_core.o *.egg-info
+
+# ---- OpenFAST drop-in (openfast/, README "OpenFAST") ---------------------------------------------------------
+# make openfast OPENFAST_SRC=<your OpenFAST checkout> OPENFAST_BUILD=<dir>: a patched copy in <dir>/src, the
+# CMake build in <dir>, the executable <dir>/glue-codes/openfast/openfast.  The tests use the vendored tarball
+# (openfast-vendor) and keep their trees under OPENFAST_WORK: orig/ (OpenFAST as it is) and stc/ (ours).
+OPENFAST_TARBALL ?= ../shared/vendor/openfast-2895884.tar.gz
+OPENFAST_WORK ?= build/openfast
+OPENFAST_VENDOR := $(OPENFAST_WORK)/src-orig/openfast-2895884
+OPENFAST_SRC ?= $(OPENFAST_VENDOR)
+OPENFAST_BUILD ?= $(OPENFAST_WORK)/stc
+OPENFAST_TARGETS ?= openfast servodynlib
+OF_DRIVER_FLAGS := -O2 -ffree-line-length-none -cpp
+OF_LIBS = $(1)/modules/servodyn/libservodynlib.a $(1)/modules/nwtc-library/libnwtclibs.a \
+          -L/usr/lib/x86_64-linux-gnu -l:liblapack.so.3 -l:libblas.so.3 -ldl -lm
+
+openfast:
+	openfast/build_openfast.sh $(OPENFAST_SRC) $(OPENFAST_BUILD) $(OPENFAST_TARGETS)
+
+openfast-vendor: $(OPENFAST_VENDOR)/CMakeLists.txt
+
+$(OPENFAST_VENDOR)/CMakeLists.txt: $(OPENFAST_TARBALL)
+	mkdir -p $(OPENFAST_WORK)/src-orig && tar xzf $(OPENFAST_TARBALL) -C $(OPENFAST_WORK)/src-orig && touch $@
+
+# Both ServoDyn libraries (OpenFAST's and ours) from the vendored tree, and the open-loop driver against each.
+openfast-servodyn: openfast-vendor
+	mkdir -p $(OPENFAST_WORK)/orig
+	cmake -S $(OPENFAST_VENDOR) -B $(OPENFAST_WORK)/orig -DCMAKE_BUILD_TYPE=Release \
+	    $$(openfast/lapack_args.sh) > $(OPENFAST_WORK)/orig/cmake.log
+	$(MAKE) -C $(OPENFAST_WORK)/orig -j2 servodynlib
+	openfast/build_openfast.sh $(OPENFAST_VENDOR) $(OPENFAST_WORK)/stc servodynlib
+	for b in orig stc; do \
+	    gfortran $(OF_DRIVER_FLAGS) -I$(OPENFAST_WORK)/$$b/ftnmods -J$(OPENFAST_WORK)/$$b openfast/driver/srvd_openloop.f90 \
+	        $(call OF_LIBS,$(OPENFAST_WORK)/$$b) -o $(OPENFAST_WORK)/$$b/srvd_openloop || exit 1; done
+
+# Open-loop parity (fast: CI), then everything with the full `openfast` of ours (closed loop, TMDI).
+test-openfast-openloop: openfast-servodyn
+	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/test_openfast_openloop.py
+
+test-openfast: openfast-servodyn
+	openfast/build_openfast.sh $(OPENFAST_VENDOR) $(OPENFAST_WORK)/stc openfast servodynlib
+	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/test_openfast*.py

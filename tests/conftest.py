@@ -64,3 +64,14 @@ def pytest_runtest_makereport(item, call):
 def pytest_make_collect_report(collector):
     outcome = yield
     _as_failure(outcome.get_result(), collector.config)
+
+
+def pytest_collection_modifyitems(config, items):
+    # The OpenFAST tests need builds of OpenFAST (`make test-openfast` sets STC_OPENFAST_WORK): without
+    # them they are deselected, not skipped, so the plain suite neither skips nor builds OpenFAST.
+    if os.environ.get("STC_OPENFAST_WORK"):
+        return
+    keep = [item for item in items if item.get_closest_marker("openfast") is None]
+    if len(keep) != len(items):
+        config.hook.pytest_deselected(items=[item for item in items if item not in keep])
+        items[:] = keep

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Copies an OpenFAST source tree and points its ServoDyn at stc_tmdi's StrucCtrl:
+#   openfast/patch_openfast.sh OPENFAST_SRC PATCHED_SRC
+# OPENFAST_SRC: a user's OpenFAST checkout (left untouched; tested with main at 2895884).
+# PATCHED_SRC:  the copy to create (replaced if it exists).
+# In the copy, modules/servodyn builds our Fortran module (openfast/src/*.f90), the Fortran interface of the C
+# core (csrc/fortran/*.f90) and the C core itself (csrc/src/*.c) into servodynlib instead of OpenFAST's
+# StrucCtrl.f90, and OpenFAST's registry tool generates StrucCtrl_Types.f90 from openfast/StrucCtrl_Registry.txt
+# at build time (the tool is built whatever GENERATE_TYPES says).  Nothing of OpenFAST is copied into this
+# project: the edits below are made to the copy only.
+set -euo pipefail
+src=$(cd "$1" && pwd)
+dst=$2
+here=$(cd "$(dirname "$0")/.." && pwd)
+srvd=modules/servodyn
+
+for f in CMakeLists.txt "$srvd/CMakeLists.txt" "$srvd/src/StrucCtrl.f90" modules/openfast-registry/CMakeLists.txt; do
+    [ -f "$src/$f" ] || { echo "patch_openfast.sh: $src is not an OpenFAST tree ($f missing)" >&2; exit 1; }
+done
+
+rm -rf "$dst"
+mkdir -p "$(dirname "$dst")"
+cp -a "$src" "$dst"
+dst=$(cd "$dst" && pwd)
+
+# our registry replaces OpenFAST's (so a GENERATE_TYPES build of ServoDyn_Types reads ours too); OpenFAST's
+# StrucCtrl and its generated types leave the copy so nothing can pick them up by mistake
+cp "$here/openfast/StrucCtrl_Registry.txt" "$dst/$srvd/src/StrucCtrl_Registry.txt"
+rm -f "$dst/$srvd/src/StrucCtrl.f90" "$dst/$srvd/src/StrucCtrl_Types.f90" "$dst/$srvd/src/StrucCtrl_Driver.f90"
+
+# the registry tool, always
+python3 - "$dst/CMakeLists.txt" <<'EOF'
+import sys
+path = sys.argv[1]
+text = open(path).read()
+old = "if(GENERATE_TYPES)\n  add_subdirectory(modules/openfast-registry)\nendif()"
+if old not in text:
+    sys.exit("patch_openfast.sh: the registry block of CMakeLists.txt is not OpenFAST's; patch by hand")
+text = text.replace(old, "add_subdirectory(modules/openfast-registry)  # stc_tmdi: StrucCtrl_Types.f90 from our registry")
+open(path, "w").write(text)
+EOF
+
+# servodynlib: our sources instead of StrucCtrl.f90, StrucCtrl_Types.f90 generated at build time
+csrc=$(ls "$here"/csrc/src/*.c | sed 's/^/  /')
+python3 - "$dst/$srvd/CMakeLists.txt" "$here" "$csrc" <<'EOF'
+import sys
+path, here, csrc = sys.argv[1], sys.argv[2], sys.argv[3]
+text = open(path).read()
+gen = "  generate_f90_types(src/StrucCtrl_Registry.txt ${CMAKE_CURRENT_LIST_DIR}/src/StrucCtrl_Types.f90)\n"
+if gen not in text or "  src/StrucCtrl.f90\n" not in text:
+    sys.exit("patch_openfast.sh: modules/servodyn/CMakeLists.txt is not OpenFAST's; patch by hand")
+text = text.replace(gen, "")
+ours = (f"# stc_tmdi: StrucCtrl from {here}\n"
+        "generate_f90_types(src/StrucCtrl_Registry.txt ${CMAKE_CURRENT_LIST_DIR}/src/StrucCtrl_Types.f90)\n"
+        f"set(STC_TMDI_DIR {here})\n"
+        "set(STC_TMDI_SRCS\n"
+        "  ${STC_TMDI_DIR}/csrc/fortran/stc_tmdi_c_types.f90\n"
+        "  ${STC_TMDI_DIR}/csrc/fortran/stc_tmdi_c.f90\n"
+        "  ${STC_TMDI_DIR}/openfast/src/stc_of_deck.f90\n"
+        "  ${STC_TMDI_DIR}/openfast/src/stc_of_bridge.f90\n"
+        "  ${STC_TMDI_DIR}/openfast/src/stc_of_init.f90\n"
+        "  ${STC_TMDI_DIR}/openfast/src/StrucCtrl.f90\n"
+        f"{csrc}\n)\n"
+        "\n")
+text = text.replace("if (GENERATE_TYPES)", ours + "if (GENERATE_TYPES)", 1)
+text = text.replace("  src/StrucCtrl.f90\n", "  ${STC_TMDI_SRCS}\n")
+text = text.replace("target_link_libraries(servodynlib nwtclibs)",
+                    "target_link_libraries(servodynlib nwtclibs m)\n"
+                    "target_include_directories(servodynlib PRIVATE ${STC_TMDI_DIR}/csrc/include ${STC_TMDI_DIR}/csrc/src)\n"
+                    "set_property(TARGET servodynlib PROPERTY C_STANDARD 11)")
+open(path, "w").write(text)
+EOF
+# the TMDI's output channels (load at T, inerter force) in ServoDyn's channel tables
+python3 "$here/openfast/patch_channels.py" "$dst/$srvd/src/ServoDyn_IO.f90"
+
+echo "patched copy of $src in $dst (StrucCtrl from $here)"
