@@ -54,7 +54,8 @@ def main(path):
     spans = [table(text, h) for h in heads]
     valid, indx, units = (s[2] for s in spans)
     rows = list(zip(valid, indx, units))
-    rows += [(f'"{n.upper()}"', n, f'"{u}"') for n, u in names]
+    wn, wu = len(valid[0]) - 2, len(units[0]) - 2   # the tables' fixed string widths
+    rows += [(f'"{n.upper():<{wn}}"', n, f'"{u:<{wu}}"') for n, u in names]
     rows.sort(key=lambda r: r[0].strip('"').strip())
     n = len(rows)
     decl = (f"   CHARACTER(OutStrLenM1), PARAMETER  :: ValidParamAry({n}) =  (/  &\n",

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import stc_tmdi as st
-from openfast_helpers import WORK, REF, channels, location_of, read_table, rewrite_current, run, srvd_file
+from openfast_helpers import WORK, channels, location_of, read_table, rewrite_current, run, srvd_file
 
 pytestmark = pytest.mark.openfast
 
@@ -33,8 +33,7 @@ def _decks():
         if d.is_tmdi:
             continue   # OpenFAST's own StrucCtrl has no inertance
         out.append(path)
-    out.append(REF / "TStC_TMD.dat")
-    return out
+    return out   # tests/data/openfast-ref/TStC_TMD.dat among them: the closed-loop case's TMD
 
 
 DECKS = _decks()
@@ -67,6 +66,12 @@ def test_current_codes_match_openfast(deck, tmp_path):
     location = location_of(deck)
     new = rewrite_current(deck, tmp_path, n_points=3 if location == "BStC" else 1)
     results = _run_both(tmp_path, new.name, location)
+    d = st.read_deck(new, n_points=3 if location == "BStC" else None)
+    if d["StC_CMODE"] == 5 or d["StC_DOF_MODE"] == 7:
+        # a Bladed-style controller DLL drives it, and this case has none: both must stop at ServoDyn's init
+        for build, (rc, log, _) in results.items():
+            assert rc != 0 and "dynamic library" in log, f"{build}: {log[-1000:]}"
+        return
     for build, (rc, log, _) in results.items():
         assert rc == 0, f"{build} failed on {new}:\n{log[-2000:]}"
     _assert_same(results)

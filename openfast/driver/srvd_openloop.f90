@@ -107,16 +107,16 @@ contains
       ii%AvgWindSpeed = 10.0_ReKi
       ii%NacRefPos = [0.0_ReKi, 0.0_ReKi, 150.0_ReKi]
       ii%NacTransDisp = 0.0_R8Ki
-      ii%NacRefOrient = eye()
-      ii%NacOrient = eye()
+      ii%NacRefOrient = identity3()
+      ii%NacOrient = identity3()
       ii%TwrBaseRefPos = 0.0_ReKi
       ii%TwrBaseTransDisp = 0.0_R8Ki
-      ii%TwrBaseRefOrient = eye()
-      ii%TwrBaseOrient = eye()
+      ii%TwrBaseRefOrient = identity3()
+      ii%TwrBaseOrient = identity3()
       ii%PtfmRefPos = 0.0_ReKi
       ii%PtfmTransDisp = 0.0_R8Ki
-      ii%PtfmRefOrient = eye()
-      ii%PtfmOrient = eye()
+      ii%PtfmRefOrient = identity3()
+      ii%PtfmOrient = identity3()
       call AllocAry(ii%BladeRootRefPos, 3, 3, 'BladeRootRefPos', ErrStat, ErrMsg)
       call AllocAry(ii%BladeRootTransDisp, 3, 3, 'BladeRootTransDisp', ErrStat, ErrMsg)
       call AllocAry(ii%BladeRootRefOrient, 3, 3, 3, 'BladeRootRefOrient', ErrStat, ErrMsg)
@@ -132,7 +132,7 @@ contains
       end do
    end subroutine
 
-   function eye() result(r)
+   function identity3() result(r)
       real(R8Ki) :: r(3, 3)
       integer :: k
       r = 0.0_R8Ki

@@ -79,8 +79,11 @@ subroutine StC_End(u, p, x, xd, z, OtherState, y, m, ErrStat, ErrMsg)
    call StC_DestroyMisc(m, ErrStat2, ErrMsg2)
 end subroutine StC_End
 
-!> Advances x from t to t + p%DT with the core's RK4 (OpenFAST's StC method), the inputs interpolated through
-!> the glue code's levels (InterpOrder = levels - 1); step n of OpenFAST's counter (the same n corrects).
+!> Advances x from t to t + p%DT with the core's RK4 (OpenFAST's StC method); step n of OpenFAST's counter
+!> (the same n again corrects).  The inputs at the RK4 stage times t, t + dt/2, t + dt are interpolated through
+!> the glue code's levels by OpenFAST's own StC_Input_ExtrapInterp, as OpenFAST's StrucCtrl does (its mesh
+!> interpolation of orientations differs from the core's in round-off-sized terms), and handed to the core as
+!> three levels at exactly those times, which the core's quadratic interpolation reproduces.
 subroutine StC_UpdateStates(t, n, Inputs, InputTimes, p, x, xd, z, OtherState, m, ErrStat, ErrMsg)
    real(DbKi),                    intent(in   ) :: t
    integer(IntKi),                intent(in   ) :: n
@@ -102,28 +105,33 @@ subroutine StC_UpdateStates(t, n, Inputs, InputTimes, p, x, xd, z, OtherState, m
    real(c_double) :: times(3)
    character(kind=c_char) :: msg(STC_MSG_LEN)
    integer(c_int) :: status
-   integer :: k, nl, np
+   integer(IntKi) :: ErrStat2
+   character(ErrMsgLen) :: ErrMsg2
+   integer :: k, np
+   character(*), parameter :: RoutineName = 'StC_UpdateStates'
 
    ErrStat = ErrID_None
    ErrMsg = ''
    np = p%NumMeshPts
-   nl = min(size(Inputs), 3)
-   do k = 1, nl
-      call c_inputs(Inputs(k), p, cu((k - 1) * np + 1:k * np))
-      times(k) = InputTimes(k)
-   end do
-   if (nl == 1) then   ! one level: constant inputs over the step (OpenFAST's ExtrapInterp with one level)
-      cu(np + 1:2 * np) = cu(1:np)
-      times(2) = times(1) + p%DT
-      nl = 2
+   if (.not. allocated(m%u_interp%Mesh)) then   ! once: the interpolation target, with the meshes' layout
+      call StC_CopyInput(Inputs(1), m%u_interp, MESH_NEWCOPY, ErrStat2, ErrMsg2)
+      call SetErrStat(ErrStat2, ErrMsg2, ErrStat, ErrMsg, RoutineName)
+      if (ErrStat >= AbortErrLev) return
    end if
+   times = [t, t + 0.5_DbKi * p%DT, t + p%DT]
+   do k = 1, 3
+      call StC_Input_ExtrapInterp(Inputs, InputTimes, m%u_interp, times(k), ErrStat2, ErrMsg2)
+      call SetErrStat(ErrStat2, ErrMsg2, ErrStat, ErrMsg, RoutineName)
+      if (ErrStat >= AbortErrLev) return
+      call c_inputs(m%u_interp, p, cu((k - 1) * np + 1:k * np))
+   end do
    call c_param(p, cp)
    call c_states(x, np, cx)
    call c_other(OtherState, np, co)
    call c_misc(m, np, cm)
-   status = stcc_UpdateStates(t, int(n, c_int), p%DT, cu, times, int(nl, c_int), int(nl - 1, c_int), &
-                              STC_METHOD_RK4, cp, cx, co, cm, msg)
-   call c_status(status, msg, ErrStat, ErrMsg, 'StC_UpdateStates')
+   status = stcc_UpdateStates(t, int(n, c_int), p%DT, cu, times, 3_c_int, 2_c_int, STC_METHOD_RK4, cp, cx, co, &
+                              cm, msg)
+   call c_status(status, msg, ErrStat, ErrMsg, RoutineName)
    if (status >= STC_SEVERE) return
    call put_states(cx, np, x)
    call put_other(co, np, OtherState)
