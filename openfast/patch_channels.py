@@ -2,14 +2,17 @@
 
 Per nacelle, tower and substructure StC instance (1-4), in ServoDyn's style (kN, like the other load channels):
   <loc><i>_FxiT, _FyiT, _FziT   load on the structure at node T, global (Eq. 24 of the paper; 0 without node T)
-  <loc><i>_XFInr, _YFInr, _ZFInr  inerter force b (xdd + xdd_P - xdd_T) per local axis
+  <loc><i>_FxlT, _FylT, _FzlT   the same in the local frame
+  <loc><i>_XFIn, _YFIn, _ZFIn   inerter force b (xdd + xdd_P - xdd_T) per local axis
+the names stc_tmdi's own channels use (README, "TMDI channel names"), 10 characters like ServoDyn's.
 ServoDyn looks channel names up by binary search, so the three tables (names, indices, units) are re-sorted.
 """
 import re
 import sys
 
 LOCS = ("NStC", "TStC", "SStC")
-NEW = [("FxiT", "(kN)"), ("FyiT", "(kN)"), ("FziT", "(kN)"), ("XFInr", "(kN)"), ("YFInr", "(kN)"), ("ZFInr", "(kN)")]
+NEW = [("FxiT", "(kN)"), ("FyiT", "(kN)"), ("FziT", "(kN)"), ("FxlT", "(kN)"), ("FylT", "(kN)"), ("FzlT", "(kN)"),
+       ("XFIn", "(kN)"), ("YFIn", "(kN)"), ("ZFIn", "(kN)")]
 
 
 def table(text, head):
@@ -74,9 +77,12 @@ def main(path):
                  f"         AllOuts({loc}_FyiT(i)) = 0.001*y%Mesh(j)%Force(2,2)\n"
                  f"         AllOuts({loc}_FziT(i)) = 0.001*y%Mesh(j)%Force(3,2)\n"
                  f"      endif\n"
-                 f"      AllOuts({loc}_XFInr(i)) = 0.001*m%InerterForce(1,j)\n"
-                 f"      AllOuts({loc}_YFInr(i)) = 0.001*m%InerterForce(2,j)\n"
-                 f"      AllOuts({loc}_ZFInr(i)) = 0.001*m%InerterForce(3,j)\n")
+                 f"      AllOuts({loc}_FxlT(i)) = 0.001*m%F_TL(1,j)\n"
+                 f"      AllOuts({loc}_FylT(i)) = 0.001*m%F_TL(2,j)\n"
+                 f"      AllOuts({loc}_FzlT(i)) = 0.001*m%F_TL(3,j)\n"
+                 f"      AllOuts({loc}_XFIn(i)) = 0.001*m%InerterForce(1,j)\n"
+                 f"      AllOuts({loc}_YFIn(i)) = 0.001*m%InerterForce(2,j)\n"
+                 f"      AllOuts({loc}_ZFIn(i)) = 0.001*m%InerterForce(3,j)\n")
         if anchor not in text:
             sys.exit(f"patch_channels.py: no {loc} output block in {path}")
         text = text.replace(anchor, anchor + extra, 1)

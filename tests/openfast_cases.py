@@ -67,7 +67,7 @@ def build_case(name, folder, deck=None, tmax=60.0):
     _ed(folder, ed)
     if deck is None:
         deck = rewrite_current(source, folder, n_points=3 if location == "BStC" else 1, **changes)
-    else:
+    elif Path(deck).resolve() != (folder / Path(deck).name).resolve():
         shutil.copy(deck, folder / Path(deck).name)
     srvd_file(folder, location, Path(deck).name, channels(location))
     return fst(folder, name, tmax)

@@ -1,6 +1,9 @@
 ! Open-loop ServoDyn driver: runs a ServoDyn input file's structural controllers under a prescribed motion of
 ! every StC mesh (nacelle, tower, blade roots, platform) and writes ServoDyn's output channels at full precision.
-!   srvd_openloop SRVD_FILE OUT_FILE [DT NSTEPS]
+!   srvd_openloop SRVD_FILE OUT_FILE [DT NSTEPS [MOTION_FILE]]
+! MOTION_FILE receives the prescribed motion of every StC mesh node at t = -dt, 0, dt, ..., NSTEPS dt (per node:
+! TranslationDisp, Orientation column by column, TranslationVel, RotationVel, TranslationAcc, RotationAcc), so
+! the loads can be recomputed from the motion ServoDyn saw (tests/test_openfast_errors.py).
 ! Built against any servodynlib (OpenFAST's own or the one with stc_tmdi's StrucCtrl), so the two can be compared
 ! channel by channel (tests/test_openfast_openloop.py).  It exists because ServoDyn's own driver cannot exercise
 ! StCs (it never moves their meshes).  The glue code's conventions are kept: three input levels (InterpOrder 2)
@@ -24,7 +27,7 @@ program srvd_openloop
    real(DbKi) :: dt, t, InputTime(NumInp)
    integer(IntKi) :: n, nsteps, j, un, ErrStat
    character(ErrMsgLen) :: ErrMsg
-   character(1024) :: arg, outfile
+   character(1024) :: arg, outfile, motionfile
 
    call NWTC_Init(ProgNameIN='srvd_openloop')
    if (command_argument_count() < 2) call ProgAbort('usage: srvd_openloop SRVD_FILE OUT_FILE [DT NSTEPS]')
@@ -36,6 +39,8 @@ program srvd_openloop
       call get_command_argument(3, arg); read(arg, *) dt
       call get_command_argument(4, arg); read(arg, *) nsteps
    end if
+   motionfile = ''
+   if (command_argument_count() >= 5) call get_command_argument(5, motionfile)
 
    call set_init_input(InitIn)
    call SrvD_Init(InitIn, u(1), p, x, xd, z, OtherState, y, m, dt, InitOut, ErrStat, ErrMsg)
@@ -44,6 +49,8 @@ program srvd_openloop
       call SrvD_CopyInput(u(1), u(j), MESH_NEWCOPY, ErrStat, ErrMsg)
       call check('SrvD_CopyInput')
    end do
+
+   if (len_trim(motionfile) > 0) call record_motion(u(2))
 
    call GetNewUnit(un, ErrStat, ErrMsg)
    open(un, file=trim(outfile), status='replace', action='write')
@@ -80,6 +87,45 @@ contains
       character(*), intent(in) :: where
       if (ErrStat /= ErrID_None) call WrScr(trim(where)//': '//trim(ErrMsg))
       if (ErrStat >= AbortErrLev) call ProgAbort(trim(where)//' failed')
+   end subroutine
+
+   !> The motion of every StC mesh node (nacelle, tower, substructure, blades) at every sample time, into
+   !> motionfile; uu is scratch (its motion is overwritten before the run uses it).
+   subroutine record_motion(uu)
+      type(SrvD_InputType), intent(inout) :: uu
+      integer :: um, k, a, b
+      call GetNewUnit(um, ErrStat, ErrMsg)
+      open(um, file=trim(motionfile), status='replace', action='write')
+      do k = -1, nsteps
+         call set_motion(uu, k * dt)
+         write(um, '(ES24.16E3)', advance='no') k * dt
+         if (allocated(uu%NStCMotionMesh)) then
+            do a = 1, size(uu%NStCMotionMesh); call write_mesh(um, uu%NStCMotionMesh(a)); end do
+         end if
+         if (allocated(uu%TStCMotionMesh)) then
+            do a = 1, size(uu%TStCMotionMesh); call write_mesh(um, uu%TStCMotionMesh(a)); end do
+         end if
+         if (allocated(uu%SStCMotionMesh)) then
+            do a = 1, size(uu%SStCMotionMesh); call write_mesh(um, uu%SStCMotionMesh(a)); end do
+         end if
+         if (allocated(uu%BStCMotionMesh)) then
+            do b = 1, size(uu%BStCMotionMesh, 2)
+               do a = 1, size(uu%BStCMotionMesh, 1); call write_mesh(um, uu%BStCMotionMesh(a, b)); end do
+            end do
+         end if
+         write(um, *)
+      end do
+      close(um)
+   end subroutine
+
+   subroutine write_mesh(um, mesh)
+      integer, intent(in) :: um
+      type(MeshType), intent(in) :: mesh
+      integer :: k
+      do k = 1, mesh%Nnodes
+         write(um, '(24(1X,ES24.16E3))', advance='no') mesh%TranslationDisp(:, k), mesh%Orientation(:, :, k), &
+            mesh%TranslationVel(:, k), mesh%RotationVel(:, k), mesh%TranslationAcc(:, k), mesh%RotationAcc(:, k)
+      end do
    end subroutine
 
    subroutine write_row(time)

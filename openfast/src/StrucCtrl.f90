@@ -176,6 +176,7 @@ subroutine StC_CalcOutput(Time, u, p, x, xd, z, OtherState, y, m, ErrStat, ErrMs
       m%F_P(:, i) = cy(i)%ForcePLocal
       m%M_P(:, i) = cy(i)%MomentPLocal
       m%F_T(:, i) = cy(i)%ForceT
+      m%F_TL(:, i) = cy(i)%ForceTLocal
       m%InerterForce(:, i) = cy(i)%InerterForce
       y%Mesh(i)%Force(:, 1) = cy(i)%ForceP
       y%Mesh(i)%Moment(:, 1) = cy(i)%MomentP

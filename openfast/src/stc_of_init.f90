@@ -59,7 +59,9 @@ subroutine stc_of_init_all(InitInp, u, p, x, OtherState, y, m, Interval, InitOut
    status = stcc_ValidateInputFile(d%inp, int(np, c_int), field, msg)
    if (status /= STC_OK) then
       fieldname = field_text(field)
-      ErrMsg2 = trim(stc_of_field_where(FileInfo, d, fieldname))//': '//trim(fieldname)//': '//trim(stcc_message(msg))
+      ErrMsg2 = stcc_message(msg)
+      if (index(ErrMsg2, trim(fieldname)) /= 1) ErrMsg2 = trim(fieldname)//': '//ErrMsg2   ! the rule names it
+      ErrMsg2 = trim(stc_of_field_where(FileInfo, d, fieldname))//': '//ErrMsg2
       ErrStat2 = merge(ErrID_Fatal, int(status, IntKi), status >= STC_SEVERE)
       if (failed()) return
    end if
@@ -186,10 +188,12 @@ contains
       call AllocAry(m%F_P, 3, np, 'm%F_P', ErrStat2, ErrMsg2); if (failed()) return
       call AllocAry(m%M_P, 3, np, 'm%M_P', ErrStat2, ErrMsg2); if (failed()) return
       call AllocAry(m%F_T, 3, np, 'm%F_T', ErrStat2, ErrMsg2); if (failed()) return
+      call AllocAry(m%F_TL, 3, np, 'm%F_TL', ErrStat2, ErrMsg2); if (failed()) return
       call AllocAry(m%InerterForce, 3, np, 'm%InerterForce', ErrStat2, ErrMsg2); if (failed()) return
       m%F_P = 0.0_ReKi
       m%M_P = 0.0_ReKi
       m%F_T = 0.0_ReKi
+      m%F_TL = 0.0_ReKi
       m%InerterForce = 0.0_ReKi
    end subroutine
 
