@@ -96,7 +96,8 @@ openfast-servodyn: openfast-vendor
 
 # Open-loop parity (fast: CI), then everything with the full `openfast` of ours (closed loop, TMDI).
 test-openfast-openloop: openfast-servodyn
-	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/test_openfast_openloop.py
+	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/test_openfast_openloop.py \
+	    tests/test_openfast_servodyn.py tests/test_openfast_data.py
 
 test-openfast: openfast-servodyn
 	openfast/build_openfast.sh $(OPENFAST_VENDOR) $(OPENFAST_WORK)/stc openfast servodynlib

@@ -1,4 +1,4 @@
-"""The TMDI's effect inside OpenFAST: the closed-loop case (tests/data/openfast-ref: IEA 15 MW monopile-like tower
+"""The TMDI's effect inside OpenFAST: the closed-loop case (tests/openfast-ref: IEA 15 MW monopile-like tower
 on a fixed base, rotor parked, free decay from a tower-top offset, 60 s) without StC, with the TMD of Table 2
 (mu = 1 %) and with the TMDI of Table 2 (beta = 10 %, T 28.9 m below P), run by `openfast` built with
 stc_tmdi's StrucCtrl.  Writes docs/openfast-tmdi.png and prints the table of docs/openfast-tmdi.md.
@@ -15,7 +15,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "tests"))
 
 from openfast_cases import build_case, fst  # noqa: E402
-from openfast_helpers import REF, copy_case, read_out, run  # noqa: E402
+from openfast_helpers import copy_case, read_out, run  # noqa: E402
 
 CASES = {"no StC": None, "TMD, mu = 1 %": ROOT / "inputs" / "TMD-Twr-Table2-mu1.dat",
          "TMDI, beta = 10 %": ROOT / "inputs" / "TMDI-Twr-Table2-beta10.dat"}
@@ -51,7 +51,10 @@ def main(openfast, work="/tmp/stc_openfast_effect"):
     for label, (t, fa, ss) in res.items():
         axes[0].plot(t, fa, label=label, lw=1)
         axes[1].plot(t, ss, label=label, lw=1)
-        rows.append(f"| {label} | {fa.std():.4f} | {np.abs(fa).max():.4f} | {ss.std():.4f} | {np.abs(ss).max():.4f} |")
+        late = t >= 30.0   # the decay after the first half: the initial offset no longer dominates
+        amp = [np.abs(v[late] - v.mean()).max() for v in (fa, ss)]
+        rows.append(f"| {label} | {fa.std():.3f} | {np.abs(fa).max():.3f} | {amp[0]:.3f} | "
+                    f"{ss.std():.3f} | {np.abs(ss).max():.3f} | {amp[1]:.3f} |")
     axes[0].set_ylabel("tower-top FA (m)")
     axes[1].set_ylabel("tower-top SS (m)")
     axes[1].set_xlabel("time (s)")
@@ -59,8 +62,8 @@ def main(openfast, work="/tmp/stc_openfast_effect"):
     fig.suptitle("OpenFAST with stc_tmdi's StrucCtrl: free decay of the IEA 15 MW tower")
     fig.tight_layout()
     fig.savefig(HERE / "openfast-tmdi.png", dpi=110)
-    print("| case | FA std (m) | FA peak (m) | SS std (m) | SS peak (m) |")
-    print("|---|---|---|---|---|")
+    print("| case | FA std (m) | FA peak (m) | FA peak 30-60 s (m) | SS std (m) | SS peak (m) | SS peak 30-60 s (m) |")
+    print("|---|---|---|---|---|---|---|")
     print("\n".join(rows))
 
 

@@ -1,9 +1,10 @@
-"""Closed-loop OpenFAST cases built from the shared turbine files (tests/data/openfast-ref: the copies of
+"""Closed-loop OpenFAST cases built from the shared turbine files (tests/openfast-ref: the copies of
 shared/vendor/openfast-cases): ElastoDyn + ServoDyn, IEA 15 MW monopile-like tower on a fixed base, rotor
-parked, free decay from a tower-top offset, 60 s at 0.01 s, outputs at 16 digits (OutFmt ES23.15E3).
+parked, free decay from a tower-top offset, 60 s at 0.01 s, outputs every 0.05 s (OpenFAST writes its
+channels in single precision, and the case's OutFmt ES15.8E2 keeps all their digits).
 
 Each case puts one StC at one place.  The original OpenFAST's outputs of the TMD cases are stored as
-tests/data/openfast-ref/<case>.out (see the README there for the commit and compiler); regenerate them with
+tests/openfast-ref/<case>.out (see the README there for the commit and compiler); regenerate them with
     python3 tests/openfast_cases.py <original openfast executable>
 """
 import shutil
@@ -44,13 +45,15 @@ def _ed(folder, changes):
     (Path(folder) / "ED.dat").write_text("\n".join(lines) + "\n")
 
 
-def fst(folder, name, tmax=60.0):
-    """The case's .fst: TStC_case.fst with 16-digit outputs and `tmax`."""
+def fst(folder, name, tmax=60.0, gravity=None):
+    """The case's .fst: TStC_case.fst with outputs every 0.05 s, `tmax` and, if given, `gravity` (m/s^2)."""
     lines = (REF / "TStC_case.fst").read_text().splitlines()
     for i, line in enumerate(lines):
         words = line.split()
-        if len(words) > 1 and words[1] == "OutFmt":
-            lines[i] = '"ES23.15E3"    OutFmt'
+        if len(words) > 1 and words[1] == "DT_Out":
+            lines[i] = "0.05   DT_Out"
+        if len(words) > 1 and words[1] == "Gravity" and gravity is not None:
+            lines[i] = f"{gravity:g}   Gravity"
         if len(words) > 1 and words[1] == "TMax":
             lines[i] = f"{tmax:g}   TMax"
     path = Path(folder) / f"{name}.fst"
@@ -58,8 +61,9 @@ def fst(folder, name, tmax=60.0):
     return path
 
 
-def build_case(name, folder, deck=None, tmax=60.0):
-    """Writes case `name` into folder (deck: another deck file to use instead); the .fst path."""
+def build_case(name, folder, deck=None, tmax=60.0, extra_channels=(), gravity=None):
+    """Writes case `name` into folder (deck: another deck file to use instead; extra_channels: more ServoDyn
+    output channels); the .fst path."""
     location, source, changes, ed = CASES[name]
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
@@ -69,8 +73,8 @@ def build_case(name, folder, deck=None, tmax=60.0):
         deck = rewrite_current(source, folder, n_points=3 if location == "BStC" else 1, **changes)
     elif Path(deck).resolve() != (folder / Path(deck).name).resolve():
         shutil.copy(deck, folder / Path(deck).name)
-    srvd_file(folder, location, Path(deck).name, channels(location))
-    return fst(folder, name, tmax)
+    srvd_file(folder, location, Path(deck).name, channels(location) + list(extra_channels))
+    return fst(folder, name, tmax, gravity)
 
 
 def main(openfast):

@@ -16,7 +16,7 @@ import numpy as np
 import stc_tmdi as st
 
 HERE = Path(__file__).resolve().parent
-REF = HERE / "data" / "openfast-ref"
+REF = HERE / "openfast-ref"
 WORK = Path(os.environ.get("STC_OPENFAST_WORK", "/nonexistent"))
 
 LOCATIONS = {"NStC": "NumNStC", "TStC": "NumTStC", "BStC": "NumBStC", "SStC": "NumSStC"}
@@ -113,6 +113,6 @@ def rewrite_current(deck_path, folder, n_points=1, **changes):
 
 
 def copy_case(folder, names):
-    """Copies files of the closed-loop case (tests/data/openfast-ref) into folder."""
+    """Copies files of the closed-loop case (tests/openfast-ref) into folder."""
     for n in names:
         shutil.copy(REF / n, Path(folder) / n)

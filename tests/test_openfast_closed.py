@@ -1,10 +1,12 @@
 """Closed loop: `openfast` built with stc_tmdi's StrucCtrl (the stc/ build of `make test-openfast`) against the
-original OpenFAST's outputs stored in tests/data/openfast-ref (tests/openfast_cases.py made them; its README
+original OpenFAST's outputs stored in tests/openfast-ref (tests/openfast_cases.py made them; its README
 says with which commit and compiler), and the TMDI inside OpenFAST.
 
 Cases (tests/openfast_cases.py): the tower TMD of the case folder, a nacelle TMD, an omni-directional TMD, the
 spring-force table, a substructure StC with a Z DOF and the gravity pre-load, blade TMDs on flexible blades and
-the blade prescribed forces; 60 s at 0.01 s.  Every output channel agrees to 1e-9 of its largest value.
+the blade prescribed forces; 60 s at 0.01 s.  Every output channel agrees to 1e-9 of its largest value (measured:
+they are bit-identical), except the glue code's ConvError, the residual of its input-output solve, a round-off
+quantity (1e-12 of the first step's): it agrees to 1e-12 absolute.
 """
 from pathlib import Path
 
@@ -22,8 +24,12 @@ OPENFAST = WORK / "stc" / "glue-codes" / "openfast" / "openfast"
 RTOL = 1e-9
 
 
-def _run_case(name, folder, deck=None, tmax=60.0):
-    fst = build_case(name, folder, deck=deck, tmax=tmax)
+TMDI_CHANNELS = [f"TStC1_{s}" for s in ("FxiT", "FyiT", "FziT", "FxlT", "FylT", "FzlT", "XFIn", "YFIn", "ZFIn")]
+
+
+def _run_case(name, folder, deck=None, tmax=60.0, gravity=None):
+    fst = build_case(name, folder, deck=deck, tmax=tmax, extra_channels=TMDI_CHANNELS if deck else (),
+                     gravity=gravity)
     rc, log = run(OPENFAST, [fst.name], folder)
     assert rc == 0, log[-3000:]
     return read_out(Path(folder) / f"{name}.out")
@@ -35,6 +41,10 @@ def test_matches_original_openfast(name, tmp_path):
     names, ours = _run_case(name, tmp_path)
     assert names == names_ref
     assert ours.shape == ref.shape
+    conv = names.index("ConvError")
+    assert np.abs(ours[:, conv] - ref[:, conv]).max() <= 1e-12
+    ours, ref = np.delete(ours, conv, axis=1), np.delete(ref, conv, axis=1)
+    names = names[:conv] + names[conv + 1:]
     scale = np.maximum(np.abs(ref).max(axis=0), 1e-300)
     err = np.abs(ours - ref).max(axis=0) / scale
     worst = int(np.argmax(err))
@@ -60,22 +70,33 @@ def test_tmdi_runs_with_node_t_on_the_tower(tmp_path):
     assert np.abs(col["TStC1_FxiT"] - col["TStC1_XFIn"]).max() < 0.02 * np.abs(col["TStC1_XFIn"]).max()
 
 
-def test_tmdi_with_t_at_p_is_a_tmd_of_mass_m_plus_b(tmp_path):
-    """T placed at P: the inerter then acts like added mass b on the damper's axes, so the TMDI is a TMD of mass
-    m + b except for gravity and the rotational terms, which act on m only.  The tower-top motion of the two
-    differs by far less than either differs from the tower without StC."""
+def test_tmdi_with_a_motionless_terminal_is_a_tmd_of_mass_m_plus_b(tmp_path):
+    """With T on a point that does not move (the fixed tower base of this case), the inerter force is b times
+    the mass's absolute acceleration along its axis, so along that axis the TMDI is a TMD of mass m + b,
+    except for gravity and the rotational terms, which act on m only; the load at T goes into the fixed base.
+    (T at P would not do: the inerter then acts on the motion relative to P only, a one-point inerter that the
+    tower's motion does not drive.)  A fore-aft device only: a TMD's mass is also carried rigidly along the
+    other axes, which the inerter is not.  With gravity off, the fore-aft tower-top motions of the two differ
+    by far less than either differs from the tower without StC; with gravity on, by more (b g times the tower
+    top's tilt enters the TMD only)."""
     m, b = 322.2, 322200.0
-    tmdi = _tmdi_deck(tmp_path / "tmdi", StC_T_Z=0.0)
-    tmd = _tmdi_deck(tmp_path / "tmd", StC_X_b=0.0, StC_Y_b=0.0, StC_X_M=m + b, StC_Y_M=m + b, StC_T_Z=0.0)
+    base = -129.386   # from P at the tower top down to the tower base
+    fa = dict(StC_Y_DOF=False, StC_Y_b=0.0)
+    tmdi = _tmdi_deck(tmp_path / "tmdi", StC_T_Z=base, **fa)
+    tmd = _tmdi_deck(tmp_path / "tmd", StC_X_b=0.0, StC_X_M=m + b, StC_T_Z=0.0, **fa)
     none = _tmdi_deck(tmp_path / "none", StC_X_DOF=False, StC_Y_DOF=False)
     res = {}
-    for key, deck in (("tmdi", tmdi), ("tmd", tmd), ("none", none)):
-        names, y = _run_case("tower_tmd", tmp_path / key, deck=deck)
-        res[key] = y[:, [names.index("TTDspFA"), names.index("TTDspSS")]]
-    gap = np.abs(res["tmdi"] - res["tmd"]).max()
-    effect = np.abs(res["tmd"] - res["none"]).max()
-    assert effect > 0.01
-    assert gap < 0.02 * effect, (gap, effect)
+    for g in (0.0, 9.80665):
+        for key, deck in (("tmdi", tmdi), ("tmd", tmd), ("none", none)):
+            names, y = _run_case("tower_tmd", tmp_path / f"{key}{g}", deck=deck, gravity=g)
+            res[key, g] = y[:, names.index("TTDspFA")]
+            if key == "tmdi":   # the inerter's reaction goes to the motionless base, through T
+                assert np.abs(y[:, names.index("TStC1_FxiT")]).max() > 10.0
+    gap = {g: np.abs(res["tmdi", g] - res["tmd", g]).max() for g in (0.0, 9.80665)}
+    effect = np.abs(res["tmd", 0.0] - res["none", 0.0]).max()
+    assert effect > 0.1
+    assert gap[0.0] < 0.01 * effect, (gap, effect)
+    assert gap[9.80665] > 3 * gap[0.0], gap
 
 
 def test_zero_inertance_tmdi_layout_equals_tmd_closed_loop(tmp_path):
@@ -85,6 +106,7 @@ def test_zero_inertance_tmdi_layout_equals_tmd_closed_loop(tmp_path):
     (tmp_path / "inline").mkdir(parents=True)
     deck = tmp_path / "inline" / "TStC_TMD_inline.dat"
     st.write_deck(st.new_deck(layout="inline", **values), deck)
-    n1, y1 = _run_case("tower_tmd", tmp_path / "plain", tmax=20.0)
+    n1, y1 = _run_case("tower_tmd", tmp_path / "plain", deck=REF / "TStC_TMD.dat", tmax=20.0)
     n2, y2 = _run_case("tower_tmd", tmp_path / "inline", deck=deck, tmax=20.0)
     assert n1 == n2 and np.array_equal(y1, y2)
+    assert not np.any(y1[:, n1.index("TStC1_FxiT")])   # one node: nothing at T

@@ -4,7 +4,7 @@ three input levels), and every StC output channel agrees to 1e-12 relative to th
 
 The reference is OpenFAST main's own StrucCtrl.f90 (built from the vendored tarball by `make openfast-servodyn`),
 so the test is against an independent implementation.  Decks: every StC deck of tests/data (the copies of
-shared/decks) and of inputs/ with zero inertance, and the closed-loop case's TMD, each as written and rewritten
+shared/decks) and of inputs/ with zero inertance, and the closed-loop case's TMD (tests/openfast-ref), each as written and rewritten
 with the current OpenFAST mode codes (OpenFAST main reads the codes at face value: older decks mean something
 else there, or nothing).  As written, whatever the original refuses ours must refuse too, except the older
 spellings ours accepts on purpose (StC_XY_M, PrescribedForcesCoord).
@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import stc_tmdi as st
-from openfast_helpers import WORK, channels, location_of, read_table, rewrite_current, run, srvd_file
+from openfast_helpers import REF, WORK, channels, location_of, read_table, rewrite_current, run, srvd_file
 
 pytestmark = pytest.mark.openfast
 
@@ -33,7 +33,7 @@ def _decks():
         if d.is_tmdi:
             continue   # OpenFAST's own StrucCtrl has no inertance
         out.append(path)
-    return out   # tests/data/openfast-ref/TStC_TMD.dat among them: the closed-loop case's TMD
+    return out + [REF / "TStC_TMD.dat"]   # the closed-loop case's TMD
 
 
 DECKS = _decks()
