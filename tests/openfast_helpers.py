@@ -76,10 +76,10 @@ def read_out(path):
     return names, data
 
 
-def run(exe, args, cwd):
-    """Runs a program; (returncode, combined output)."""
+def run(exe, args, cwd, env=None):
+    """Runs a program (env: variables to add); (returncode, combined output)."""
     proc = subprocess.run([str(exe)] + [str(a) for a in args], cwd=cwd, capture_output=True, text=True,
-                          timeout=900)
+                          timeout=900, env=None if env is None else {**os.environ, **env})
     return proc.returncode, proc.stdout + proc.stderr
 
 

@@ -20,10 +20,10 @@ TMDI_CHANNELS = [f"TStC1_{s}" for s in ("FxiT", "FyiT", "FziT", "XFIn", "YFIn", 
 DT, NSTEPS = 0.01, 1000
 
 
-def _run(folder, build, deck_name, extra=(), motion=False):
+def _run(folder, build, deck_name, extra=(), motion=False, env=None):
     srvd_file(folder, "TStC", deck_name, channels("TStC") + list(extra))
     args = ["SrvD.dat", f"{build}.txt", DT, NSTEPS] + (["motion.txt"] if motion else [])
-    rc, log = run(WORK / build / "srvd_openloop", args, folder)
+    rc, log = run(WORK / build / "srvd_openloop", args, folder, env=env)
     return rc, log, Path(folder) / f"{build}.txt"
 
 
@@ -128,3 +128,38 @@ def test_unreadable_value_names_file_and_line(tmp_path):
     new.write_text("\n".join(lines) + "\n")
     rc, log, _ = _run(tmp_path, "stc", new.name)
     assert rc == 1 and "StC_X_K" in log and str(k + 1) in log, log[-1500:]
+
+
+def test_trailing_layout_equals_inline(tmp_path):
+    """The TMDI deck with its six lines as the trailing StC INERTER (TMDI) section runs exactly as inline."""
+    values = dict(st.read_deck(TMDI).items())
+    out = {}
+    for layout in ("inline", "trailing"):
+        folder = tmp_path / layout
+        folder.mkdir()
+        st.write_deck(st.new_deck(layout=layout, **values), folder / "TMDI.dat")
+        rc, log, path = _run(folder, "stc", "TMDI.dat", TMDI_CHANNELS)
+        assert rc == 0, log[-1500:]
+        out[layout] = read_table(path)
+    assert "INERTER" in (tmp_path / "trailing" / "TMDI.dat").read_text()
+    assert out["inline"][0] == out["trailing"][0] and np.array_equal(out["inline"][1], out["trailing"][1])
+
+
+def test_spring_table_follows_openfast_unless_corrected(tmp_path):
+    """With the spring-force table, the drop-in's loads add k q to the table force as OpenFAST's do (the run
+    equals OpenFAST's); STC_TMDI_TABLE=corrected drops it: the local force then differs from OpenFAST's by
+    exactly k x (and the states not at all, the derivative never had it)."""
+    deck = rewrite_current(REF / "TStC_TMD.dat", tmp_path, Use_F_TBL=True, StC_X_DSP=3.0, StC_Y_DSP=-2.2)
+    k_x = st.read_deck(deck)["StC_X_K"]
+    rc_o, log_o, out_o = _run(tmp_path, "orig", deck.name)
+    rc_c, log_c, out_c = _run(tmp_path, "stc", deck.name, env={"STC_TMDI_TABLE": "corrected"})
+    assert rc_o == 0 and rc_c == 0, log_o[-1000:] + log_c[-1000:]
+    names, orig = read_table(out_o)
+    _, corr = read_table(out_c)
+    c = {n: i for i, n in enumerate(names)}
+    for q in ("TStC1_XQ", "TStC1_XQD", "TStC1_YQ", "TStC1_YQD"):
+        assert np.abs(corr[:, c[q]] - orig[:, c[q]]).max() <= 1e-12 * np.abs(orig[:, c[q]]).max()
+    diff = orig[:, c["TStC1_Fxl"]] - corr[:, c["TStC1_Fxl"]]
+    expected = 0.001 * k_x * orig[:, c["TStC1_XQ"]]   # kN
+    assert np.abs(diff - expected).max() <= 1e-9 * np.abs(expected).max()
+    assert np.abs(expected).max() > 10.0
