@@ -9,6 +9,7 @@ import os
 import re
 import shutil
 import subprocess
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -98,7 +99,9 @@ def location_of(path):
 def rewrite_current(deck_path, folder, n_points=1, **changes):
     """The deck rewritten with the current OpenFAST mode codes (stc_tmdi's reader translates older codes),
     its prescribed-force files copied beside it; the new path."""
-    d = st.read_deck(deck_path, n_points=n_points)
+    with warnings.catch_warnings():   # older mode codes are read as such, by design: that is the point here
+        warnings.simplefilter("ignore", st.StcWarning)
+        d = st.read_deck(deck_path, n_points=n_points)
     values = dict(d.items())
     values["Echo"] = False
     values.update(changes)

@@ -84,7 +84,7 @@ def test_tmdi_with_a_motionless_terminal_is_a_tmd_of_mass_m_plus_b(tmp_path):
     fa = dict(StC_Y_DOF=False, StC_Y_b=0.0)
     tmdi = _tmdi_deck(tmp_path / "tmdi", StC_T_Z=base, **fa)
     tmd = _tmdi_deck(tmp_path / "tmd", StC_X_b=0.0, StC_X_M=m + b, StC_T_Z=0.0, **fa)
-    none = _tmdi_deck(tmp_path / "none", StC_X_DOF=False, StC_Y_DOF=False)
+    none = _tmdi_deck(tmp_path / "none", StC_X_DOF=False, StC_Y_DOF=False, StC_X_b=0.0, StC_Y_b=0.0)
     res = {}
     for g in (0.0, 9.80665):
         for key, deck in (("tmdi", tmdi), ("tmd", tmd), ("none", none)):

@@ -9,6 +9,7 @@ with the current OpenFAST mode codes (OpenFAST main reads the codes at face valu
 else there, or nothing).  As written, whatever the original refuses ours must refuse too, except the older
 spellings ours accepts on purpose (StC_XY_M, PrescribedForcesCoord).
 """
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -27,7 +28,9 @@ def _decks():
     out = []
     for path in sorted((ROOT / "tests" / "data").rglob("*.dat")) + sorted((ROOT / "inputs").glob("*.dat")):
         try:
-            d = st.read_deck(path, n_points=3 if location_of(path) == "BStC" else None)
+            with warnings.catch_warnings():   # older mode codes: read as such, by design
+                warnings.simplefilter("ignore", st.StcWarning)
+                d = st.read_deck(path, n_points=3 if location_of(path) == "BStC" else None)
         except (st.DeckError, st.StcError):
             continue   # not an StC deck (ElastoDyn, SubDyn, ... files of the same folders)
         if d.is_tmdi:
