@@ -13,10 +13,9 @@ module StrucCtrl
    use NWTC_Library
    use StrucCtrl_Types
    use stc_tmdi_c_types
-   use stc_tmdi_c
-   use stc_of_deck
+   use stc_tmdi_c, only: stcc_UpdateStates, stcc_CalcOutput, stcc_CalcContStateDeriv
    use stc_of_bridge
-   use stc_of_init
+   use stc_of_init, only: stc_of_init_all
    implicit none
    private
 
