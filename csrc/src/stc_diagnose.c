@@ -58,12 +58,21 @@ static int bad_point(char *msg, const char *who, const char *label, int index, d
                     what, name);
 }
 
+/* The parameter struct's reals are two runs of doubles, M .. Gravity and X0 .. rho_Y (the registry's
+ * order), so the bulk test is two loops of constant length; the field search below is the
+ * registry's table, so a field outside the runs would still be named (and the assertion says the
+ * runs hold every real). */
+#define RUN_DOUBLES(first, last) \
+    ((offsetof(StC_ParameterType, last) + sizeof(((StC_ParameterType *)0)->last) - \
+      offsetof(StC_ParameterType, first)) / sizeof(double))
+enum { RUN1 = RUN_DOUBLES(M, Gravity), RUN2 = RUN_DOUBLES(X0, rho_Y) };
+#define SIZE(name, rows, cols) + (rows) * (cols)
+_Static_assert(RUN1 + RUN2 == 0 STC_PARAMETERTYPE_REALS(SIZE), "the parameters' reals are the two runs");
+#undef SIZE
+
 int stc_check_params(const StC_ParameterType *p, const char *who, char *msg)
 {
-    uint64_t bits = 0;
-#define BITS(name, rows, cols) bits |= stc_nonfinite_bits((const double *)&p->name, (rows) * (cols));
-    STC_PARAMETERTYPE_REALS(BITS)
-#undef BITS
+    uint64_t bits = stc_nonfinite_bits(p->M, RUN1) | stc_nonfinite_bits(p->X0, RUN2);
     if (p->Use_F_TBL && p->F_TBL) bits |= stc_nonfinite_bits(p->F_TBL, 6 * p->NKInpSt);
     if (!(bits >> 63)) return STC_OK;
     char name[64];
@@ -99,13 +108,15 @@ _Static_assert(offsetof(StC_InputType, T) == sizeof(StC_NodeMotionType) &&
 enum { NODE_DOUBLES = STC_NODEMOTIONTYPE_N_DOUBLES,
        COMMAND_DOUBLES = STC_INPUTTYPE_N_DOUBLES - 2 * STC_NODEMOTIONTYPE_N_DOUBLES };
 
+/* Node P alone, P and T, and the commands, each a run of constant length (a loop the compiler
+ * unrolls and vectorises: this runs at every entry point and every StC_Simulate sample). */
 static int inputs_finite(const StC_ParameterType *p, const StC_InputType *u)
 {
     uint64_t bits = 0;
-    const int commands = reads_commands(p);
+    const int commands = reads_commands(p), both = p->NumNodes == 2;
     for (int i = 0; i < p->NumMeshPts; ++i) {
         const double *v = (const double *)&u[i];
-        bits |= stc_nonfinite_bits(v, p->NumNodes * NODE_DOUBLES);
+        bits |= both ? stc_nonfinite_bits(v, 2 * NODE_DOUBLES) : stc_nonfinite_bits(v, NODE_DOUBLES);
         if (commands) bits |= stc_nonfinite_bits(v + 2 * NODE_DOUBLES, COMMAND_DOUBLES);
     }
     return !(bits >> 63);

@@ -6,6 +6,7 @@
 #include "stc_fields.h"
 #include "stc_integrate.h"
 #include "stc_interp.h"
+#include "stc_tmd_coef.h"
 
 _Static_assert(sizeof(StC_ContinuousStateType) == 6 * sizeof(double) &&
                STC_CONTINUOUSSTATETYPE_N_DOUBLES == 6, "the states of a mesh point are double[6]");
@@ -19,53 +20,77 @@ static int deriv_all(const StC_ParameterType *p, const StC_InputType *u, const d
     return 0;
 }
 
-/* The state of the step and its work arrays (all on the stack: no allocation). */
+/* The state of the step and its work arrays (all on the stack: no allocation).  fast: the
+ * passive mode-1 deck, whose derivative is a coefficient block per input time (stc_tmd_coef.h). */
 typedef struct {
     const StC_ParameterType *p;
-    const StC_InputType *u;
+    const StC_InputType *const *lev;  /* lev[k]: the mesh points of input level k */
     const double *times;
     int n;
+    int fast;
     StC_MiscVarType *m;
-    StC_InputType ui[STC_MAX_POINTS];
 } step_ctx;
 
-/* Inputs at tau: the level itself when tau is one of the levels (every RK4 stage but the middle
- * one; "is" allows for the rounding of t + dt against the level's own time), else interpolated
- * into the context's work array. */
-static const StC_InputType *inputs_at(step_ctx *c, double tau)
+/* What the derivatives at one input time read: the inputs (u), and for the fast path the blocks. */
+typedef struct {
+    double tau;
+    const StC_InputType *u;
+    StC_InputType ui[STC_MAX_POINTS];  /* interpolated inputs, when tau is not a level */
+    stc_coef cf[STC_MAX_POINTS];
+} at_time;
+
+/* Inputs (and blocks) at tau: the level itself when tau is one of the levels (every RK4 stage but
+ * the middle one; "is" allows for the rounding of t + dt against the level's own time), else
+ * interpolated (the fast path only the fields it reads). */
+static const at_time *prepare(const step_ctx *c, double tau, at_time *a)
 {
     const int np = c->p->NumMeshPts;
     const double tol = 1e-9 * fabs(c->times[1] - c->times[0]);
-    for (int k = 0; k < c->n; ++k)
-        if (fabs(tau - c->times[k]) <= tol) return &c->u[k * np];
-    stc_interp_inputs(c->p, c->u, c->times, c->n, tau, c->ui);
-    return c->ui;
+    a->tau = tau;
+    a->u = NULL;
+    for (int k = 0; k < c->n && !a->u; ++k)
+        if (fabs(tau - c->times[k]) <= tol) a->u = c->lev[k];
+    if (!a->u) {
+        if (c->fast) stc_interp_passive(c->p, c->lev, c->times, c->n, tau, a->ui);
+        else stc_interp_inputs(c->p, c->lev, c->times, c->n, tau, a->ui);
+        a->u = a->ui;
+    }
+    if (c->fast)
+        for (int i = 0; i < np; ++i) stc_tmd_coef_passive(c->p, &a->u[i], &a->cf[i]);
+    return a;
 }
 
-static int eval(const step_ctx *c, double tau, const StC_InputType *ui, const double (*x)[6],
-                double (*f)[6], char *msg)
+/* f(tau, x) of every mesh point.  The fast path tests nothing here: stc_step tests the step's
+ * result once, and runs the step again on the general path if it is not finite. */
+static int eval(const step_ctx *c, const at_time *a, const double (*x)[6], double (*f)[6], char *msg)
 {
-    int bad = deriv_all(c->p, ui, x, c->m, f);
+    const int np = c->p->NumMeshPts;
+    if (c->fast) {
+        for (int i = 0; i < np; ++i) stc_tmd_coef_deriv(c->p, &a->cf[i], x[i], f[i]);
+        return STC_OK;
+    }
+    int bad = deriv_all(c->p, a->u, x, c->m, f);
     if (bad)
         return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: t = %g s, mesh point %d: the derivative is "
-                        "not finite (the states overflowed: is the step too large?)", tau, bad);
+                        "not finite (the states overflowed: is the step too large?)", a->tau, bad);
     return STC_OK;
 }
 
 /* Classical RK4 from t to t + dt, given k1 = f(t, x) (step() has it already). */
-static int rk4(step_ctx *c, double t, double dt, double (*x)[6], const double (*k1)[6], char *msg)
+static int rk4(const step_ctx *c, double t, double dt, double (*x)[6], const double (*k1)[6], char *msg)
 {
     const int np = c->p->NumMeshPts;
     double k2[STC_MAX_POINTS][6], k3[STC_MAX_POINTS][6], k4[STC_MAX_POINTS][6], xt[STC_MAX_POINTS][6];
     int s;
-    const StC_InputType *ui = inputs_at(c, t + 0.5 * dt);  /* one interpolation, both middle stages */
+    at_time a;
+    prepare(c, t + 0.5 * dt, &a);  /* one interpolation, both middle stages */
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + 0.5 * dt * k1[i][e];
-    if ((s = eval(c, t + 0.5 * dt, ui, (const double(*)[6])xt, k2, msg))) return s;
+    if ((s = eval(c, &a, (const double(*)[6])xt, k2, msg))) return s;
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + 0.5 * dt * k2[i][e];
-    if ((s = eval(c, t + 0.5 * dt, ui, (const double(*)[6])xt, k3, msg))) return s;
-    ui = inputs_at(c, t + dt);
+    if ((s = eval(c, &a, (const double(*)[6])xt, k3, msg))) return s;
+    prepare(c, t + dt, &a);
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + dt * k3[i][e];
-    if ((s = eval(c, t + dt, ui, (const double(*)[6])xt, k4, msg))) return s;
+    if ((s = eval(c, &a, (const double(*)[6])xt, k4, msg))) return s;
     for (int i = 0; i < np; ++i)
         for (int e = 0; e < 6; ++e)
             x[i][e] += dt / 6.0 * (k1[i][e] + 2.0 * k2[i][e] + 2.0 * k3[i][e] + k4[i][e]);
@@ -90,7 +115,7 @@ static void record_step(StC_OtherStateType *other, int np, int n, const double (
 
 /* Adams-Bashforth-Moulton, fourth order: AB4 predictor, AM4 corrector, from the four derivative
  * levels of the history (OpenFAST's StC_ABM4; its RK4 start-up is in step()). */
-static int abm4(step_ctx *c, double t, double dt, double (*x)[6], const StC_OtherStateType *other,
+static int abm4(const step_ctx *c, double t, double dt, double (*x)[6], const StC_OtherStateType *other,
                 char *msg)
 {
     const int np = c->p->NumMeshPts;
@@ -101,7 +126,8 @@ static int abm4(step_ctx *c, double t, double dt, double (*x)[6], const StC_Othe
         for (int e = 0; e < 6; ++e)
             xp[i][e] = x[i][e] + dt / 24.0 * (55.0 * h[0][e] - 59.0 * h[1][e] + 37.0 * h[2][e] - 9.0 * h[3][e]);
     }
-    if ((s = eval(c, t + dt, inputs_at(c, t + dt), (const double(*)[6])xp, fp, msg))) return s;
+    at_time a;
+    if ((s = eval(c, prepare(c, t + dt, &a), (const double(*)[6])xp, fp, msg))) return s;
     for (int i = 0; i < np; ++i) {
         const double (*h)[6] = (const double(*)[6])other[i].xdot_hist;
         for (int e = 0; e < 6; ++e)
@@ -122,12 +148,13 @@ static int check_step(const StC_OtherStateType *other, int n, char *msg)
 
 /* One step into x and other, both local copies: f(t_n, x_n) into the history, then ABM4 once the
  * history holds four levels, else RK4 (ABM4's start-up, OpenFAST's n <= 2). */
-static int step(step_ctx *c, double t, int n, double dt, int method, double (*x)[6],
+static int step(const step_ctx *c, double t, int n, double dt, int method, double (*x)[6],
                 StC_OtherStateType *other, char *msg)
 {
     double f0[STC_MAX_POINTS][6];
     int s;
-    if ((s = eval(c, t, inputs_at(c, t), (const double(*)[6])x, f0, msg))) return s;
+    at_time a;
+    if ((s = eval(c, prepare(c, t, &a), (const double(*)[6])x, f0, msg))) return s;
     if (other) record_step(other, c->p->NumMeshPts, n, (const double(*)[6])f0);
     if (method == STC_METHOD_ABM4 && other[0].n_hist == 4) return abm4(c, t, dt, x, other, msg);
     return rk4(c, t, dt, x, (const double(*)[6])f0, msg);
@@ -175,28 +202,33 @@ int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const d
     if (s == STC_OK && method == STC_METHOD_ABM4) s = stc_check_history(p, other, who, msg);
     if (s != STC_OK) return s;
 
-    return stc_step(t, n, dt, u, u_times, interp_order, method, p, x, other, m, msg);
+    const StC_InputType *lev[3];
+    for (int k = 0; k < interp_order + 1; ++k) lev[k] = &u[k * p->NumMeshPts];
+    return stc_step(t, n, dt, lev, u_times, interp_order, method, p, x, other, m, msg);
 }
 
-int stc_step(double t, int n, double dt, const StC_InputType *u, const double *u_times,
+int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], const double *u_times,
              int interp_order, int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
              StC_OtherStateType *other, StC_MiscVarType *m, char *msg)
 {
     const int np = p->NumMeshPts;
     int s = check_step(other, n, msg);
     if (s) return s;
-    step_ctx c;
-    c.p = p;
-    c.u = u;
-    c.times = u_times;
-    c.n = interp_order + 1;
-    c.m = m;
+    step_ctx c = {p, lev, u_times, interp_order + 1, stc_tmd_passive(p), m};
     /* computed into copies and committed on success: a failed step leaves x and other as they were */
     double xs[STC_MAX_POINTS][6];  /* StC_ContinuousStateType is exactly double[6] */
     StC_OtherStateType os[STC_MAX_POINTS];
     memcpy(xs, x, np * sizeof xs[0]);
     if (other) memcpy(os, other, np * sizeof os[0]);
-    if ((s = step(&c, t, n, dt, method, xs, other ? os : NULL, msg))) return s;
+    s = step(&c, t, n, dt, method, xs, other ? os : NULL, msg);
+    if (c.fast && !stc_all_finite(&xs[0][0], 6 * np)) {
+        /* an overflow: the general path's step, which tests each stage and names it */
+        c.fast = 0;
+        memcpy(xs, x, np * sizeof xs[0]);
+        if (other) memcpy(os, other, np * sizeof os[0]);
+        s = step(&c, t, n, dt, method, xs, other ? os : NULL, msg);
+    }
+    if (s) return s;
     memcpy(x, xs, np * sizeof xs[0]);
     if (other) memcpy(other, os, np * sizeof os[0]);
     return STC_OK;

@@ -5,8 +5,10 @@
 #include "stc_internal.h"
 
 /* One step of StC_UpdateStates without its argument checks, for callers that made them once
- * (StC_Simulate); interp_order + 1 levels at distinct times, dt > 0. */
-int stc_step(double t, int n, double dt, const StC_InputType *u, const double *u_times,
+ * (StC_Simulate); interp_order + 1 levels at distinct times (level k's points at lev[k]), dt > 0.
+ * A passive mode-1 deck takes the coefficient-block path (stc_tmd_coef.h), which leaves m as it
+ * was; every other deck fills m as StC_CalcContStateDeriv does. */
+int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], const double *u_times,
              int interp_order, int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
              StC_OtherStateType *other, StC_MiscVarType *m, char *msg);
 

@@ -63,8 +63,8 @@ static void blend(double *dst, const double *s0, const double *s1, const double 
 
 /* Inputs of every mesh point at tau from the first `n` levels (2 or 3); the numeric fields as flat
  * arrays.  Without node T its fields are neither read nor interpolated (they are zeroed). */
-void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *u, const double *times,
-                       int n, double tau, StC_InputType *out)
+void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *const lev[3],
+                       const double *times, int n, double tau, StC_InputType *out)
 {
     const int np = p->NumMeshPts;
     const int t0 = (int)(offsetof(StC_InputType, T) / sizeof(double));
@@ -72,8 +72,8 @@ void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *u, const
     double w[3];
     lagrange(times, n, tau, w);
     for (int i = 0; i < np; ++i) {
-        const double *s0 = (const double *)&u[i], *s1 = (const double *)&u[np + i];
-        const double *s2 = n == 3 ? (const double *)&u[2 * np + i] : s1;
+        const double *s0 = (const double *)&lev[0][i], *s1 = (const double *)&lev[1][i];
+        const double *s2 = n == 3 ? (const double *)&lev[2][i] : s1;
         double *dst = (double *)&out[i];
         blend(dst, s0, s1, s2, w, n, 0, t0);
         if (p->NumNodes == 2) blend(dst, s0, s1, s2, w, n, t0, t1);
@@ -81,11 +81,36 @@ void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *u, const
         blend(dst, s0, s1, s2, w, n, t1, STC_INPUTTYPE_N_DOUBLES);
         const double (*RP[3])[3], (*RT[3])[3];
         for (int k = 0; k < n; ++k) {
-            RP[k] = (const double(*)[3])u[k * np + i].P.Orientation;
-            RT[k] = (const double(*)[3])u[k * np + i].T.Orientation;
+            RP[k] = (const double(*)[3])lev[k][i].P.Orientation;
+            RT[k] = (const double(*)[3])lev[k][i].T.Orientation;
         }
         interp_orientation(RP, n, w, out[i].P.Orientation);
         if (p->NumNodes == 2) interp_orientation(RT, n, w, out[i].T.Orientation);
     }
 }
 
+/* Only the fields the passive mode-1 derivative reads (stc_tmd_coef_passive): P's orientation,
+ * acceleration and rotation rate, and T's acceleration with node T; the rest of out is not set. */
+void stc_interp_passive(const StC_ParameterType *p, const StC_InputType *const lev[3],
+                        const double *times, int n, double tau, StC_InputType *out)
+{
+    double w[3];
+    lagrange(times, n, tau, w);
+    const int acc = (int)(offsetof(StC_NodeMotionType, TranslationAcc) / sizeof(double));
+    const int rot = (int)(offsetof(StC_NodeMotionType, RotationVel) / sizeof(double));
+    _Static_assert(offsetof(StC_NodeMotionType, TranslationAcc) ==
+                   offsetof(StC_NodeMotionType, RotationVel) + 3 * sizeof(double),
+                   "RotationVel and TranslationAcc are one run of six doubles");
+    for (int i = 0; i < p->NumMeshPts; ++i) {
+        const StC_InputType *u0 = &lev[0][i], *u1 = &lev[1][i], *u2 = n == 3 ? &lev[2][i] : u1;
+        blend((double *)&out[i].P, (const double *)&u0->P, (const double *)&u1->P,
+              (const double *)&u2->P, w, n, rot, acc + 3);
+        if (p->NumNodes == 2)
+            blend((double *)&out[i].T, (const double *)&u0->T, (const double *)&u1->T,
+                  (const double *)&u2->T, w, n, acc, acc + 3);
+        const double (*RP[3])[3] = {(const double(*)[3])u0->P.Orientation,
+                                    (const double(*)[3])u1->P.Orientation,
+                                    (const double(*)[3])u2->P.Orientation};
+        interp_orientation(RP, n, w, out[i].P.Orientation);
+    }
+}

@@ -4,9 +4,14 @@
 
 #include "stc_internal.h"
 
-/* Inputs of every mesh point at tau from the first n levels (2 or 3) at distinct times; without
- * node T its fields are neither read nor interpolated (they are zeroed). */
-void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *u, const double *times,
-                       int n, double tau, StC_InputType *out);
+/* Inputs of every mesh point at tau from the first n levels (2 or 3) at distinct times, level k's
+ * points at lev[k]; without node T its fields are neither read nor interpolated (they are zeroed). */
+void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *const lev[3],
+                       const double *times, int n, double tau, StC_InputType *out);
+
+/* Only what the passive mode-1 derivative reads (stc_tmd_coef.h); the other fields of out are
+ * not set. */
+void stc_interp_passive(const StC_ParameterType *p, const StC_InputType *const lev[3],
+                        const double *times, int n, double tau, StC_InputType *out);
 
 #endif

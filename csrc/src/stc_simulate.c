@@ -106,9 +106,12 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
         if (x0) memcpy(x[i].StC_x, x0[i].StC_x, sizeof x[i].StC_x);
         else memcpy(x[i].StC_x, p->X0, sizeof p->X0);
     }
-    StC_InputType lev[3 * STC_MAX_POINTS], out_lev[STC_MAX_POINTS];
+    /* the levels slide along a ring of three slots, each sample taken (and checked) once; the
+     * step reads them through pointers, so nothing is copied from slot to slot */
+    StC_InputType ring[3][STC_MAX_POINTS], out_lev[STC_MAX_POINTS];
+    int ring_sample[3] = {-1, -1, -1};
+    const StC_InputType *lev[3];
     double lev_t[3];
-    int lev_first = -1;  /* the sample held in lev[0..]: levels slide along, each sampled once */
     const int n_steps = (u->n_times - 1) / samples_per_step;
     const double dt = u->dt * samples_per_step;
     const int n_lev = interp_order + 1;
@@ -139,17 +142,16 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
         if (samples_per_step == 2 || interp_order == 1) first = k;
         else first = k == 0 ? 0 : k - 1;  /* quadratic through k-1, k, k+1 (k, k+1, k+2 at the start) */
         for (int l = 0; l < n_lev; ++l) {
-            const int want = first + l, have = want - lev_first;
-            if (lev_first >= 0 && have >= 0 && have < n_lev) {
-                if (have != l) memcpy(&lev[l * np], &lev[have * np], np * sizeof lev[0]);
-            } else {
-                StC_SeriesSample(u, np, want, &lev[l * np], NULL);
-                int s = stc_check_inputs(p, &lev[l * np], who, "sample", want, u->t0 + want * u->dt, msg);
+            const int want = first + l, slot = want % 3;
+            if (ring_sample[slot] != want) {
+                StC_SeriesSample(u, np, want, ring[slot], NULL);
+                int s = stc_check_inputs(p, ring[slot], who, "sample", want, u->t0 + want * u->dt, msg);
                 if (s != STC_OK) return s;
+                ring_sample[slot] = want;
             }
+            lev[l] = ring[slot];
             lev_t[l] = u->t0 + want * u->dt;
         }
-        lev_first = first;
         /* the arguments of StC_UpdateStates were checked above, once for the whole history */
         int s = stc_step(t, n0 + step, dt, lev, lev_t, interp_order, method, p, x, other, m, msg);
         if (s >= STC_SEVERE) return s;

@@ -2,9 +2,9 @@
  * at P (Eq. 23) and T (Eq. 24), per mesh point, with the errata of stc-notes.md (Eq. 13's Coriolis
  * sign; node T's acceleration taken into the local frame with P's direction cosine matrix).
  * With b = 0 these are OpenFAST's TMD equations of StrucCtrl.f90 term by term. */
-#include "stc_forces.h"
 #include "stc_modes.h"
 #include "stc_semi.h"
+#include "stc_tmd_coef.h"
 
 /* Local-frame kinematics, control and the forces on the mass (fills m).  The rotational
  * acceleration enters only the constraint reactions of the loads (Eqs. 8, 13, 18), so the
@@ -28,14 +28,6 @@ static inline void local_terms(const StC_ParameterType *restrict p, const StC_In
     }
 }
 
-/* Sum of squares of the two rotation rates normal to axis j: the centripetal factor of
- * Eq. 7 (phi_dot^2 + psi_dot^2), Eq. 12 (theta_dot^2 + psi_dot^2), Eq. 17 (theta_dot^2 + phi_dot^2). */
-static double centripetal(const double w[3], int j)
-{
-    const double a = w[(j + 1) % 3], b = w[(j + 2) % 3];
-    return a * a + b * b;
-}
-
 /* Local terms (into m) and the mass accelerations qdd (Eqs. 7, 12, 17) of one mesh point; restrict:
  * no store into m aliases the inputs, so they stay in registers. */
 static inline int point_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
@@ -52,6 +44,10 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
         stc_ground_hook(p, u, x, qd, m);
         for (int j = 0; j < 3; ++j) if (!p->DOF[j]) m->F_fr[j] = 0.0;
     }
+    double Cd[3];
+    for (int j = 0; j < 3; ++j) Cd[j] = m->C_ctrl[j] + m->C_Brake[j];
+    stc_coef c;
+    stc_tmd_coef(p, m->K, Cd, m->omega_P, m->rddot_P, m->rddot_T, m->a_G, &c);
     double check = 0.0;
     for (int j = 0; j < 3; ++j) {
         if (!p->DOF[j]) {
@@ -59,15 +55,9 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
             continue;
         }
         const double q = x[2 * j], v = x[2 * j + 1];
-        const double mj = p->M[j], bj = p->B[j];
         double forces = m->F_ext[j] + m->F_stop[j] - m->F_table[j];
-        if (j == 2) forces += p->Z_PreLd;  /* Eq. 17: the Z pre-load */
         if (semi) forces += m->F_fr[j];     /* OpenFAST StC_CalcContStateDeriv: + F_fr / M */
-        /* Eqs. 7, 12, 17 (rows 2, 4, 6 of Eqs. 20-22): A q + B */
-        qdd[j] = ((mj * centripetal(m->omega_P, j) - m->K[j]) * q
-                  - (m->C_ctrl[j] + m->C_Brake[j]) * v
-                  - mj * m->rddot_P[j] - bj * (m->rddot_P[j] - m->rddot_T[j])
-                  + mj * m->a_G[j] + forces) * p->InvMeff[j];
+        qdd[j] = (c.A[j] * q + c.D[j] * v + c.B[j] + forces) * p->InvMeff[j];  /* Eqs. 7, 12, 17 */
         check += qdd[j] + v;
     }
     return isfinite(check) ? STC_OK : STC_SEVERE;
