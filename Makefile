@@ -3,7 +3,7 @@
 PYTHON ?= python3
 CC ?= cc
 FC = gfortran
-CFLAGS ?= -O3 -std=c11 -Wall -Wextra -pedantic
+CFLAGS ?= -O3 -flto -std=c11 -Wall -Wextra -pedantic
 BUILD := build/c
 # Public headers in csrc/include, the core and its internal headers in csrc/src.
 CSRC := $(wildcard csrc/src/*.c)
@@ -76,7 +76,8 @@ fuzz:
 	STC_FUZZ_CASES=$(FUZZ_CASES) STC_FUZZ_SEED=$(FUZZ_SEED) $(PYTHON) -m pytest -q tests/test_fuzz.py
 
 bench: lib
-	$(CC) -O2 -std=c11 $(INC) tests/c/bench_core.c $(CSRC) -lm -o $(BUILD)/bench_core && $(BUILD)/bench_core
+	mkdir -p build/bench
+	$(CC) $(CFLAGS) $(INC) tests/c/bench_core.c $(CSRC) -lm -o $(BUILD)/bench_core && $(BUILD)/bench_core build/bench/core.json
 	$(PYTHON) tests/bench_simulate.py
 	$(PYTHON) tests/bench_run.py
 	$(PYTHON) tests/bench_sweep.py

@@ -46,7 +46,7 @@ class build_ext_with_lib(build_ext):
         objects = self.compiler.compile(c["sources"], output_dir=os.path.join(self.build_temp, "libstc_tmdi"),
                                         include_dirs=c["include_dirs"], extra_postargs=c["extra_compile_args"] + ["-fPIC"])
         self.compiler.link_shared_object(objects, LIB_NAME, output_dir=libdir, libraries=c["libraries"],
-                                         extra_postargs=[f"-Wl,-soname,{LIB_NAME}"])
+                                         extra_postargs=c["extra_link_args"] + [f"-Wl,-soname,{LIB_NAME}"])
         # the headers: stc_tmdi/include in a wheel (pyproject's package-dir), csrc/include in a checkout
         include = os.path.join(ROOT, "csrc", "include") if self.inplace else os.path.join(pkg, "include")
         pcdir = os.path.join(libdir, "pkgconfig")

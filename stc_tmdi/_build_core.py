@@ -35,7 +35,9 @@ def cdef_text():
 C_BUILD = dict(
     sources=sorted(os.path.relpath(p, ROOT) for p in glob.glob(os.path.join(SRC, "*.c"))),
     include_dirs=[os.path.relpath(INCLUDE, ROOT), os.path.relpath(SRC, ROOT)],
-    extra_compile_args=["-O3", "-std=c11", "-Wall", "-Wextra", "-fvisibility=hidden"],
+    # -flto: the core's files optimised as one (the integrator inlines the mode's equations)
+    extra_compile_args=["-O3", "-flto", "-std=c11", "-Wall", "-Wextra", "-fvisibility=hidden"],
+    extra_link_args=["-O3", "-flto"],
     libraries=["m"],
 )
 

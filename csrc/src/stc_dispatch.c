@@ -91,6 +91,19 @@ int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_Parameter
 _Static_assert(sizeof(StC_OutputType) == STC_OUTPUTTYPE_N_DOUBLES * sizeof(double),
                "StC_OutputType is its registry's doubles, without padding");
 
+/* The loads of every mesh point, the arguments checked (StC_CalcOutput, StC_Simulate's records). */
+int stc_outputs(double t, const StC_ParameterType *p, const StC_InputType *u,
+                const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
+                const char *who, char *msg)
+{
+    for (int i = 0; i < p->NumMeshPts; ++i)
+        if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK ||
+            !stc_finite_sum((const double *)&y[i], STC_OUTPUTTYPE_N_DOUBLES))  /* every output */
+            return overflow(who, t, i, msg);
+    stc_clear(msg);
+    return STC_OK;
+}
+
 int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
                    const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
                    char *msg)
@@ -100,10 +113,5 @@ int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
     if (status == STC_OK) status = stc_check_inputs(p, u, who, NULL, -1, t, msg);
     if (status == STC_OK) status = stc_check_states(p, x, who, NULL, -1, t, msg);
     if (status != STC_OK) return status;
-    for (int i = 0; i < p->NumMeshPts; ++i)
-        if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK ||
-            !stc_finite_sum((const double *)&y[i], STC_OUTPUTTYPE_N_DOUBLES))  /* every output */
-            return overflow(who, t, i, msg);
-    stc_clear(msg);
-    return STC_OK;
+    return stc_outputs(t, p, u, x, m, y, who, msg);
 }

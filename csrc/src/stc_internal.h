@@ -60,6 +60,7 @@ static inline int stc_finite_sum(const double *v, int n)
 static inline uint64_t stc_nonfinite_bits(const double *v, int n)
 {
     uint64_t carry = 0;
+#pragma GCC unroll 8
     for (int k = 0; k < n; ++k) {
         uint64_t b;
         memcpy(&b, &v[k], sizeof b);

@@ -14,7 +14,7 @@ _Static_assert(sizeof(StC_NodeMotionType) == STC_NODEMOTIONTYPE_N_DOUBLES * size
                "StC_NodeMotionType is its registry's doubles, without padding");
 
 /* Lagrange weights of the n time levels at tau (n = 1, 2 or 3). */
-static void lagrange(const double *times, int n, double tau, double w[3])
+static inline void lagrange(const double *times, int n, double tau, double w[3])
 {
     for (int k = 0; k < n; ++k) {
         w[k] = 1.0;
@@ -25,7 +25,7 @@ static void lagrange(const double *times, int n, double tau, double w[3])
 
 /* R(tau) = exp(sum_k w_k log(R_k R_0^T)) R_0: rotation-vector interpolation relative to level 0,
  * which stays exact at the levels and well away from the half-turn singularity. */
-static void interp_orientation(const double (*const Rk[3])[3], int n, const double w[3],
+static inline void interp_orientation(const double (*const Rk[3])[3], int n, const double w[3],
                                double out[3][3])
 {
     int same = 1;
@@ -52,7 +52,7 @@ static void interp_orientation(const double (*const Rk[3])[3], int n, const doub
 }
 
 /* dst[a..b) = sum_k w_k src_k[a..b) over n = 2 or 3 levels, written out so it vectorises. */
-static void blend(double *dst, const double *s0, const double *s1, const double *s2, const double w[3],
+static inline void blend(double *dst, const double *s0, const double *s1, const double *s2, const double w[3],
                   int n, int a, int b)
 {
     if (n == 2)

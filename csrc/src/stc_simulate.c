@@ -3,8 +3,10 @@
 #include <limits.h>
 
 #include "stc_diagnose.h"
+#include "stc_dispatch.h"
 #include "stc_fields.h"
 #include "stc_integrate.h"
+#include "stc_series.h"
 #include "stc_validate.h"
 
 /* n doubles of sample `at` of a series field into dst; NULL means zeros, or the identity for an
@@ -70,31 +72,13 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
     const int np = p->NumMeshPts;
     if (np < 1 || np > STC_MAX_POINTS)
         return stc_fail(msg, STC_FATAL, "StC_Simulate: parameters not initialised");
-    if (u->n_times < 2)
-        return stc_fail(msg, STC_SEVERE, "StC_Simulate: %d input samples; expected at least 2",
-                        u->n_times);
-    if (!(u->dt > 0.0) || !isfinite(u->dt) || !isfinite(u->t0))
-        return stc_fail(msg, STC_SEVERE, "StC_Simulate: sample step dt = %g s, t0 = %g s; expected "
-                        "finite values and dt > 0", u->dt, u->t0);
-    if (every < 1) return stc_fail(msg, STC_SEVERE, "StC_Simulate: every = %d; expected >= 1", every);
-    if (samples_per_step != 1 && samples_per_step != 2)
-        return stc_fail(msg, STC_SEVERE, "StC_Simulate: samples_per_step %d; expected 1 or 2",
-                        samples_per_step);
-    if (samples_per_step == 2 && u->n_times % 2 == 0)
-        return stc_fail(msg, STC_SEVERE, "StC_Simulate: with two samples per step the number of "
-                        "samples must be odd (2 n_steps + 1), got %d", u->n_times);
-    if (samples_per_step == 2) interp_order = 2;
-    if (interp_order != 1 && interp_order != 2)
-        return stc_fail(msg, STC_SEVERE, "StC_Simulate: interp_order %d; expected 1 or 2", interp_order);
-    if (interp_order == 2 && u->n_times < 3) interp_order = 1;
-    if (method != STC_METHOD_RK4 && method != STC_METHOD_ABM4)
-        return stc_fail(msg, STC_SEVERE, "StC_Simulate: method %d; expected %d (RK4) or %d (ABM4)",
-                        method, STC_METHOD_RK4, STC_METHOD_ABM4);
+    static const char who[] = "StC_Simulate";
+    int status = stc_check_run(who, u, method, &interp_order, samples_per_step, every, msg);
+    if (status != STC_OK) return status;
 
     /* every number the run reads is finite (stc_diagnose.h): the parameters and their tables,
      * x0, the history it continues, and each input sample as it is taken (below) */
-    static const char who[] = "StC_Simulate";
-    int status = stc_check_params(p, who, msg);
+    status = stc_check_params(p, who, msg);
     if (status == STC_OK && p->StC_DOF_MODE == STC_DOF_MODE_PRESCRIBED)
         status = stc_check_prescribed(p->PrescribedForces, p->NumPrescribed, np, msg);
     if (status == STC_OK && x0) status = stc_check_states(p, x0, who, "x0", -1, u->t0, msg);
@@ -106,15 +90,12 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
         if (x0) memcpy(x[i].StC_x, x0[i].StC_x, sizeof x[i].StC_x);
         else memcpy(x[i].StC_x, p->X0, sizeof p->X0);
     }
-    /* the levels slide along a ring of three slots, each sample taken (and checked) once; the
-     * step reads them through pointers, so nothing is copied from slot to slot */
-    StC_InputType ring[3][STC_MAX_POINTS], out_lev[STC_MAX_POINTS];
-    int ring_sample[3] = {-1, -1, -1};
-    const StC_InputType *lev[3];
+    stc_ring ring;
+    stc_ring_init(&ring);
+    const StC_InputType *lev[3], *now;
     double lev_t[3];
     const int n_steps = (u->n_times - 1) / samples_per_step;
     const double dt = u->dt * samples_per_step;
-    const int n_lev = interp_order + 1;
     int rec = 0;
     /* the step counter n of StC_UpdateStates: 0 on a fresh history, else on from the last step */
     if (other[0].n_hist && other[0].n_step > INT_MAX - 1 - n_steps)
@@ -124,13 +105,15 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
     for (int step = 0; step <= n_steps; ++step) {
         const int k = step * samples_per_step;  /* the sample at this step's start */
         const double t = u->t0 + k * u->dt;
+        int s;
         if (step % every == 0) {
             if (t_out) t_out[rec] = t;
             if (x_out) memcpy(&x_out[(size_t)rec * np], x, np * sizeof x[0]);
-            if (y_out) {
-                StC_SeriesSample(u, np, k, out_lev, NULL);
-                int s = StC_CalcOutput(t, out_lev, p, x, m, &y_out[(size_t)rec * np], msg);
-                if (s >= STC_SEVERE) return s;
+            if (y_out) {  /* StC_CalcOutput on inputs and states checked already */
+                if ((s = stc_ring_take(&ring, p, u, k, &now, who, msg))) return s;
+                if ((s = stc_check_states(p, x, who, NULL, -1, t, msg))) return s;
+                if ((s = stc_outputs(t, p, now, x, m, &y_out[(size_t)rec * np], "StC_CalcOutput", msg)))
+                    return s;
             }
             ++rec;
         }
@@ -138,22 +121,10 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
             if (x_last) memcpy(x_last, x, np * sizeof x[0]);
             break;
         }
-        int first;
-        if (samples_per_step == 2 || interp_order == 1) first = k;
-        else first = k == 0 ? 0 : k - 1;  /* quadratic through k-1, k, k+1 (k, k+1, k+2 at the start) */
-        for (int l = 0; l < n_lev; ++l) {
-            const int want = first + l, slot = want % 3;
-            if (ring_sample[slot] != want) {
-                StC_SeriesSample(u, np, want, ring[slot], NULL);
-                int s = stc_check_inputs(p, ring[slot], who, "sample", want, u->t0 + want * u->dt, msg);
-                if (s != STC_OK) return s;
-                ring_sample[slot] = want;
-            }
-            lev[l] = ring[slot];
-            lev_t[l] = u->t0 + want * u->dt;
-        }
+        if ((s = stc_ring_levels(&ring, p, u, k, samples_per_step, interp_order, lev, lev_t, who, msg)))
+            return s;
         /* the arguments of StC_UpdateStates were checked above, once for the whole history */
-        int s = stc_step(t, n0 + step, dt, lev, lev_t, interp_order, method, p, x, other, m, msg);
+        s = stc_step(t, n0 + step, dt, lev, lev_t, interp_order, method, p, x, other, m, msg);
         if (s >= STC_SEVERE) return s;
     }
     return STC_OK;

@@ -6,8 +6,10 @@
  * accelerations and a small rotation of P (and of T), periodic over a ring of 1024 steps, so the
  * input interpolation works as in a coupled run.
  *
- *   bench_core [JSON] [--quick]     JSON: where the figures go (default build/bench/core.json);
- *                                   --quick: a short run for the test that checks it runs.
+ *   bench_core [JSON] [--quick] [--per-step]
+ * JSON: where the figures go (default build/bench/core.json); --quick: a short run for the test
+ * that checks it runs; --per-step: no simulate (tests/bench_openfast.py runs it beside OpenFAST).
+ * Besides the text it prints every figure as a "name value" line.
  * Times are the best of several rounds (the machine is shared: the minimum is the code's cost). */
 #include <math.h>
 #include <stdio.h>
@@ -102,7 +104,7 @@ static int fail(const char *msg)
 
 /* Per-step and per-output cost, and the 1e6-step simulate, of one deck. */
 static int bench_deck(const StC_InputFile *in, const StC_InputType *ring, int n_steps, int rounds,
-                      int n_sim, figures *fig, double *sink)
+                      int n_sim, figures *fig, double *sink)  /* n_sim 0: no simulate */
 {
     StC_InitInputType init;
     StC_ParameterType p;
@@ -142,6 +144,7 @@ static int bench_deck(const StC_InputFile *in, const StC_InputType *ring, int n_
         if (el < fig->output_ns) fig->output_ns = el;
     }
 
+    if (n_sim == 0) return 0;
     /* the simulate: n_sim steps, every 10th kept; the series of the ring's motion */
     const int n = n_sim + 1, every = 10;
     double *acc_p = malloc((size_t)n * 3 * sizeof(double)), *acc_t = malloc((size_t)n * 3 * sizeof(double));
@@ -191,14 +194,16 @@ static int bench_deck(const StC_InputFile *in, const StC_InputType *ring, int n_
 int main(int argc, char **argv)
 {
     const char *json = "build/bench/core.json";
-    int quick = 0;
+    int quick = 0, per_step = 0;
     for (int a = 1; a < argc; ++a) {
         if (strcmp(argv[a], "--quick") == 0) quick = 1;
+        else if (strcmp(argv[a], "--per-step") == 0) per_step = 1;
         else json = argv[a];
     }
     static StC_InputType ring[RING + 1];  /* + 1: the level after the ring's last step */
     for (int k = 0; k <= RING; ++k) motion(k, &ring[k]);
-    const int n_steps = quick ? 20000 : 2000000, rounds = quick ? 1 : 5, n_sim = quick ? 20000 : 1000000;
+    const int n_steps = quick ? 20000 : 2000000, rounds = quick ? 1 : 5;
+    const int n_sim = per_step ? 0 : quick ? 20000 : 1000000;
 
     StC_InputFile in;
     figures tmd, tmdi;
@@ -212,16 +217,21 @@ int main(int argc, char **argv)
     printf("  RK4 StC_UpdateStates: TMD (3 axes) %.1f ns per step (target <= 100), TMDI (2 axes) "
            "%.1f ns (target <= 120)\n", tmd.step_ns, tmdi.step_ns);
     printf("  StC_CalcOutput: TMD %.1f ns, TMDI %.1f ns (target < 40)\n", tmd.output_ns, tmdi.output_ns);
-    printf("  StC_Simulate, %d RK4 steps, every 10th kept: TMD %.3f s, TMDI %.3f s (target <= 0.10 s)\n",
-           n_sim, tmd.simulate_s, tmdi.simulate_s);
+    if (n_sim)
+        printf("  StC_Simulate, %d RK4 steps, every 10th kept: TMD %.3f s, TMDI %.3f s (target <= 0.10 s)\n",
+               n_sim, tmd.simulate_s, tmdi.simulate_s);
     printf("  (checksum %g)\n", sink);
+    printf("tmd_step_ns %.3f\ntmd_output_ns %.3f\ntmdi_step_ns %.3f\ntmdi_output_ns %.3f\n", tmd.step_ns,
+           tmd.output_ns, tmdi.step_ns, tmdi.output_ns);
+    if (n_sim) printf("tmd_simulate_s %.6f\ntmdi_simulate_s %.6f\n", tmd.simulate_s, tmdi.simulate_s);
     FILE *f = fopen(json, "w");
     if (!f) return fail("cannot write the JSON file (does its folder exist?)");
-    fprintf(f, "{\"quick\": %s, \"n_steps\": %d, \"n_sim\": %d,\n"
+    const double none = 0.0;  /* JSON has no infinity: a simulate not run is 0 */
+    fprintf(f, "{\"benchmark\": \"core\", \"quick\": %s, \"n_steps\": %d, \"n_sim\": %d,\n"
             " \"tmd\": {\"step_ns\": %.3f, \"output_ns\": %.3f, \"simulate_s\": %.6f},\n"
             " \"tmdi\": {\"step_ns\": %.3f, \"output_ns\": %.3f, \"simulate_s\": %.6f}}\n",
-            quick ? "true" : "false", n_steps, n_sim, tmd.step_ns, tmd.output_ns, tmd.simulate_s,
-            tmdi.step_ns, tmdi.output_ns, tmdi.simulate_s);
+            quick ? "true" : "false", n_steps, n_sim, tmd.step_ns, tmd.output_ns,
+            n_sim ? tmd.simulate_s : none, tmdi.step_ns, tmdi.output_ns, n_sim ? tmdi.simulate_s : none);
     fclose(f);
     return 0;
 }

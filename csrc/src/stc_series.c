@@ -1,0 +1,61 @@
+/* The checks of a run's arguments and the ring of input levels (stc_series.h). */
+#include "stc_diagnose.h"
+#include "stc_series.h"
+
+int stc_check_run(const char *who, const StC_InputSeriesType *u, int method, int *interp_order,
+                  int samples_per_step, int every, char *msg)
+{
+    if (u->n_times < 2)
+        return stc_fail(msg, STC_SEVERE, "%s: %d input samples; expected at least 2", who, u->n_times);
+    if (!(u->dt > 0.0) || !isfinite(u->dt) || !isfinite(u->t0))
+        return stc_fail(msg, STC_SEVERE, "%s: sample step dt = %g s, t0 = %g s; expected finite values "
+                        "and dt > 0", who, u->dt, u->t0);
+    if (every < 1) return stc_fail(msg, STC_SEVERE, "%s: every = %d; expected >= 1", who, every);
+    if (samples_per_step != 1 && samples_per_step != 2)
+        return stc_fail(msg, STC_SEVERE, "%s: samples_per_step %d; expected 1 or 2", who, samples_per_step);
+    if (samples_per_step == 2 && u->n_times % 2 == 0)
+        return stc_fail(msg, STC_SEVERE, "%s: with two samples per step the number of samples must be "
+                        "odd (2 n_steps + 1), got %d", who, u->n_times);
+    if (samples_per_step == 2) *interp_order = 2;
+    if (*interp_order != 1 && *interp_order != 2)
+        return stc_fail(msg, STC_SEVERE, "%s: interp_order %d; expected 1 or 2", who, *interp_order);
+    if (*interp_order == 2 && u->n_times < 3) *interp_order = 1;
+    if (method != STC_METHOD_RK4 && method != STC_METHOD_ABM4)
+        return stc_fail(msg, STC_SEVERE, "%s: method %d; expected %d (RK4) or %d (ABM4)", who, method,
+                        STC_METHOD_RK4, STC_METHOD_ABM4);
+    return STC_OK;
+}
+
+void stc_ring_init(stc_ring *r)
+{
+    for (int s = 0; s < 3; ++s) r->sample[s] = -1;
+}
+
+int stc_ring_take(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
+                  const StC_InputType **out, const char *who, char *msg)
+{
+    const int slot = k % 3;  /* a step's levels are at most three consecutive samples */
+    if (r->sample[slot] != k) {
+        StC_SeriesSample(u, p->NumMeshPts, k, r->slot[slot], NULL);
+        r->sample[slot] = -1;
+        const int s = stc_check_inputs(p, r->slot[slot], who, "sample", k, u->t0 + k * u->dt, msg);
+        if (s != STC_OK) return s;
+        r->sample[slot] = k;
+    }
+    *out = r->slot[slot];
+    return STC_OK;
+}
+
+int stc_ring_levels(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
+                    int samples_per_step, int interp_order, const StC_InputType *lev[3],
+                    double lev_t[3], const char *who, char *msg)
+{
+    int first = k;
+    if (samples_per_step == 1 && interp_order == 2) first = k == 0 ? 0 : k - 1;
+    for (int l = 0; l < interp_order + 1; ++l) {
+        const int s = stc_ring_take(r, p, u, first + l, &lev[l], who, msg);
+        if (s != STC_OK) return s;
+        lev_t[l] = u->t0 + (first + l) * u->dt;
+    }
+    return STC_OK;
+}

@@ -1,0 +1,34 @@
+/* What StC_Simulate and StC_SimulateBatch share (stc_series.c): the checks of a run's arguments
+ * and the input levels of its steps, sliding along a ring of samples. */
+#ifndef STC_SERIES_H
+#define STC_SERIES_H
+
+#include "stc_internal.h"
+
+/* The series, the method and the sampling of a run; *interp_order becomes the order the run uses
+ * (2 with two samples per step, 1 for a series of two samples).  Messages start with who. */
+int stc_check_run(const char *who, const StC_InputSeriesType *u, int method, int *interp_order,
+                  int samples_per_step, int every, char *msg);
+
+/* The samples of the levels in use, three slots: each sample is taken from the series and checked
+ * (stc_check_inputs, "sample k") once, and read through pointers, so nothing is copied from slot
+ * to slot.  Zero it ({0}) and set sample[] to -1 with stc_ring_init. */
+typedef struct {
+    StC_InputType slot[3][STC_MAX_POINTS];
+    int sample[3];
+} stc_ring;
+
+void stc_ring_init(stc_ring *r);
+
+/* The mesh points of sample k (*out), taken into the ring unless it holds them already. */
+int stc_ring_take(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
+                  const StC_InputType **out, const char *who, char *msg);
+
+/* The levels of the step that starts at sample k (lev[interp_order + 1], their times lev_t):
+ * linear through k, k+1; quadratic through k-1, k, k+1 (k, k+1, k+2 on the first step); with two
+ * samples per step through k, k+1, k+2. */
+int stc_ring_levels(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
+                    int samples_per_step, int interp_order, const StC_InputType *lev[3],
+                    double lev_t[3], const char *who, char *msg);
+
+#endif
