@@ -3,7 +3,7 @@
 PYTHON ?= python3
 CC ?= cc
 FC = gfortran
-CFLAGS ?= -O3 -flto -std=c11 -Wall -Wextra -pedantic
+CFLAGS ?= -O3 -flto -std=c11 -Wall -Wextra -pedantic -pthread
 BUILD := build/c
 # Public headers in csrc/include, the core and its internal headers in csrc/src.
 CSRC := $(wildcard csrc/src/*.c)
@@ -40,13 +40,13 @@ test-c: lib
 	$(CC) $(CFLAGS) $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core && $(BUILD)/test_core
 
 test-asan: | $(BUILD)
-	$(CC) -O1 -g -std=c11 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all \
+	$(CC) -O1 -g -std=c11 -pthread -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all \
 	    $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_asan && $(BUILD)/test_core_asan
 
 # The C test program under valgrind's memcheck: uninitialised reads and leaks (ASan sees neither
 # every uninitialised read nor a program built without it).
 test-valgrind: | $(BUILD)
-	$(CC) -O1 -g -std=c11 $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_vg && \
+	$(CC) -O1 -g -std=c11 -pthread $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_vg && \
 	    valgrind -q --error-exitcode=1 --leak-check=full \
 	    $(BUILD)/test_core_vg
 
@@ -75,6 +75,9 @@ FUZZ_SEED ?= 13
 fuzz:
 	STC_FUZZ_CASES=$(FUZZ_CASES) STC_FUZZ_SEED=$(FUZZ_SEED) $(PYTHON) -m pytest -q tests/test_fuzz.py
 
+# Every benchmark prints its figures and records them as JSON in build/bench/ (tests/bench_record.py);
+# bench_openfast builds OpenFAST's ServoDyn from ../shared/vendor once (STC_OPENFAST_ROOT, default
+# build/openfast) and times its StC beside ours.
 bench: lib
 	mkdir -p build/bench
 	$(CC) $(CFLAGS) $(INC) tests/c/bench_core.c $(CSRC) -lm -o $(BUILD)/bench_core && $(BUILD)/bench_core build/bench/core.json
@@ -82,6 +85,8 @@ bench: lib
 	$(PYTHON) tests/bench_run.py
 	$(PYTHON) tests/bench_sweep.py
 	$(PYTHON) tests/bench_threads.py
+	$(PYTHON) tests/bench_batch.py
+	$(PYTHON) tests/bench_openfast.py
 
 clean:
 	rm -rf build dist stc_tmdi/lib stc_tmdi/_core*.so stc_tmdi/_core.c stc_tmdi/_core.o *.egg-info

@@ -1,6 +1,7 @@
 """stc_tmdi: OpenFAST-compatible Structural Control (StC) with the tuned mass damper inerter (TMDI).
 
-``import stc_tmdi as st`` gives the model (``st.Model``, ``st.Inputs``), deck I/O
+``import stc_tmdi as st`` gives the model (``st.Model``, ``st.Inputs``, ``st.simulate_many`` for
+many devices on one history), deck I/O
 (``st.read_deck``, ``st.write_deck``, ``st.new_deck``, ``st.deck_to_namelist``,
 ``st.deck_from_namelist``) and the errors; the tools load on first use: ``st.reference``,
 ``st.kinematics``, ``st.tuning``, ``st.modeshape``, ``st.motion``, ``st.channels``, ``st.outfile``,
@@ -21,12 +22,13 @@ from ._paths import data_dir, get_fortran_sources, get_include, get_library, get
 from .core.inputs import FIELDS as INPUT_FIELDS, Inputs
 from .core.binding import validate_fields
 from .core.model import Model, Outputs, SimResult
+from .core.batch import BatchResult, simulate_many
 from .io.deck import Deck, new_deck, read_deck, write_deck
 from .io.namelist import deck_from_namelist, deck_to_namelist
 
 from ._version import __version__
 __all__ = ["DeckError", "StcError", "StcWarning", "INPUT_FIELDS", "Inputs", "validate_fields", "Model",
-           "Outputs", "SimResult", "Deck", "new_deck", "read_deck", "write_deck", "deck_from_namelist",
+           "Outputs", "SimResult", "BatchResult", "simulate_many", "Deck", "new_deck", "read_deck", "write_deck", "deck_from_namelist",
            "deck_to_namelist", "data_dir", "get_include", "get_library", "get_pkgconfig_dir",
            "get_fortran_sources", "__version__"]
 

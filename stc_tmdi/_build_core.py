@@ -38,7 +38,7 @@ C_BUILD = dict(
     # -flto: the core's files optimised as one (the integrator inlines the mode's equations)
     extra_compile_args=["-O3", "-flto", "-std=c11", "-Wall", "-Wextra", "-fvisibility=hidden"],
     extra_link_args=["-O3", "-flto"],
-    libraries=["m"],
+    libraries=["m", "pthread"],  # pthread: StC_SimulateBatch's threads
 )
 
 ffibuilder = FFI()

@@ -11,11 +11,12 @@ import tracemalloc
 import numpy as np
 
 import stc_tmdi as st
+from bench_record import QUICK, record
 
 M, B, K, C, H = 322.2, 322.2e3, 399.04e3, 42.225e3, 28.9
 PARAMS = dict(StC_DOF_MODE=1, StC_X_DOF=True, StC_Y_DOF=True, StC_X_M=M, StC_Y_M=M, StC_X_K=K,
               StC_Y_K=K, StC_X_C=C, StC_Y_C=C, StC_X_b=B, StC_Y_b=B, StC_T_Z=-H)
-DT, T_END = 5e-4, 500.0
+DT, T_END = 5e-4, (5.0 if QUICK else 500.0)
 
 
 def motion(t):
@@ -68,21 +69,23 @@ def main():
     tracemalloc.stop()
     inputs_mb = (acc_p.nbytes + acc_t.nbytes) / 1e6
 
-    n_loop = 20000
+    n_loop = 200 if QUICK else 20000
     t0 = time.perf_counter()
     x_np = numpy_loop(t, acc_p, acc_t, n_loop)
     loop = (time.perf_counter() - t0) / n_loop * (n - 1)
     check = model.simulate(t[: n_loop + 1], _head(u, n_loop + 1))
     agree = np.abs(check.x[-1, 0, :4].reshape(2, 2) - x_np).max() / np.abs(x_np).max()
 
-    print("simulate, 500 s at dt = 5e-4 (1,000,001 samples, TMDI x and y, every 10th kept):")
-    print(f"  RK4  {best:.3f} s   (target <= 0.5 s)")
+    print(f"simulate, {T_END:g} s at dt = 5e-4 ({n:,} samples, TMDI x and y, every 10th kept):")
+    print(f"  RK4  {best:.3f} s   (target <= 0.12 s for 1,000,001 samples)")
     print(f"  ABM4 {abm4:.3f} s")
     print(f"  numpy loop of the same equations: {loop:.1f} s (from {n_loop} steps; states agree to "
           f"{agree:.1e} relative)")
     print(f"  speed-up over numpy: {loop / best:.0f}x   (target >= 50x)")
     print(f"  peak memory of the simulate call: {peak / 1e6:.1f} MB, plus {inputs_mb:.1f} MB of "
           f"prescribed inputs (target < 100 MB); {len(res.t)} records kept")
+    record("simulate", {"n_samples": n, "rk4_s": best, "abm4_s": abm4, "numpy_loop_s": loop,
+                        "speedup_vs_numpy": loop / best, "peak_mb": peak / 1e6, "agree": agree})
 
 
 def _head(u, n):

@@ -12,6 +12,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 import stc_tmdi as st                                   # noqa: E402
 from stc_tmdi.structure import devices, study, sweep    # noqa: E402
+from bench_record import QUICK, record                  # noqa: E402
 
 DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "rosco-iea15")
 ED = os.path.join(DATA, "IEA-15-240-RWT-Monopile_ElastoDyn.dat")
@@ -19,10 +20,10 @@ SD = os.path.join(DATA, "IEA-15-240-RWT-Monopile_SubDyn.dat")
 
 
 def main():
-    n_dev = int(sys.argv[1]) if len(sys.argv) > 1 else 100
+    n_dev = int(sys.argv[1]) if len(sys.argv) > 1 else (1 if QUICK else 100)
     grid = sweep.grid(mu=[1e-4], beta=[0.05, 0.1, 0.2, 0.3, 0.4], nu=[0.9, 0.95, 1.0, 1.05, 1.1],
                       xi=[0.05, 0.1, 0.2, 0.3])[:n_dev]
-    seeds, dlcs = range(5), ("1.2", "6.1")
+    seeds, dlcs = (range(1), ("1.2",)) if QUICK else (range(5), ("1.2", "6.1"))
     n_runs = len(grid) * len(seeds) * len(dlcs)
     kw = dict(elastodyn=ED, subdyn=SD, dlcs=dlcs, seeds=seeds, progress=False)
     t0 = time.perf_counter()
@@ -42,6 +43,7 @@ def main():
     print(f"  process pool      {pool:8.1f} s  ({1e3 * pool / n_runs:6.1f} ms/run)")
     print(f"  in one process    {inproc:8.1f} s  ({1e3 * inproc / n_runs:6.1f} ms/run)  pool speed-up x{inproc / pool:.2f}")
     print(f"  one by one        {single:8.1f} s  ({1e3 * single / n_runs:6.1f} ms/run)  pool speed-up x{single / pool:.2f}")
+    record("sweep", {"n_runs": n_runs, "pool_s": pool, "in_process_s": inproc, "one_by_one_s": single})
 
 
 if __name__ == "__main__":

@@ -10,11 +10,12 @@ import time
 import numpy as np
 
 import stc_tmdi as st
+from bench_record import QUICK, record
 
 M, B, K, C, H = 322.2, 322.2e3, 399.04e3, 42.225e3, 28.9
 PARAMS = dict(StC_DOF_MODE=1, StC_X_DOF=True, StC_Y_DOF=True, StC_X_M=M, StC_Y_M=M, StC_X_K=K,
               StC_Y_K=K, StC_X_C=C, StC_Y_C=C, StC_X_b=B, StC_Y_b=B, StC_T_Z=-H)
-DT, T_END = 5e-4, 250.0
+DT, T_END = 5e-4, (2.5 if QUICK else 250.0)
 
 
 def case(f):
@@ -65,6 +66,8 @@ def main():
           f"(2 on two free cores); threads give the serial results: {same}")
     print(f"  CPU time / wall time of the threaded run: {busy:.2f} (2: both threads in C at once; "
           f"less when other processes hold a core, os.getloadavg() = {os.getloadavg()[0]:.1f})")
+    record("threads", {"serial_s": one, "threaded_s": two, "speedup": one / two, "cpu_over_wall": busy,
+                       "same_results": bool(same)})
 
 
 if __name__ == "__main__":

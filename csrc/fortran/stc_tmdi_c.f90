@@ -11,7 +11,7 @@ module stc_tmdi_c
    implicit none
    private
    public :: stcc_Init, stcc_CalcContStateDeriv, stcc_CalcOutput, stcc_UpdateStates, stcc_End
-   public :: stcc_Simulate, stcc_NumKept, stcc_SeriesSample, stcc_CheckABI
+   public :: stcc_Simulate, stcc_SimulateBatch, stcc_NumKept, stcc_SeriesSample, stcc_CheckABI
    public :: stcc_ValidateInputFile, stcc_set_orientation, stcc_get_orientation, stcc_message
    public :: stcc_set_string
    public :: stcc_JacobianPInput, stcc_JacobianPContState, stcc_JacobianName
@@ -114,6 +114,25 @@ module stc_tmdi_c
          type(stcc_ContinuousStateType), intent(out) :: x_last(*)
          type(stcc_OtherStateType), intent(inout) :: other(*)
          type(stcc_MiscVarType), intent(inout) :: m(*)
+         character(kind=c_char), intent(out) :: msg(*)
+      end function
+
+      !> Many devices p(n_dev) on one input history (x0: c_null_ptr or n_dev * NumMeshPts states;
+      !! x_out, y_out: n_keep * NumMeshPts per device, device after device).
+      integer(c_int) function stcc_SimulateBatch(n_dev, p, u, x0, method, interp_order, samples_per_step, &
+                                                 every, n_threads, t_out, x_out, y_out, x_last, msg) &
+            bind(C, name="StC_SimulateBatch")
+         import :: c_int, c_char, c_double, c_ptr, stcc_ParameterType, stcc_InputSeriesType, &
+                   stcc_ContinuousStateType, stcc_OutputType
+         integer(c_int), value :: n_dev
+         type(stcc_ParameterType), intent(in) :: p(*)
+         type(stcc_InputSeriesType), intent(in) :: u
+         type(c_ptr), value :: x0
+         integer(c_int), value :: method, interp_order, samples_per_step, every, n_threads
+         real(c_double), intent(out) :: t_out(*)
+         type(stcc_ContinuousStateType), intent(out) :: x_out(*)
+         type(stcc_OutputType), intent(out) :: y_out(*)
+         type(stcc_ContinuousStateType), intent(out) :: x_last(*)
          character(kind=c_char), intent(out) :: msg(*)
       end function
 

@@ -117,6 +117,24 @@ STC_API int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *
                  StC_OutputType *y_out, StC_ContinuousStateType *x_last, StC_OtherStateType *other,
                  StC_MiscVarType *m, char *msg);
 
+/* Runs n_dev devices (p[n_dev], each set by StC_Init, all of the same NumMeshPts) through one
+ * prescribed input history, each as StC_Simulate from a fresh start (step counter 0, no ABM4
+ * history), from x0[n_dev * NumMeshPts] (NULL: each deck's initial states).  Records device by
+ * device: x_out[n_dev][n_keep][NumMeshPts], y_out likewise, x_last[n_dev][NumMeshPts]; t_out[n_keep]
+ * is shared (n_keep from StC_NumKept; any of the four may be NULL).  When every device is passive
+ * DOF mode 1 (no control, no spring table) of one mesh point with the same gravity and nodes and
+ * the method is RK4, the devices run in blocks laid out axis by axis over devices (structure of
+ * arrays), so one loop over devices, which the compiler vectorises, takes every RK4 stage; any
+ * other batch runs device by device.  The states equal StC_Simulate's to rounding.  n_threads > 1
+ * shares the blocks (or devices) out among that many POSIX threads (at most 64); 0 or 1 runs in
+ * the caller's thread.  On error the status and message of the first failing device, "device d: "
+ * (1-based) before StC_Simulate's message; the records of the devices before it are complete. */
+STC_API int StC_SimulateBatch(int n_dev, const StC_ParameterType *p, const StC_InputSeriesType *u,
+                              const StC_ContinuousStateType *x0, int method, int interp_order,
+                              int samples_per_step, int every, int n_threads, double *t_out,
+                              StC_ContinuousStateType *x_out, StC_OutputType *y_out,
+                              StC_ContinuousStateType *x_last, char *msg);
+
 /* Fills one time level of per-mesh-point inputs (out[num_mesh_pts]) from sample k of a series. */
 STC_API int StC_SeriesSample(const StC_InputSeriesType *u, int num_mesh_pts, int k, StC_InputType *out,
                              char *msg);

@@ -31,7 +31,7 @@ typedef struct {
     StC_MiscVarType *m;
 } step_ctx;
 
-/* What the derivatives at one input time read: the inputs (u), and for the fast path the blocks. */
+/* What the derivatives at one input time read: the inputs (general path) or the blocks (fast). */
 typedef struct {
     double tau;
     const StC_InputType *u;
@@ -39,24 +39,45 @@ typedef struct {
     stc_coef cf[STC_MAX_POINTS];
 } at_time;
 
+/* The level at tau, when tau is one of the levels ("is" allows for the rounding of t + dt against
+ * the level's own time), else NULL. */
+static const StC_InputType *level_at(const StC_InputType *const lev[3], const double *times, int n,
+                                     double tau)
+{
+    const double tol = 1e-9 * fabs(times[1] - times[0]);
+    for (int k = 0; k < n; ++k)
+        if (fabs(tau - times[k]) <= tol) return lev[k];
+    return NULL;
+}
+
+void stc_kin_at(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+                int n, double tau, stc_kin *kin)
+{
+    StC_InputType ui[STC_MAX_POINTS];
+    const StC_InputType *u = level_at(lev, times, n, tau);
+    if (!u) {
+        stc_interp_passive(p, lev, times, n, tau, ui);
+        u = ui;
+    }
+    for (int i = 0; i < p->NumMeshPts; ++i) stc_tmd_kin(p, &u[i], &kin[i]);
+}
+
 /* Inputs (and blocks) at tau: the level itself when tau is one of the levels (every RK4 stage but
- * the middle one; "is" allows for the rounding of t + dt against the level's own time), else
- * interpolated (the fast path only the fields it reads). */
+ * the middle one), else interpolated (the fast path only the fields it reads). */
 static const at_time *prepare(const step_ctx *c, double tau, at_time *a)
 {
-    const int np = c->p->NumMeshPts;
-    const double tol = 1e-9 * fabs(c->times[1] - c->times[0]);
     a->tau = tau;
-    a->u = NULL;
-    for (int k = 0; k < c->n && !a->u; ++k)
-        if (fabs(tau - c->times[k]) <= tol) a->u = c->lev[k];
+    if (c->fast) {
+        stc_kin kin[STC_MAX_POINTS];
+        stc_kin_at(c->p, c->lev, c->times, c->n, tau, kin);
+        for (int i = 0; i < c->p->NumMeshPts; ++i) stc_tmd_coef_passive(c->p, &kin[i], &a->cf[i]);
+        return a;
+    }
+    a->u = level_at(c->lev, c->times, c->n, tau);
     if (!a->u) {
-        if (c->fast) stc_interp_passive(c->p, c->lev, c->times, c->n, tau, a->ui);
-        else stc_interp_inputs(c->p, c->lev, c->times, c->n, tau, a->ui);
+        stc_interp_inputs(c->p, c->lev, c->times, c->n, tau, a->ui);
         a->u = a->ui;
     }
-    if (c->fast)
-        for (int i = 0; i < np; ++i) stc_tmd_coef_passive(c->p, &a->u[i], &a->cf[i]);
     return a;
 }
 

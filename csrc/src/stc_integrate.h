@@ -2,7 +2,7 @@
 #ifndef STC_INTEGRATE_H
 #define STC_INTEGRATE_H
 
-#include "stc_internal.h"
+#include "stc_tmd_coef.h"
 
 /* One step of StC_UpdateStates without its argument checks, for callers that made them once
  * (StC_Simulate); interp_order + 1 levels at distinct times (level k's points at lev[k]), dt > 0.
@@ -11,5 +11,10 @@
 int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], const double *u_times,
              int interp_order, int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
              StC_OtherStateType *other, StC_MiscVarType *m, char *msg);
+
+/* The passive mode-1 kinematics (stc_tmd_coef.h) of every mesh point at tau from the levels: the
+ * level itself when tau is one, else the inputs interpolated (stc_interp_passive). */
+void stc_kin_at(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+                int n, double tau, stc_kin *kin);
 
 #endif

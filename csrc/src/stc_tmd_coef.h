@@ -38,18 +38,30 @@ static inline void stc_tmd_coef(const StC_ParameterType *restrict p, const doubl
     c->B[2] += p->Z_PreLd;  /* Eq. 17: the Z pre-load */
 }
 
-/* The passive deck's blocks at one input time, divided by Meff already (InvMeff is 0 on a locked
- * axis, whose rows then vanish): the local frame of stc_local_frame, K and C of the deck. */
-static inline void stc_tmd_coef_passive(const StC_ParameterType *restrict p,
-                                        const StC_InputType *restrict u, stc_coef *restrict c)
+/* What the blocks read of the inputs at one time: P's rotation rate, acceleration and gravity in
+ * the local frame, v_L = R v_G, and T's acceleration with P's direction cosine matrix
+ * (stc-notes.md errata; zero without node T).  The same for every device on the same motion. */
+typedef struct {
+    double w[3], rdd[3], rddT[3], aG[3];
+} stc_kin;
+
+static inline void stc_tmd_kin(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                               stc_kin *restrict k)
 {
     const double (*R)[3] = u->P.Orientation;
-    double aG[3], rdd[3], w[3], rddT[3] = {0.0, 0.0, 0.0};
-    stc_matvec(R, p->Gravity, aG);
-    stc_matvec(R, u->P.TranslationAcc, rdd);
-    stc_matvec(R, u->P.RotationVel, w);
-    if (p->NumNodes == 2) stc_matvec(R, u->T.TranslationAcc, rddT);  /* P's DCM: stc-notes.md errata */
-    stc_tmd_coef(p, p->K, p->C, w, rdd, rddT, aG, c);
+    stc_matvec(R, p->Gravity, k->aG);
+    stc_matvec(R, u->P.TranslationAcc, k->rdd);
+    stc_matvec(R, u->P.RotationVel, k->w);
+    if (p->NumNodes == 2) stc_matvec(R, u->T.TranslationAcc, k->rddT);
+    else k->rddT[0] = k->rddT[1] = k->rddT[2] = 0.0;
+}
+
+/* The passive deck's blocks at one input time, divided by Meff already (InvMeff is 0 on a locked
+ * axis, whose rows then vanish): K and C of the deck. */
+static inline void stc_tmd_coef_passive(const StC_ParameterType *restrict p, const stc_kin *restrict k,
+                                        stc_coef *restrict c)
+{
+    stc_tmd_coef(p, p->K, p->C, k->w, k->rdd, k->rddT, k->aG, c);
     for (int j = 0; j < 3; ++j) {
         c->A[j] *= p->InvMeff[j];
         c->D[j] *= p->InvMeff[j];

@@ -24,6 +24,7 @@ from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
 from ..errors import StcError, StcWarning, shown
 from .inputs import Inputs
+from .series import input_series, num_kept
 from .stability import stability_note
 from .structs import MAX_POINTS, dtype
 
@@ -282,42 +283,8 @@ class Model:
         """
         samples_per_step, every = _whole(samples_per_step, "samples_per_step"), _whole(every, "every")
         interp_order = _whole(interp_order, "interp_order")
-        try:
-            t = np.ascontiguousarray(t, dtype=np.float64)
-        except (TypeError, ValueError, OverflowError):
-            raise StcError("t: expected an array of sample times (s)") from None
-        if t.ndim != 1 or len(t) < 2:
-            raise StcError(f"t: expected at least two sample times, got shape {t.shape}")
-        if not np.all(np.isfinite(t)):
-            raise StcError(f"t: sample {int(np.argmin(np.isfinite(t)))} is not finite")
-        dt = (t[-1] - t[0]) / (len(t) - 1)
-        steps = np.diff(t)
-        bad = np.nonzero(np.abs(steps - dt) > 1e-6 * max(abs(dt), 1e-300) + 1e-12 * np.abs(t[1:]))[0]
-        if not dt > 0 or len(bad):
-            k = int(bad[0]) + 1 if len(bad) else 1
-            raise StcError(f"t: samples must be uniform and increasing; t[{k}] - t[{k - 1}] = "
-                           f"{t[k] - t[k - 1]:.9g} s, expected {dt:.9g} s")
-        if not isinstance(u, Inputs) or u.n_times is None:
-            raise StcError("u: expected stc_tmdi.Inputs(n_points, n_times=len(t))")
-        if u.n_points != self.n_points or u.n_times != len(t):
-            raise StcError(f"u: {u.n_times} samples of {u.n_points} mesh points; expected {len(t)} "
-                           f"samples of {self.n_points}")
-        every = int(every)
-        n_keep, keep_msg = ffi.new("int *"), ffi.new("char[]", core.MSG_LEN)
-        core.check(lib.StC_NumKept(len(t), int(samples_per_step), every, n_keep, keep_msg), keep_msg,
-                   "simulate: ")
-        n_keep = n_keep[0]
-        arrays = u.series_arrays()
-        for name, arr in arrays.items():
-            if not np.all(np.isfinite(arr)):
-                k = int(np.nonzero((~np.isfinite(arr.reshape(len(t), -1))).any(axis=1))[0][0])
-                raise StcError(f"u.{name}: sample {k} (t = {t[k]:.9g} s) is not finite")
-        series = ffi.new("StC_InputSeriesType *")
-        series.n_times = len(t)
-        series.t0 = float(t[0])
-        series.dt = float(dt)
-        for name, arr in arrays.items():
-            setattr(series, name, core.ptr("double *", arr))
+        t, dt, series, _arrays = input_series(t, u, self.n_points)
+        n_keep = num_kept(len(t), samples_per_step, every)
         code = _method(method)
         if not resume:  # once per run: a run in chunks continues with resume=True
             note = stability_note(self, dt * samples_per_step, method)

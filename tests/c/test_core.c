@@ -198,6 +198,37 @@ int main(void)
     const double fn = sqrt(399.04e3 / (322.2 + 322.2e3)) / (2 * M_PI);
     CHECK(abs(crossings - (int)(2 * fn * 20.0 + 0.5)) <= 1, "zero crossings of the decay");
     CHECK(t_out[N - 1] == 20.0 && y_out[0].InerterForce[0] != 0.0, "records");
+    /* the batch: three devices of the decay, from other initial states, in two threads, equal to
+     * StC_Simulate of each (the structure-of-arrays path against the scalar one) */
+    {
+        enum { ND = 3, NB = 201 };
+        static StC_ParameterType pb[ND];
+        static StC_ContinuousStateType xb0[ND], xb[ND * NB], xs[NB];
+        static StC_OutputType yb[ND * NB], ys[NB];
+        s.n_times = NB;
+        for (int d = 0; d < ND; ++d) {
+            pb[d] = p;
+            pb[d].K[0] *= 1.0 + 0.1 * d;
+            pb[d].InvMeff[0] = 1.0 / pb[d].Meff[0];
+            memcpy(xb0[d].StC_x, p.X0, sizeof p.X0);
+            xb0[d].StC_x[0] = 0.01 * (d + 1);
+        }
+        CHECK(StC_SimulateBatch(ND, pb, &s, xb0, STC_METHOD_RK4, 1, 1, 1, 2, t_out, xb, yb, NULL, msg) ==
+              STC_OK, msg);
+        double worst = 0.0;
+        for (int d = 0; d < ND; ++d) {
+            memset(other, 0, sizeof other);
+            CHECK(StC_Simulate(&pb[d], &s, &xb0[d], STC_METHOD_RK4, 1, 1, 1, NULL, xs, ys, NULL, other, m,
+                               msg) == STC_OK, msg);
+            for (int k = 0; k < NB; ++k)
+                worst = fmax(worst, fabs(xs[k].StC_x[0] - xb[d * NB + k].StC_x[0]) +
+                                        fabs(ys[k].ForceP[0] - yb[d * NB + k].ForceP[0]) * 1e-6);
+        }
+        CHECK(worst < 1e-14 && xb[NB].StC_x[0] == 0.02, "batch equals StC_Simulate device by device");
+        CHECK(StC_SimulateBatch(0, pb, &s, NULL, STC_METHOD_RK4, 1, 1, 1, 1, NULL, NULL, NULL, NULL, msg) ==
+              STC_SEVERE && strstr(msg, "devices"), msg);
+        s.n_times = N;
+    }
     s.dt = -1.0;
     CHECK(StC_Simulate(&p, &s, NULL, 1, 1, 1, 1, t_out, x_out, y_out, NULL, other, m, msg) == STC_SEVERE,
           "negative dt");
