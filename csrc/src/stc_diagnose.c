@@ -70,10 +70,16 @@ enum { RUN1 = RUN_DOUBLES(M, Gravity), RUN2 = RUN_DOUBLES(X0, rho_Y) };
 _Static_assert(RUN1 + RUN2 == 0 STC_PARAMETERTYPE_REALS(SIZE), "the parameters' reals are the two runs");
 #undef SIZE
 
-int stc_check_params(const StC_ParameterType *p, const char *who, char *msg)
+static uint64_t params_bits(const StC_ParameterType *p)
 {
     uint64_t bits = stc_nonfinite_bits(p->M, RUN1) | stc_nonfinite_bits(p->X0, RUN2);
     if (p->Use_F_TBL && p->F_TBL) bits |= stc_nonfinite_bits(p->F_TBL, 6 * p->NKInpSt);
+    return bits;
+}
+
+int stc_check_params(const StC_ParameterType *p, const char *who, char *msg)
+{
+    const uint64_t bits = params_bits(p);
     if (!(bits >> 63)) return STC_OK;
     char name[64];
     for (int f = 0; f < COUNT(params); ++f) {
@@ -110,7 +116,7 @@ enum { NODE_DOUBLES = STC_NODEMOTIONTYPE_N_DOUBLES,
 
 /* Node P alone, P and T, and the commands, each a run of constant length (a loop the compiler
  * unrolls and vectorises: this runs at every entry point and every StC_Simulate sample). */
-static int inputs_finite(const StC_ParameterType *p, const StC_InputType *u)
+static uint64_t inputs_bits(const StC_ParameterType *p, const StC_InputType *u)
 {
     uint64_t bits = 0;
     const int commands = reads_commands(p), both = p->NumNodes == 2;
@@ -119,6 +125,20 @@ static int inputs_finite(const StC_ParameterType *p, const StC_InputType *u)
         bits |= both ? stc_nonfinite_bits(v, 2 * NODE_DOUBLES) : stc_nonfinite_bits(v, NODE_DOUBLES);
         if (commands) bits |= stc_nonfinite_bits(v + 2 * NODE_DOUBLES, COMMAND_DOUBLES);
     }
+    return bits;
+}
+
+static int inputs_finite(const StC_ParameterType *p, const StC_InputType *u)
+{
+    return !(inputs_bits(p, u) >> 63);
+}
+
+int stc_all_finite_call(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
+                        const StC_ContinuousStateType *x)
+{
+    uint64_t bits = params_bits(p) |
+                    stc_nonfinite_bits((const double *)x, p->NumMeshPts * STC_CONTINUOUSSTATETYPE_N_DOUBLES);
+    for (int k = 0; k < n_levels; ++k) bits |= inputs_bits(p, &u[k * p->NumMeshPts]);
     return !(bits >> 63);
 }
 

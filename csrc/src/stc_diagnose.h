@@ -29,4 +29,10 @@ int stc_check_states(const StC_ParameterType *p, const StC_ContinuousStateType *
 int stc_check_history(const StC_ParameterType *p, const StC_OtherStateType *other, const char *who,
                       char *msg);
 
+/* 1 when the parameters, n_levels levels of inputs (of the mesh points each, as stc_check_inputs
+ * reads them) and the states are all finite: one bulk test, for the entry points to run before the
+ * checks above, which then run only to name the field. */
+int stc_all_finite_call(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
+                        const StC_ContinuousStateType *x);
+
 #endif

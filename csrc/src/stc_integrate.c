@@ -118,11 +118,17 @@ static int rk4(const step_ctx *c, double t, double dt, double (*x)[6], const dou
     return STC_OK;
 }
 
-/* Records f(t_n, x_n) as the newest derivative of the history: pushed for a new step (or the
- * first), rewritten for a correction of the step the history already ends with. */
+/* Whether f(t_n, x_n) is a new level of the history (a new step, or the first) rather than the
+ * rewrite of its newest (a correction of the step the history ends with). */
+static int pushes(const StC_OtherStateType *other, int n)
+{
+    return other[0].n_hist == 0 || n != other[0].n_step;
+}
+
+/* Records f(t_n, x_n) as the newest derivative of the history: pushed or rewritten (pushes()). */
 static void record_step(StC_OtherStateType *other, int np, int n, const double (*f0)[6])
 {
-    const int push = other[0].n_hist == 0 || n != other[0].n_step;
+    const int push = pushes(other, n);
     for (int i = 0; i < np; ++i) {
         StC_OtherStateType *o = &other[i];
         if (push) {
@@ -135,22 +141,24 @@ static void record_step(StC_OtherStateType *other, int np, int n, const double (
 }
 
 /* Adams-Bashforth-Moulton, fourth order: AB4 predictor, AM4 corrector, from the four derivative
- * levels of the history (OpenFAST's StC_ABM4; its RK4 start-up is in step()). */
-static int abm4(const step_ctx *c, double t, double dt, double (*x)[6], const StC_OtherStateType *other,
-                char *msg)
+ * levels of the history as record_step will leave it, f0 the newest (OpenFAST's StC_ABM4; its
+ * RK4 start-up is in step()); other itself is not changed here. */
+static int abm4(const step_ctx *c, double t, double dt, double (*x)[6], const double (*f0)[6],
+                const StC_OtherStateType *other, int push, char *msg)
 {
     const int np = c->p->NumMeshPts;
     double xp[STC_MAX_POINTS][6], fp[STC_MAX_POINTS][6];
     int s;
     for (int i = 0; i < np; ++i) {
-        const double (*h)[6] = (const double(*)[6])other[i].xdot_hist;
+        const double *h[4] = {f0[i], other[i].xdot_hist[1 - push], other[i].xdot_hist[2 - push],
+                              other[i].xdot_hist[3 - push]};
         for (int e = 0; e < 6; ++e)
             xp[i][e] = x[i][e] + dt / 24.0 * (55.0 * h[0][e] - 59.0 * h[1][e] + 37.0 * h[2][e] - 9.0 * h[3][e]);
     }
     at_time a;
     if ((s = eval(c, prepare(c, t + dt, &a), (const double(*)[6])xp, fp, msg))) return s;
     for (int i = 0; i < np; ++i) {
-        const double (*h)[6] = (const double(*)[6])other[i].xdot_hist;
+        const double *h[3] = {f0[i], other[i].xdot_hist[1 - push], other[i].xdot_hist[2 - push]};
         for (int e = 0; e < 6; ++e)
             x[i][e] += dt / 24.0 * (9.0 * fp[i][e] + 19.0 * h[0][e] - 5.0 * h[1][e] + h[2][e]);
     }
@@ -167,17 +175,18 @@ static int check_step(const StC_OtherStateType *other, int n, char *msg)
                     "correction of that step) or %lld (the next step)", n, last, last, last + 1);
 }
 
-/* One step into x and other, both local copies: f(t_n, x_n) into the history, then ABM4 once the
- * history holds four levels, else RK4 (ABM4's start-up, OpenFAST's n <= 2). */
+/* One step into x, a local copy, and f(t_n, x_n) into f0 (for the history): ABM4 once the history
+ * holds four levels with f0, else RK4 (ABM4's start-up, OpenFAST's n <= 2). */
 static int step(const step_ctx *c, double t, int n, double dt, int method, double (*x)[6],
-                StC_OtherStateType *other, char *msg)
+                const StC_OtherStateType *other, double (*f0)[6], char *msg)
 {
-    double f0[STC_MAX_POINTS][6];
     int s;
     at_time a;
     if ((s = eval(c, prepare(c, t, &a), (const double(*)[6])x, f0, msg))) return s;
-    if (other) record_step(other, c->p->NumMeshPts, n, (const double(*)[6])f0);
-    if (method == STC_METHOD_ABM4 && other[0].n_hist == 4) return abm4(c, t, dt, x, other, msg);
+    if (method == STC_METHOD_ABM4) {
+        const int push = pushes(other, n);
+        if (other[0].n_hist + push >= 4) return abm4(c, t, dt, x, (const double(*)[6])f0, other, push, msg);
+    }
     return rk4(c, t, dt, x, (const double(*)[6])f0, msg);
 }
 
@@ -216,10 +225,13 @@ int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const d
         return stc_fail(msg, STC_FATAL, "StC_UpdateStates: ABM4 needs the other states");
     /* every number the step reads is finite (stc_diagnose.h): the levels, the states, the history */
     static const char who[] = "StC_UpdateStates";
-    int s = stc_check_params(p, who, msg);
-    for (int k = 0; k < interp_order + 1 && s == STC_OK; ++k)
-        s = stc_check_inputs(p, &u[k * p->NumMeshPts], who, "input level", k + 1, u_times[k], msg);
-    if (s == STC_OK) s = stc_check_states(p, x, who, NULL, -1, t, msg);
+    int s = STC_OK;
+    if (!stc_all_finite_call(p, u, interp_order + 1, x)) {  /* name the field */
+        s = stc_check_params(p, who, msg);
+        for (int k = 0; k < interp_order + 1 && s == STC_OK; ++k)
+            s = stc_check_inputs(p, &u[k * p->NumMeshPts], who, "input level", k + 1, u_times[k], msg);
+        if (s == STC_OK) s = stc_check_states(p, x, who, NULL, -1, t, msg);
+    }
     if (s == STC_OK && method == STC_METHOD_ABM4) s = stc_check_history(p, other, who, msg);
     if (s != STC_OK) return s;
 
@@ -236,21 +248,18 @@ int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], cons
     int s = check_step(other, n, msg);
     if (s) return s;
     step_ctx c = {p, lev, u_times, interp_order + 1, stc_tmd_passive(p), m};
-    /* computed into copies and committed on success: a failed step leaves x and other as they were */
-    double xs[STC_MAX_POINTS][6];  /* StC_ContinuousStateType is exactly double[6] */
-    StC_OtherStateType os[STC_MAX_POINTS];
+    /* computed into a copy and committed on success: a failed step leaves x and other as they were */
+    double xs[STC_MAX_POINTS][6], f0[STC_MAX_POINTS][6];  /* StC_ContinuousStateType is double[6] */
     memcpy(xs, x, np * sizeof xs[0]);
-    if (other) memcpy(os, other, np * sizeof os[0]);
-    s = step(&c, t, n, dt, method, xs, other ? os : NULL, msg);
+    s = step(&c, t, n, dt, method, xs, other, f0, msg);
     if (c.fast && !stc_all_finite(&xs[0][0], 6 * np)) {
         /* an overflow: the general path's step, which tests each stage and names it */
         c.fast = 0;
         memcpy(xs, x, np * sizeof xs[0]);
-        if (other) memcpy(os, other, np * sizeof os[0]);
-        s = step(&c, t, n, dt, method, xs, other ? os : NULL, msg);
+        s = step(&c, t, n, dt, method, xs, other, f0, msg);
     }
     if (s) return s;
     memcpy(x, xs, np * sizeof xs[0]);
-    if (other) memcpy(other, os, np * sizeof os[0]);
+    if (other) record_step(other, np, n, (const double(*)[6])f0);
     return STC_OK;
 }

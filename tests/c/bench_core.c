@@ -25,6 +25,9 @@
 
 #define RING 1024
 #define DT 5e-4
+#ifndef TILT
+#define TILT 1.0 /* 0: P and T never rotate (bench_core -DTILT=0) */
+#endif
 
 static double now(void)
 {
@@ -87,13 +90,13 @@ static void motion(int k, StC_InputType *u)
     u->P.RotationVel[1] = 2e-3 * s;
     u->P.RotationAcc[0] = -w * 1e-3 * s;
     u->P.RotationAcc[1] = w * 2e-3 * c;
-    tilt(2e-3 * s, 1e-3 * c, u->P.Orientation);
+    tilt(TILT * 2e-3 * s, TILT * 1e-3 * c, u->P.Orientation);
     for (int e = 0; e < 3; ++e) u->T.TranslationAcc[e] = 0.68 * u->P.TranslationAcc[e];
-    tilt(1.5e-3 * s, 0.7e-3 * c, u->T.Orientation);
+    tilt(TILT * 1.5e-3 * s, TILT * 0.7e-3 * c, u->T.Orientation);
 }
 
 typedef struct {
-    double step_ns, output_ns, simulate_s;
+    double step_ns, output_ns, simulate_s, simulate_acc_s;  /* all fields; accelerations only */
 } figures;
 
 static int fail(const char *msg)
@@ -120,7 +123,7 @@ static int bench_deck(const StC_InputFile *in, const StC_InputType *ring, int n_
     for (int i = 0; i < 3; ++i) init.InitRefOrient[0][i][i] = 1.0;
     if (StC_Init(in, &init, &p, x, other, &io, msg) >= STC_SEVERE) return fail(msg);
 
-    fig->step_ns = fig->output_ns = fig->simulate_s = 1e30;
+    fig->step_ns = fig->output_ns = fig->simulate_s = fig->simulate_acc_s = 1e30;
     for (int round = 0; round < rounds; ++round) {
         memset(x, 0, sizeof x);
         memset(other, 0, sizeof other);
@@ -176,14 +179,23 @@ static int bench_deck(const StC_InputFile *in, const StC_InputType *ring, int n_
     s.alpha_p = alpha_p;
     s.orient_p = orient_p;
     s.orient_t = orient_t;
-    for (int rep = 0; rep < (rounds > 3 ? 3 : rounds); ++rep) {
+    /* the moving orientations and rotation rates, and (as the issue's figure) the accelerations
+     * only: orientations the identity, so no orientation is interpolated */
+    StC_InputSeriesType s_acc;
+    memset(&s_acc, 0, sizeof s_acc);
+    s_acc.n_times = n;
+    s_acc.dt = DT;
+    s_acc.acc_p = acc_p;
+    s_acc.acc_t = acc_t;
+    for (int rep = 0; rep < 2 * (rounds > 3 ? 3 : rounds); ++rep) {
         memset(other, 0, sizeof other);
         const double t0 = now();
-        if (StC_Simulate(&p, &s, NULL, STC_METHOD_RK4, 1, 1, every, t_out, x_out, y_out, NULL, other, m,
-                         msg) >= STC_SEVERE)
+        if (StC_Simulate(&p, rep % 2 ? &s_acc : &s, NULL, STC_METHOD_RK4, 1, 1, every, t_out, x_out, y_out,
+                         NULL, other, m, msg) >= STC_SEVERE)
             return fail(msg);
         const double el = now() - t0;
-        if (el < fig->simulate_s) fig->simulate_s = el;
+        double *best = rep % 2 ? &fig->simulate_acc_s : &fig->simulate_s;
+        if (el < *best) *best = el;
     }
     *sink += y_out[nk / 2].ForceP[0];
     free(acc_p); free(acc_t); free(omega_p); free(alpha_p); free(orient_p); free(orient_t);
@@ -218,20 +230,24 @@ int main(int argc, char **argv)
            "%.1f ns (target <= 120)\n", tmd.step_ns, tmdi.step_ns);
     printf("  StC_CalcOutput: TMD %.1f ns, TMDI %.1f ns (target < 40)\n", tmd.output_ns, tmdi.output_ns);
     if (n_sim)
-        printf("  StC_Simulate, %d RK4 steps, every 10th kept: TMD %.3f s, TMDI %.3f s (target <= 0.10 s)\n",
-               n_sim, tmd.simulate_s, tmdi.simulate_s);
+        printf("  StC_Simulate, %d RK4 steps, every 10th kept (target <= 0.10 s): TMD %.3f s, TMDI %.3f s;\n"
+               "    accelerations only (fixed orientation): TMD %.3f s, TMDI %.3f s\n",
+               n_sim, tmd.simulate_s, tmdi.simulate_s, tmd.simulate_acc_s, tmdi.simulate_acc_s);
     printf("  (checksum %g)\n", sink);
     printf("tmd_step_ns %.3f\ntmd_output_ns %.3f\ntmdi_step_ns %.3f\ntmdi_output_ns %.3f\n", tmd.step_ns,
            tmd.output_ns, tmdi.step_ns, tmdi.output_ns);
-    if (n_sim) printf("tmd_simulate_s %.6f\ntmdi_simulate_s %.6f\n", tmd.simulate_s, tmdi.simulate_s);
+    if (n_sim)
+        printf("tmd_simulate_s %.6f\ntmdi_simulate_s %.6f\ntmd_simulate_acc_s %.6f\ntmdi_simulate_acc_s %.6f\n",
+               tmd.simulate_s, tmdi.simulate_s, tmd.simulate_acc_s, tmdi.simulate_acc_s);
     FILE *f = fopen(json, "w");
     if (!f) return fail("cannot write the JSON file (does its folder exist?)");
     const double none = 0.0;  /* JSON has no infinity: a simulate not run is 0 */
     fprintf(f, "{\"benchmark\": \"core\", \"quick\": %s, \"n_steps\": %d, \"n_sim\": %d,\n"
-            " \"tmd\": {\"step_ns\": %.3f, \"output_ns\": %.3f, \"simulate_s\": %.6f},\n"
-            " \"tmdi\": {\"step_ns\": %.3f, \"output_ns\": %.3f, \"simulate_s\": %.6f}}\n",
+            " \"tmd\": {\"step_ns\": %.3f, \"output_ns\": %.3f, \"simulate_s\": %.6f, \"simulate_acc_s\": %.6f},\n"
+            " \"tmdi\": {\"step_ns\": %.3f, \"output_ns\": %.3f, \"simulate_s\": %.6f, \"simulate_acc_s\": %.6f}}\n",
             quick ? "true" : "false", n_steps, n_sim, tmd.step_ns, tmd.output_ns,
-            n_sim ? tmd.simulate_s : none, tmdi.step_ns, tmdi.output_ns, n_sim ? tmdi.simulate_s : none);
+            n_sim ? tmd.simulate_s : none, n_sim ? tmd.simulate_acc_s : none, tmdi.step_ns, tmdi.output_ns,
+            n_sim ? tmdi.simulate_s : none, n_sim ? tmdi.simulate_acc_s : none);
     fclose(f);
     return 0;
 }
