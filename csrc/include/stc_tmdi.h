@@ -126,7 +126,7 @@ STC_API int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *
  * the method is RK4, the devices run in blocks laid out axis by axis over devices (structure of
  * arrays), so one loop over devices, which the compiler vectorises, takes every RK4 stage; any
  * other batch runs device by device.  The states equal StC_Simulate's to rounding.  n_threads > 1
- * shares the blocks (or devices) out among that many POSIX threads (at most 64); 0 or 1 runs in
+ * shares the blocks (or devices) out among that many POSIX threads (at most 32); 0 or 1 runs in
  * the caller's thread.  On error the status and message of the first failing device, "device d: "
  * (1-based) before StC_Simulate's message; the records of the devices before it are complete. */
 STC_API int StC_SimulateBatch(int n_dev, const StC_ParameterType *p, const StC_InputSeriesType *u,

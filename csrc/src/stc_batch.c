@@ -7,14 +7,13 @@
  * Blocks (or devices) are shared out among threads. */
 #define _POSIX_C_SOURCE 200809L
 #include <pthread.h>
-#include <stdlib.h>
 
 #include "stc_diagnose.h"
 #include "stc_dispatch.h"
 #include "stc_integrate.h"
 #include "stc_series.h"
 
-enum { BLOCK = 64, MAX_THREADS = 64 };
+enum { BLOCK = 64, MAX_THREADS = 32 };
 
 /* The batch's arguments, shared read-only by the workers. */
 typedef struct {
@@ -261,9 +260,8 @@ int StC_SimulateBatch(int n_dev, const StC_ParameterType *p, const StC_InputSeri
     const int per = b.soa ? BLOCK : 1, n_items = (n_dev + per - 1) / per;
     int nt = n_threads < 1 ? 1 : n_threads > MAX_THREADS ? MAX_THREADS : n_threads;
     if (nt > n_items) nt = n_items;
-    worker *w = malloc((size_t)nt * sizeof *w);  /* once per call: the message buffers */
+    worker w[MAX_THREADS];  /* on the stack: nothing allocates */
     pthread_t tid[MAX_THREADS];
-    if (!w) return stc_fail(msg, STC_FATAL, "%s: out of memory for %d workers", who, nt);
     int started = 1;
     for (int i = 0; i < nt; ++i) w[i] = (worker){&b, i, nt, STC_OK, -1, ""};
     for (; started < nt; ++started)
@@ -277,6 +275,5 @@ int StC_SimulateBatch(int n_dev, const StC_ParameterType *p, const StC_InputSeri
     if (bad >= 0) {
         s = stc_fail(msg, w[bad].status, "%s: device %d: %s", who, w[bad].device + 1, w[bad].msg);
     }
-    free(w);
     return s;
 }
