@@ -25,9 +25,6 @@
 
 #define RING 1024
 #define DT 5e-4
-#ifndef TILT
-#define TILT 1.0 /* 0: P and T never rotate (bench_core -DTILT=0) */
-#endif
 
 static double now(void)
 {
@@ -78,8 +75,8 @@ static void tilt(double a, double b, double R[3][3])
 }
 
 /* The motion at step k (periodic over RING steps): P and T accelerations, P's rotation rate and
- * orientation, T's orientation. */
-static void motion(int k, StC_InputType *u)
+ * orientation, T's orientation, tilting with amplitude `tilt_amp` (0: never rotating). */
+static void motion(int k, double tilt_amp, StC_InputType *u)
 {
     const double w = 2 * M_PI * 3.0 / (RING * DT), s = sin(w * k * DT), c = cos(w * k * DT);
     memset(u, 0, sizeof *u);
@@ -90,9 +87,9 @@ static void motion(int k, StC_InputType *u)
     u->P.RotationVel[1] = 2e-3 * s;
     u->P.RotationAcc[0] = -w * 1e-3 * s;
     u->P.RotationAcc[1] = w * 2e-3 * c;
-    tilt(TILT * 2e-3 * s, TILT * 1e-3 * c, u->P.Orientation);
+    tilt(tilt_amp * 2e-3 * s, tilt_amp * 1e-3 * c, u->P.Orientation);
     for (int e = 0; e < 3; ++e) u->T.TranslationAcc[e] = 0.68 * u->P.TranslationAcc[e];
-    tilt(TILT * 1.5e-3 * s, TILT * 0.7e-3 * c, u->T.Orientation);
+    tilt(tilt_amp * 1.5e-3 * s, tilt_amp * 0.7e-3 * c, u->T.Orientation);
 }
 
 typedef struct {
@@ -212,8 +209,11 @@ int main(int argc, char **argv)
         else if (strcmp(argv[a], "--per-step") == 0) per_step = 1;
         else json = argv[a];
     }
-    static StC_InputType ring[RING + 1];  /* + 1: the level after the ring's last step */
-    for (int k = 0; k <= RING; ++k) motion(k, &ring[k]);
+    static StC_InputType ring[RING + 1], fixed[RING + 1];  /* + 1: the level after the ring's last step */
+    for (int k = 0; k <= RING; ++k) {
+        motion(k, 1.0, &ring[k]);
+        motion(k, 0.0, &fixed[k]);
+    }
     const int n_steps = quick ? 20000 : 2000000, rounds = quick ? 1 : 5;
     const int n_sim = per_step ? 0 : quick ? 20000 : 1000000;
 
@@ -221,14 +221,19 @@ int main(int argc, char **argv)
     figures tmd, tmdi;
     double sink = 0.0;
     tmd3(&in);
+    figures tmd_fixed, tmdi_fixed;  /* the case: P never rotates */
+    if (bench_deck(&in, fixed, n_steps, rounds, 0, &tmd_fixed, &sink)) return 1;
     if (bench_deck(&in, ring, n_steps, rounds, n_sim, &tmd, &sink)) return 1;
     tower_tmdi(&in);
+    if (bench_deck(&in, fixed, n_steps, rounds, 0, &tmdi_fixed, &sink)) return 1;
     if (bench_deck(&in, ring, n_steps, rounds, n_sim, &tmdi, &sink)) return 1;
 
     printf("C core, one mesh point, best of %d rounds (%s):\n", rounds, quick ? "quick run" : "full run");
     printf("  RK4 StC_UpdateStates: TMD (3 axes) %.1f ns per step (target <= 100), TMDI (2 axes) "
            "%.1f ns (target <= 120)\n", tmd.step_ns, tmdi.step_ns);
     printf("  StC_CalcOutput: TMD %.1f ns, TMDI %.1f ns (target < 40)\n", tmd.output_ns, tmdi.output_ns);
+    printf("  P never rotating: UpdateStates TMD %.1f ns, TMDI %.1f ns; CalcOutput TMD %.1f ns, TMDI %.1f ns\n",
+           tmd_fixed.step_ns, tmdi_fixed.step_ns, tmd_fixed.output_ns, tmdi_fixed.output_ns);
     if (n_sim)
         printf("  StC_Simulate, %d RK4 steps, every 10th kept (target <= 0.10 s): TMD %.3f s, TMDI %.3f s;\n"
                "    accelerations only (fixed orientation): TMD %.3f s, TMDI %.3f s\n",
@@ -236,6 +241,7 @@ int main(int argc, char **argv)
     printf("  (checksum %g)\n", sink);
     printf("tmd_step_ns %.3f\ntmd_output_ns %.3f\ntmdi_step_ns %.3f\ntmdi_output_ns %.3f\n", tmd.step_ns,
            tmd.output_ns, tmdi.step_ns, tmdi.output_ns);
+    printf("tmd_fixed_step_ns %.3f\ntmdi_fixed_step_ns %.3f\n", tmd_fixed.step_ns, tmdi_fixed.step_ns);
     if (n_sim)
         printf("tmd_simulate_s %.6f\ntmdi_simulate_s %.6f\ntmd_simulate_acc_s %.6f\ntmdi_simulate_acc_s %.6f\n",
                tmd.simulate_s, tmdi.simulate_s, tmd.simulate_acc_s, tmdi.simulate_acc_s);
@@ -243,9 +249,12 @@ int main(int argc, char **argv)
     if (!f) return fail("cannot write the JSON file (does its folder exist?)");
     const double none = 0.0;  /* JSON has no infinity: a simulate not run is 0 */
     fprintf(f, "{\"benchmark\": \"core\", \"quick\": %s, \"n_steps\": %d, \"n_sim\": %d,\n"
+            " \"fixed_orientation\": {\"tmd_step_ns\": %.3f, \"tmdi_step_ns\": %.3f, \"tmd_output_ns\": %.3f, "
+            "\"tmdi_output_ns\": %.3f},\n"
             " \"tmd\": {\"step_ns\": %.3f, \"output_ns\": %.3f, \"simulate_s\": %.6f, \"simulate_acc_s\": %.6f},\n"
             " \"tmdi\": {\"step_ns\": %.3f, \"output_ns\": %.3f, \"simulate_s\": %.6f, \"simulate_acc_s\": %.6f}}\n",
-            quick ? "true" : "false", n_steps, n_sim, tmd.step_ns, tmd.output_ns,
+            quick ? "true" : "false", n_steps, n_sim, tmd_fixed.step_ns, tmdi_fixed.step_ns,
+            tmd_fixed.output_ns, tmdi_fixed.output_ns, tmd.step_ns, tmd.output_ns,
             n_sim ? tmd.simulate_s : none, n_sim ? tmd.simulate_acc_s : none, tmdi.step_ns, tmdi.output_ns,
             n_sim ? tmdi.simulate_s : none, n_sim ? tmdi.simulate_acc_s : none);
     fclose(f);
