@@ -90,7 +90,9 @@ STC_API int StC_CalcOutput(double t, const StC_InputType *u, const StC_Parameter
  * p->NumMeshPts entries each (u[k * NumMeshPts + i] is mesh point i at time u_times[k]); inputs
  * inside the step are interpolated through the levels: interp_order 1 (linear, 2 levels) or
  * 2 (quadratic, 3 levels), like OpenFAST's InterpOrder.  method: STC_METHOD_RK4 or STC_METHOD_ABM4
- * (Adams-Bashforth predictor, Adams-Moulton corrector, RK4 for the first three steps). */
+ * (Adams-Bashforth predictor, Adams-Moulton corrector, RK4 for the first three steps).  m is a work
+ * array: a passive DOF-mode-1 deck (no control, no spring table) steps on coefficient blocks per
+ * input time and leaves it as it was, any other fills it as StC_CalcContStateDeriv does. */
 STC_API int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const double *u_times,
                      int n_levels, int interp_order, int method, const StC_ParameterType *p,
                      StC_ContinuousStateType *x, StC_OtherStateType *other, StC_MiscVarType *m,
