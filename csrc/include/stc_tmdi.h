@@ -90,7 +90,9 @@ STC_API int StC_CalcOutput(double t, const StC_InputType *u, const StC_Parameter
  * p->NumMeshPts entries each (u[k * NumMeshPts + i] is mesh point i at time u_times[k]); inputs
  * inside the step are interpolated through the levels: interp_order 1 (linear, 2 levels) or
  * 2 (quadratic, 3 levels), like OpenFAST's InterpOrder.  method: STC_METHOD_RK4 or STC_METHOD_ABM4
- * (Adams-Bashforth predictor, Adams-Moulton corrector, RK4 for the first three steps). */
+ * (Adams-Bashforth predictor, Adams-Moulton corrector, RK4 for the first three steps).  m is a work
+ * array: a passive DOF-mode-1 deck (no control, no spring table) steps on coefficient blocks per
+ * input time and leaves it as it was, any other fills it as StC_CalcContStateDeriv does. */
 STC_API int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const double *u_times,
                      int n_levels, int interp_order, int method, const StC_ParameterType *p,
                      StC_ContinuousStateType *x, StC_OtherStateType *other, StC_MiscVarType *m,
@@ -116,6 +118,24 @@ STC_API int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *
                  int samples_per_step, int every, double *t_out, StC_ContinuousStateType *x_out,
                  StC_OutputType *y_out, StC_ContinuousStateType *x_last, StC_OtherStateType *other,
                  StC_MiscVarType *m, char *msg);
+
+/* Runs n_dev devices (p[n_dev], each set by StC_Init, all of the same NumMeshPts) through one
+ * prescribed input history, each as StC_Simulate from a fresh start (step counter 0, no ABM4
+ * history), from x0[n_dev * NumMeshPts] (NULL: each deck's initial states).  Records device by
+ * device: x_out[n_dev][n_keep][NumMeshPts], y_out likewise, x_last[n_dev][NumMeshPts]; t_out[n_keep]
+ * is shared (n_keep from StC_NumKept; any of the four may be NULL).  When every device is passive
+ * DOF mode 1 (no control, no spring table) of one mesh point with the same gravity and nodes and
+ * the method is RK4, the devices run in blocks laid out axis by axis over devices (structure of
+ * arrays), so one loop over devices, which the compiler vectorises, takes every RK4 stage; any
+ * other batch runs device by device.  The states equal StC_Simulate's to rounding.  n_threads > 1
+ * shares the blocks (or devices) out among that many POSIX threads (at most 32); 0 or 1 runs in
+ * the caller's thread.  On error the status and message of the first failing device, "device d: "
+ * (1-based) before StC_Simulate's message; the records of the devices before it are complete. */
+STC_API int StC_SimulateBatch(int n_dev, const StC_ParameterType *p, const StC_InputSeriesType *u,
+                              const StC_ContinuousStateType *x0, int method, int interp_order,
+                              int samples_per_step, int every, int n_threads, double *t_out,
+                              StC_ContinuousStateType *x_out, StC_OutputType *y_out,
+                              StC_ContinuousStateType *x_last, char *msg);
 
 /* Fills one time level of per-mesh-point inputs (out[num_mesh_pts]) from sample k of a series. */
 STC_API int StC_SeriesSample(const StC_InputSeriesType *u, int num_mesh_pts, int k, StC_InputType *out,

@@ -6,6 +6,7 @@
 #include "stc_fields.h"
 #include "stc_integrate.h"
 #include "stc_interp.h"
+#include "stc_tmd_coef.h"
 
 _Static_assert(sizeof(StC_ContinuousStateType) == 6 * sizeof(double) &&
                STC_CONTINUOUSSTATETYPE_N_DOUBLES == 6, "the states of a mesh point are double[6]");
@@ -19,64 +20,115 @@ static int deriv_all(const StC_ParameterType *p, const StC_InputType *u, const d
     return 0;
 }
 
-/* The state of the step and its work arrays (all on the stack: no allocation). */
+/* The state of the step and its work arrays (all on the stack: no allocation).  fast: the
+ * passive mode-1 deck, whose derivative is a coefficient block per input time (stc_tmd_coef.h). */
 typedef struct {
     const StC_ParameterType *p;
-    const StC_InputType *u;
+    const StC_InputType *const *lev;  /* lev[k]: the mesh points of input level k */
     const double *times;
     int n;
+    int fast;
     StC_MiscVarType *m;
-    StC_InputType ui[STC_MAX_POINTS];
 } step_ctx;
 
-/* Inputs at tau: the level itself when tau is one of the levels (every RK4 stage but the middle
- * one; "is" allows for the rounding of t + dt against the level's own time), else interpolated
- * into the context's work array. */
-static const StC_InputType *inputs_at(step_ctx *c, double tau)
+/* What the derivatives at one input time read: the inputs (general path) or the blocks (fast). */
+typedef struct {
+    double tau;
+    const StC_InputType *u;
+    StC_InputType ui[STC_MAX_POINTS];  /* interpolated inputs, when tau is not a level */
+    stc_coef cf[STC_MAX_POINTS];
+} at_time;
+
+/* The level at tau, when tau is one of the levels ("is" allows for the rounding of t + dt against
+ * the level's own time), else NULL. */
+static const StC_InputType *level_at(const StC_InputType *const lev[3], const double *times, int n,
+                                     double tau)
 {
-    const int np = c->p->NumMeshPts;
-    const double tol = 1e-9 * fabs(c->times[1] - c->times[0]);
-    for (int k = 0; k < c->n; ++k)
-        if (fabs(tau - c->times[k]) <= tol) return &c->u[k * np];
-    stc_interp_inputs(c->p, c->u, c->times, c->n, tau, c->ui);
-    return c->ui;
+    const double tol = 1e-9 * fabs(times[1] - times[0]);
+    for (int k = 0; k < n; ++k)
+        if (fabs(tau - times[k]) <= tol) return lev[k];
+    return NULL;
 }
 
-static int eval(const step_ctx *c, double tau, const StC_InputType *ui, const double (*x)[6],
-                double (*f)[6], char *msg)
+void stc_kin_at(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+                int n, double tau, stc_kin *kin)
 {
-    int bad = deriv_all(c->p, ui, x, c->m, f);
+    StC_InputType ui[STC_MAX_POINTS];
+    const StC_InputType *u = level_at(lev, times, n, tau);
+    if (!u) {
+        stc_interp_passive(p, lev, times, n, tau, ui);
+        u = ui;
+    }
+    for (int i = 0; i < p->NumMeshPts; ++i) stc_tmd_kin(p, &u[i], &kin[i]);
+}
+
+/* Inputs (and blocks) at tau: the level itself when tau is one of the levels (every RK4 stage but
+ * the middle one), else interpolated (the fast path only the fields it reads). */
+static const at_time *prepare(const step_ctx *c, double tau, at_time *a)
+{
+    a->tau = tau;
+    if (c->fast) {
+        stc_kin kin[STC_MAX_POINTS];
+        stc_kin_at(c->p, c->lev, c->times, c->n, tau, kin);
+        for (int i = 0; i < c->p->NumMeshPts; ++i) stc_tmd_coef_passive(c->p, &kin[i], &a->cf[i]);
+        return a;
+    }
+    a->u = level_at(c->lev, c->times, c->n, tau);
+    if (!a->u) {
+        stc_interp_inputs(c->p, c->lev, c->times, c->n, tau, a->ui);
+        a->u = a->ui;
+    }
+    return a;
+}
+
+/* f(tau, x) of every mesh point.  The fast path tests nothing here: stc_step tests the step's
+ * result once, and runs the step again on the general path if it is not finite. */
+static int eval(const step_ctx *c, const at_time *a, const double (*x)[6], double (*f)[6], char *msg)
+{
+    const int np = c->p->NumMeshPts;
+    if (c->fast) {
+        for (int i = 0; i < np; ++i) stc_tmd_coef_deriv(c->p, &a->cf[i], x[i], f[i]);
+        return STC_OK;
+    }
+    int bad = deriv_all(c->p, a->u, x, c->m, f);
     if (bad)
         return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: t = %g s, mesh point %d: the derivative is "
-                        "not finite (the states overflowed: is the step too large?)", tau, bad);
+                        "not finite (the states overflowed: is the step too large?)", a->tau, bad);
     return STC_OK;
 }
 
 /* Classical RK4 from t to t + dt, given k1 = f(t, x) (step() has it already). */
-static int rk4(step_ctx *c, double t, double dt, double (*x)[6], const double (*k1)[6], char *msg)
+static int rk4(const step_ctx *c, double t, double dt, double (*x)[6], const double (*k1)[6], char *msg)
 {
     const int np = c->p->NumMeshPts;
     double k2[STC_MAX_POINTS][6], k3[STC_MAX_POINTS][6], k4[STC_MAX_POINTS][6], xt[STC_MAX_POINTS][6];
     int s;
-    const StC_InputType *ui = inputs_at(c, t + 0.5 * dt);  /* one interpolation, both middle stages */
+    at_time a;
+    prepare(c, t + 0.5 * dt, &a);  /* one interpolation, both middle stages */
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + 0.5 * dt * k1[i][e];
-    if ((s = eval(c, t + 0.5 * dt, ui, (const double(*)[6])xt, k2, msg))) return s;
+    if ((s = eval(c, &a, (const double(*)[6])xt, k2, msg))) return s;
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + 0.5 * dt * k2[i][e];
-    if ((s = eval(c, t + 0.5 * dt, ui, (const double(*)[6])xt, k3, msg))) return s;
-    ui = inputs_at(c, t + dt);
+    if ((s = eval(c, &a, (const double(*)[6])xt, k3, msg))) return s;
+    prepare(c, t + dt, &a);
     for (int i = 0; i < np; ++i) for (int e = 0; e < 6; ++e) xt[i][e] = x[i][e] + dt * k3[i][e];
-    if ((s = eval(c, t + dt, ui, (const double(*)[6])xt, k4, msg))) return s;
+    if ((s = eval(c, &a, (const double(*)[6])xt, k4, msg))) return s;
     for (int i = 0; i < np; ++i)
         for (int e = 0; e < 6; ++e)
             x[i][e] += dt / 6.0 * (k1[i][e] + 2.0 * k2[i][e] + 2.0 * k3[i][e] + k4[i][e]);
     return STC_OK;
 }
 
-/* Records f(t_n, x_n) as the newest derivative of the history: pushed for a new step (or the
- * first), rewritten for a correction of the step the history already ends with. */
+/* Whether f(t_n, x_n) is a new level of the history (a new step, or the first) rather than the
+ * rewrite of its newest (a correction of the step the history ends with). */
+static int pushes(const StC_OtherStateType *other, int n)
+{
+    return other[0].n_hist == 0 || n != other[0].n_step;
+}
+
+/* Records f(t_n, x_n) as the newest derivative of the history: pushed or rewritten (pushes()). */
 static void record_step(StC_OtherStateType *other, int np, int n, const double (*f0)[6])
 {
-    const int push = other[0].n_hist == 0 || n != other[0].n_step;
+    const int push = pushes(other, n);
     for (int i = 0; i < np; ++i) {
         StC_OtherStateType *o = &other[i];
         if (push) {
@@ -89,21 +141,24 @@ static void record_step(StC_OtherStateType *other, int np, int n, const double (
 }
 
 /* Adams-Bashforth-Moulton, fourth order: AB4 predictor, AM4 corrector, from the four derivative
- * levels of the history (OpenFAST's StC_ABM4; its RK4 start-up is in step()). */
-static int abm4(step_ctx *c, double t, double dt, double (*x)[6], const StC_OtherStateType *other,
-                char *msg)
+ * levels of the history as record_step will leave it, f0 the newest (OpenFAST's StC_ABM4; its
+ * RK4 start-up is in step()); other itself is not changed here. */
+static int abm4(const step_ctx *c, double t, double dt, double (*x)[6], const double (*f0)[6],
+                const StC_OtherStateType *other, int push, char *msg)
 {
     const int np = c->p->NumMeshPts;
     double xp[STC_MAX_POINTS][6], fp[STC_MAX_POINTS][6];
     int s;
     for (int i = 0; i < np; ++i) {
-        const double (*h)[6] = (const double(*)[6])other[i].xdot_hist;
+        const double *h[4] = {f0[i], other[i].xdot_hist[1 - push], other[i].xdot_hist[2 - push],
+                              other[i].xdot_hist[3 - push]};
         for (int e = 0; e < 6; ++e)
             xp[i][e] = x[i][e] + dt / 24.0 * (55.0 * h[0][e] - 59.0 * h[1][e] + 37.0 * h[2][e] - 9.0 * h[3][e]);
     }
-    if ((s = eval(c, t + dt, inputs_at(c, t + dt), (const double(*)[6])xp, fp, msg))) return s;
+    at_time a;
+    if ((s = eval(c, prepare(c, t + dt, &a), (const double(*)[6])xp, fp, msg))) return s;
     for (int i = 0; i < np; ++i) {
-        const double (*h)[6] = (const double(*)[6])other[i].xdot_hist;
+        const double *h[3] = {f0[i], other[i].xdot_hist[1 - push], other[i].xdot_hist[2 - push]};
         for (int e = 0; e < 6; ++e)
             x[i][e] += dt / 24.0 * (9.0 * fp[i][e] + 19.0 * h[0][e] - 5.0 * h[1][e] + h[2][e]);
     }
@@ -120,16 +175,18 @@ static int check_step(const StC_OtherStateType *other, int n, char *msg)
                     "correction of that step) or %lld (the next step)", n, last, last, last + 1);
 }
 
-/* One step into x and other, both local copies: f(t_n, x_n) into the history, then ABM4 once the
- * history holds four levels, else RK4 (ABM4's start-up, OpenFAST's n <= 2). */
-static int step(step_ctx *c, double t, int n, double dt, int method, double (*x)[6],
-                StC_OtherStateType *other, char *msg)
+/* One step into x, a local copy, and f(t_n, x_n) into f0 (for the history): ABM4 once the history
+ * holds four levels with f0, else RK4 (ABM4's start-up, OpenFAST's n <= 2). */
+static int step(const step_ctx *c, double t, int n, double dt, int method, double (*x)[6],
+                const StC_OtherStateType *other, double (*f0)[6], char *msg)
 {
-    double f0[STC_MAX_POINTS][6];
     int s;
-    if ((s = eval(c, t, inputs_at(c, t), (const double(*)[6])x, f0, msg))) return s;
-    if (other) record_step(other, c->p->NumMeshPts, n, (const double(*)[6])f0);
-    if (method == STC_METHOD_ABM4 && other[0].n_hist == 4) return abm4(c, t, dt, x, other, msg);
+    at_time a;
+    if ((s = eval(c, prepare(c, t, &a), (const double(*)[6])x, f0, msg))) return s;
+    if (method == STC_METHOD_ABM4) {
+        const int push = pushes(other, n);
+        if (other[0].n_hist + push >= 4) return abm4(c, t, dt, x, (const double(*)[6])f0, other, push, msg);
+    }
     return rk4(c, t, dt, x, (const double(*)[6])f0, msg);
 }
 
@@ -168,36 +225,41 @@ int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const d
         return stc_fail(msg, STC_FATAL, "StC_UpdateStates: ABM4 needs the other states");
     /* every number the step reads is finite (stc_diagnose.h): the levels, the states, the history */
     static const char who[] = "StC_UpdateStates";
-    int s = stc_check_params(p, who, msg);
-    for (int k = 0; k < interp_order + 1 && s == STC_OK; ++k)
-        s = stc_check_inputs(p, &u[k * p->NumMeshPts], who, "input level", k + 1, u_times[k], msg);
-    if (s == STC_OK) s = stc_check_states(p, x, who, NULL, -1, t, msg);
+    int s = STC_OK;
+    if (!stc_all_finite_call(p, u, interp_order + 1, x)) {  /* name the field */
+        s = stc_check_params(p, who, msg);
+        for (int k = 0; k < interp_order + 1 && s == STC_OK; ++k)
+            s = stc_check_inputs(p, &u[k * p->NumMeshPts], who, "input level", k + 1, u_times[k], msg);
+        if (s == STC_OK) s = stc_check_states(p, x, who, NULL, -1, t, msg);
+    }
     if (s == STC_OK && method == STC_METHOD_ABM4) s = stc_check_history(p, other, who, msg);
     if (s != STC_OK) return s;
 
-    return stc_step(t, n, dt, u, u_times, interp_order, method, p, x, other, m, msg);
+    const StC_InputType *lev[3];
+    for (int k = 0; k < interp_order + 1; ++k) lev[k] = &u[k * p->NumMeshPts];
+    return stc_step(t, n, dt, lev, u_times, interp_order, method, p, x, other, m, msg);
 }
 
-int stc_step(double t, int n, double dt, const StC_InputType *u, const double *u_times,
+int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], const double *u_times,
              int interp_order, int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
              StC_OtherStateType *other, StC_MiscVarType *m, char *msg)
 {
     const int np = p->NumMeshPts;
     int s = check_step(other, n, msg);
     if (s) return s;
-    step_ctx c;
-    c.p = p;
-    c.u = u;
-    c.times = u_times;
-    c.n = interp_order + 1;
-    c.m = m;
-    /* computed into copies and committed on success: a failed step leaves x and other as they were */
-    double xs[STC_MAX_POINTS][6];  /* StC_ContinuousStateType is exactly double[6] */
-    StC_OtherStateType os[STC_MAX_POINTS];
+    step_ctx c = {p, lev, u_times, interp_order + 1, stc_tmd_passive(p), m};
+    /* computed into a copy and committed on success: a failed step leaves x and other as they were */
+    double xs[STC_MAX_POINTS][6], f0[STC_MAX_POINTS][6];  /* StC_ContinuousStateType is double[6] */
     memcpy(xs, x, np * sizeof xs[0]);
-    if (other) memcpy(os, other, np * sizeof os[0]);
-    if ((s = step(&c, t, n, dt, method, xs, other ? os : NULL, msg))) return s;
+    s = step(&c, t, n, dt, method, xs, other, f0, msg);
+    if (c.fast && !stc_all_finite(&xs[0][0], 6 * np)) {
+        /* an overflow: the general path's step, which tests each stage and names it */
+        c.fast = 0;
+        memcpy(xs, x, np * sizeof xs[0]);
+        s = step(&c, t, n, dt, method, xs, other, f0, msg);
+    }
+    if (s) return s;
     memcpy(x, xs, np * sizeof xs[0]);
-    if (other) memcpy(other, os, np * sizeof os[0]);
+    if (other) record_step(other, np, n, (const double(*)[6])f0);
     return STC_OK;
 }
