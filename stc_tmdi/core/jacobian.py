@@ -8,6 +8,7 @@ R -> (I - [dtheta]x) R.  Only DOF modes 1, 2 and 3 have Jacobians; other modes r
 """
 import numpy as np
 
+from .. import _checks as checks
 from .._core import ffi, lib
 from . import binding as core
 
@@ -57,6 +58,7 @@ class Jacobian:
 
 def evaluate(model, x, u, t=0.0):
     """The Jacobians of ``model`` at states x (n_points, 6), inputs u (one-level Inputs), time t (s)."""
+    t = checks.real("t", t)  # a finite time (s), as deriv and output take it
     x = model._states(x)
     n = model.n_points
     dxdt_dx, dxdt_du = np.empty((n, NX, NX)), np.empty((n, NX, NU))

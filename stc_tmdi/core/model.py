@@ -103,7 +103,8 @@ class Model:
         self.x0 = np.zeros((n_points, 6))
         self.other = np.zeros(n_points, dtype=dtype("OtherStateType"))
         self.misc, _ = self._scratch()
-        self._history = threading.Lock()  # guards self.other (the ABM4 history)
+        self._history = threading.Lock()  # guards self.other (the step counter and ABM4 history)
+        self._advanced = 0  # how often update_states or simulate(resume=True) advanced self.other
         initout = np.zeros(1, dtype=dtype("InitOutputType"))
         msg = ffi.new("char[]", core.MSG_LEN)
         status = lib.StC_Init(core.ptr("StC_InputFile *", inp), core.ptr("StC_InitInputType *", init),
@@ -240,6 +241,7 @@ class Model:
                                           core.ptr("StC_ContinuousStateType *", x),
                                           core.ptr("StC_OtherStateType *", self.other),
                                           core.ptr("StC_MiscVarType *", misc), msg)
+            self._advanced += status < lib.STC_SEVERE
         core.check(status, msg)
         self.misc = misc
         return x
@@ -252,6 +254,7 @@ class Model:
         """Forget the step counter and the ABM4 derivative history (after a change of step)."""
         with self._history:
             self.other[:] = 0
+            self._advanced += 1
 
     # -- a whole history ----------------------------------------------------------------------
     def simulate(self, t, u, x0=None, method="rk4", interp_order=1, every=1, samples_per_step=1,
@@ -274,7 +277,13 @@ class Model:
         resume : bool
             Continue the step counter and ABM4 history of the previous call (a run in chunks:
             pass the previous result's ``x_last`` as x0 and t starting at its last time); False
-            starts afresh.
+            starts afresh.  A model is one StC instance with one trajectory (step counter and
+            ABM4 history, ``self.other``): ``update_states`` and ``resume=True`` continue it and
+            take turns on it; ``resume=False`` runs on a history of its own, side by side with
+            any other call, and then becomes the trajectory, unless ``update_states`` or a
+            continuation advanced it during the run.  So a caller stepping a model with
+            ``update_states`` and ``n=None`` continues any fresh ``simulate`` finished in between
+            (an explicit n raises instead): keep such runs on another Model.
 
         A run that starts afresh warns (``StcWarning``) when the step is past the method's
         stability limit on the deck's own modes (``stc_tmdi.core.stability``).
@@ -294,23 +303,43 @@ class Model:
         if x0 is not None:
             x0 = self._states(x0, "x0")
             x0p = core.ptr("StC_ContinuousStateType *", x0)
-        with self._history:  # this call's own history: a copy to resume, else a fresh start
-            other = self.other.copy() if resume else np.zeros_like(self.other)
         misc, msg = self._scratch()
         t_out = np.empty(n_keep)
         x_out = np.empty((n_keep, self.n_points, 6))
         x_last = np.empty((self.n_points, 6))
         y_out = np.zeros((n_keep, self.n_points), dtype=dtype("OutputType"))
-        status = lib.StC_Simulate(self._p, series, x0p, code, int(interp_order),
-                                  int(samples_per_step), every, core.ptr("double *", t_out),
-                                  core.ptr("StC_ContinuousStateType *", x_out),
-                                  core.ptr("StC_OutputType *", y_out),
-                                  core.ptr("StC_ContinuousStateType *", x_last),
-                                  core.ptr("StC_OtherStateType *", other),
-                                  core.ptr("StC_MiscVarType *", misc), msg)
+
+        def run(other):
+            return lib.StC_Simulate(self._p, series, x0p, code, int(interp_order),
+                                    int(samples_per_step), every, core.ptr("double *", t_out),
+                                    core.ptr("StC_ContinuousStateType *", x_out),
+                                    core.ptr("StC_OutputType *", y_out),
+                                    core.ptr("StC_ContinuousStateType *", x_last),
+                                    core.ptr("StC_OtherStateType *", other),
+                                    core.ptr("StC_MiscVarType *", misc), msg)
+
+        if resume:
+            # continuing the model's one trajectory is exclusive: update_states and other
+            # continuations wait, so no step is lost or taken twice
+            with self._history:
+                other = self.other.copy()
+                status = run(other)
+                if status < lib.STC_SEVERE:
+                    self.other = other
+                    self._advanced += 1
+        else:
+            # a fresh run on its own history, side by side with other calls; its end becomes the
+            # model's trajectory (for a later resume=True) unless the trajectory was advanced
+            # meanwhile (update_states in another thread), which it must not undo
+            with self._history:
+                start = self._advanced
+            other = np.zeros_like(self.other)
+            status = run(other)
+            if status < lib.STC_SEVERE:
+                with self._history:
+                    if self._advanced == start:
+                        self.other = other
         core.check(status, msg, "simulate: ")
-        with self._history:
-            self.other = other  # the history the next call with resume=True continues
         res = SimResult(y_out, t=t_out, x=x_out)
         res.x_last = x_last
         return res
