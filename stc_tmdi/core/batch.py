@@ -5,6 +5,8 @@ Passive DOF mode 1 decks of one mesh point under RK4 run together in the core, l
 vectorised loop over devices takes each RK4 stage; any other set runs device by device in the same
 call.  The GIL is released for the whole call; ``threads`` shares the devices out among C threads.
 """
+from collections.abc import Iterable, Mapping
+
 import numpy as np
 
 from . import binding as core
@@ -14,8 +16,16 @@ from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
 from ..errors import StcError
 from .model import METHODS, Model, SimResult
-from .series import input_series, num_kept
+from .series import input_series
 from .structs import dtype
+
+
+def _num_kept(n_times, samples_per_step, every):
+    """The records a run keeps (StC_NumKept), StcError naming simulate_many when they do not fit."""
+    n_keep, keep_msg = ffi.new("int *"), ffi.new("char[]", core.MSG_LEN)
+    core.check(lib.StC_NumKept(n_times, samples_per_step, every, n_keep, keep_msg), keep_msg,
+               "simulate_many: ")
+    return n_keep[0]
 
 
 class BatchResult(SimResult):
@@ -49,29 +59,33 @@ def simulate_many(decks, t, u, x0=None, method="rk4", interp_order=1, every=1, s
     to rounding.
     """
     n_points = getattr(u, "n_points", 1) if n_points is None else n_points
+    if isinstance(decks, (str, bytes, Mapping)) or not isinstance(decks, Iterable) or hasattr(decks, "fields"):
+        raise StcError(f"decks: expected a sequence of dicts, Decks or Models, got {type(decks).__name__}",
+                       field="decks")
     models = [d if isinstance(d, Model) else Model(d, n_points=n_points, gravity=gravity) for d in decks]
     if not models:
-        raise StcError("decks: expected at least one deck")
+        raise StcError("decks: expected at least one deck", field="decks")
     n_dev = len(models)
     n_pts = models[0].n_points
     if any(m.n_points != n_pts for m in models):
-        raise StcError("decks: every device needs the same number of mesh points (one input history)")
+        raise StcError("decks: every device needs the same number of mesh points (one input history)",
+                       field="decks")
     samples_per_step, every = checks.whole("samples_per_step", samples_per_step), checks.whole("every", every)
     interp_order = checks.whole("interp_order", interp_order)
     threads = checks.whole("threads", threads, lo=1)
     try:
         code = METHODS[method.lower()]
     except (KeyError, AttributeError):
-        raise StcError(f"method {method!r}; expected 'rk4' or 'abm4'") from None
+        raise StcError(f"method {method!r}; expected 'rk4' or 'abm4'", field="method") from None
     t, _dt, series, _arrays = input_series(t, u, n_pts)
-    n_keep = num_kept(len(t), samples_per_step, every)
+    n_keep = _num_kept(len(t), samples_per_step, every)
     params = np.concatenate([m.p for m in models])  # the models keep their tables alive
     x0p = ffi.NULL
     if x0 is not None:
         try:
             x0 = np.ascontiguousarray(x0, dtype=np.float64).reshape(n_dev, n_pts, 6)
         except (TypeError, ValueError, OverflowError):
-            raise StcError(f"x0: expected numbers of shape ({n_dev}, {n_pts}, 6)") from None
+            raise StcError(f"x0: expected numbers of shape ({n_dev}, {n_pts}, 6)", field="x0") from None
         x0p = core.ptr("StC_ContinuousStateType *", x0)
     t_out = np.empty(n_keep)
     x_out = np.empty((n_dev, n_keep, n_pts, 6))

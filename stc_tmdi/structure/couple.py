@@ -32,8 +32,10 @@ import numpy as np
 import scipy.signal
 
 from ..core.inputs import Inputs
-from ..errors import StcError, StcWarning
+from ..core.model import Model
+from ..errors import StcError, StcWarning, shown
 from .jacobian import inputs_from, stc_jacobian
+from .modal import ModalStructure
 
 METHODS = ("jacobian", "loose", "linear")
 
@@ -54,17 +56,44 @@ class CoupledResult:
         return self.q @ s.T, self.qd @ s.T, self.qdd @ s.T
 
 
+def _array(name, value, shape, what):
+    """``value`` as a float array of ``shape``, finite, else StcError naming ``name``."""
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise StcError(f"{name}: expected {what} of shape {shape}, got {shown(value)}", field=name) from None
+    if a.shape != shape:
+        raise StcError(f"{name}: expected {what} of shape {shape}, got shape {a.shape}", field=name)
+    if not np.all(np.isfinite(a)):
+        raise StcError(f"{name}: expected finite {what}; got NaN or Inf", field=name)
+    return a
+
+
 def _loads(loads, t, n_modes):
     if loads is None:
         return np.zeros((len(t), n_modes))
-    f = np.asarray(loads, dtype=float)
+    try:
+        f = np.asarray(loads, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise StcError(f"loads: expected finite modal forces of shape ({len(t)}, {n_modes}) (N), "
+                       f"got {shown(loads)}", field="loads") from None
     if f.shape != (len(t), n_modes) or not np.all(np.isfinite(f)):
         raise StcError(f"loads: expected finite modal forces of shape ({len(t)}, {n_modes}) (N), "
                        f"got {f.shape}", field="loads")
     return f
 
 
+def _kinds(structure, model):
+    if not isinstance(structure, ModalStructure):
+        raise StcError(f"structure: expected a stc_tmdi.ModalStructure, got {type(structure).__name__}",
+                       field="structure")
+    if not isinstance(model, Model):
+        raise StcError(f"model: expected a stc_tmdi.Model (st.Model(deck)), got {type(model).__name__}",
+                       field="model")
+
+
 def _check(structure, model, at, terminal):
+    _kinds(structure, model)
     if model.n_points != 1:
         raise StcError(f"couple: the model has {model.n_points} mesh points; expected 1", field="model")
     sp = structure.point(at)
@@ -90,9 +119,13 @@ def couple(structure, model, t, *, loads=None, at="top", terminal=None, method="
     coordinates and velocities (2, n_modes), x0 : the StC's initial states (6,); default rest.
     Returns a ``CoupledResult``.
     """
-    t = np.asarray(t, dtype=float)
-    if t.ndim != 1 or len(t) < 2 or not np.all(np.diff(t) > 0):
-        raise StcError("t: expected increasing sample times (s)", field="t")
+    _kinds(structure, model)
+    try:
+        t = np.asarray(t, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise StcError(f"t: expected increasing sample times (s), got {shown(t)}", field="t") from None
+    if t.ndim != 1 or len(t) < 2 or not np.all(np.isfinite(t)) or not np.all(np.diff(t) > 0):
+        raise StcError("t: expected increasing finite sample times (s), at least two", field="t")
     dt = (t[-1] - t[0]) / (len(t) - 1)
     if np.max(np.abs(np.diff(t) - dt)) > 1e-6 * dt:
         raise StcError("t: expected uniform sample times", field="t")
@@ -101,8 +134,10 @@ def couple(structure, model, t, *, loads=None, at="top", terminal=None, method="
     f = _loads(loads, t, structure.n_modes)
     sp, st_ = _check(structure, model, at, terminal)
     lin = stc_jacobian(model, float(t[0]))
-    z0 = np.zeros((2, structure.n_modes)) if q0 is None else np.asarray(q0, dtype=float).reshape(2, -1)
-    x0 = np.zeros(6) if x0 is None else np.asarray(x0, dtype=float).reshape(6)
+    n = structure.n_modes
+    z0 = np.zeros((2, n)) if q0 is None else _array(
+        "q0", q0, (2, n), "initial modal coordinates and velocities (m, m/s)")
+    x0 = np.zeros(6) if x0 is None else _array("x0", x0, (6,), "initial StC states")
     run = _linear if method == "linear" else _stepping
     return run(structure, model, t, dt, f, sp, st_, lin, (z0, x0), method)
 

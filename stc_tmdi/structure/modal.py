@@ -10,7 +10,7 @@ being phi_j(point) d_j . F.
 """
 import numpy as np
 
-from ..errors import StcError
+from ..errors import StcError, shown
 
 AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
 
@@ -25,6 +25,41 @@ def _vector(name, value, n):
     if a.shape != (n,) or not np.all(np.isfinite(a)):
         raise StcError(f"{name}: expected {n} finite numbers, got {value!r}", field=name)
     return a
+
+
+def _directions(direction, n):
+    """(n, 3) unit vectors from ``direction``: one axis name or n of them ("x", "y", "z"), or an
+    (n, 3) array (one 3-vector when n is 1) of nonzero finite global directions; else StcError."""
+    expected = f"{n} axis names x, y, z or an ({n}, 3) array of nonzero global directions"
+    if isinstance(direction, str):
+        direction = [direction] * n
+    try:
+        names = list(direction)
+    except TypeError:
+        raise StcError(f"direction: expected {expected}, got {shown(direction)}", field="direction") from None
+    if names and all(isinstance(d, str) for d in names):
+        if len(names) != n:
+            raise StcError(f"direction: {len(names)} axis names for {n} modes; expected {n}", field="direction")
+        try:
+            direction = [AXES[d.lower()] for d in names]
+        except KeyError:
+            raise StcError(f"direction: expected axis names x, y, z, got {shown(names)}", field="direction") from None
+    try:
+        d = np.asarray(direction, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise StcError(f"direction: expected {expected}, got {shown(direction)}", field="direction") from None
+    if n == 1 and d.shape == (3,):
+        d = d.reshape(1, 3)
+    if d.shape != (n, 3):
+        raise StcError(f"direction: expected {expected}, got shape {d.shape}", field="direction")
+    if not np.all(np.isfinite(d)):
+        raise StcError("direction: expected finite directions; got NaN or Inf", field="direction")
+    norm = np.linalg.norm(d, axis=1, keepdims=True)
+    if np.any(norm == 0):
+        zero = ", ".join(str(int(j) + 1) for j in np.flatnonzero(norm[:, 0] == 0))
+        raise StcError(f"direction: mode {zero}: a zero direction vector; expected a nonzero vector",
+                       field="direction")
+    return d / norm
 
 
 class ModalStructure:
@@ -50,14 +85,7 @@ class ModalStructure:
         self.mass = _vector("mass", mass, n)
         if np.any(self.freq <= 0) or np.any(self.mass <= 0) or np.any(self.zeta < 0):
             raise StcError("freq and mass must be > 0 and zeta >= 0", field="freq")
-        if isinstance(direction, str) or (len(direction) and isinstance(direction[0], str)):
-            names = [direction] * n if isinstance(direction, str) else list(direction)
-            try:
-                direction = [AXES[d.lower()] for d in names]
-            except (KeyError, AttributeError):
-                raise StcError(f"direction: expected axis names x, y, z, got {names!r}", field="direction") from None
-        d = np.asarray(direction, dtype=float).reshape(n, 3)
-        self.direction = d / np.linalg.norm(d, axis=1, keepdims=True)
+        self.direction = _directions(direction, n)
         if not shapes:
             raise StcError("shapes: give the mode-shape values of at least one point", field="shapes")
         self.shapes = {str(k): _vector(f"shapes[{k!r}]", v, n) for k, v in shapes.items()}

@@ -12,8 +12,9 @@ import itertools
 import os
 import sys
 import time
+from collections.abc import Iterable, Mapping
 
-from ..errors import StcError
+from ..errors import StcError, shown
 from . import devices as dev
 from . import study
 
@@ -79,6 +80,14 @@ def sweep(devices, *, elastodyn, subdyn=None, dlcs=("1.2", "6.1"), seeds=range(2
     (default: the CPU count; 0 runs in this process), or a dask.distributed scheduler address
     ("tcp://host:8786") or Client; progress: a bar on stderr.
     """
+    if isinstance(devices, (str, bytes, Mapping)) or not isinstance(devices, Iterable):
+        raise StcError(f"devices: expected a list of dicts with keys {', '.join(KEYS)} (see grid), "
+                       f"got {type(devices).__name__}", field="devices")
+    devices = list(devices)
+    for d in devices:
+        if not isinstance(d, Mapping):
+            raise StcError(f"devices: expected dicts with keys {', '.join(KEYS)}, got {shown(d)}",
+                           field="devices")
     devices = [dict(d) for d in devices]
     for d in devices:
         bad = set(d) - set(KEYS)
