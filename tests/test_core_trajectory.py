@@ -81,3 +81,9 @@ def test_a_continued_simulate_is_one_step_sequence_with_update_states():
 def test_jacobian_time_is_checked(t):
     with pytest.raises(st.StcError, match="t"):
         st.Model(DECK).jacobian(np.zeros((1, 6)), st.Inputs(1), t=t)
+
+
+@pytest.mark.parametrize("resume", ["no", 1, None])
+def test_resume_is_a_bool(resume):
+    with pytest.raises(st.StcError, match="resume must be True or False"):
+        st.Model(DECK).simulate(np.arange(3) * 0.01, st.Inputs(1, n_times=3), resume=resume)

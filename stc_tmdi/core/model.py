@@ -290,6 +290,8 @@ class Model:
 
         Returns a ``SimResult``: t, x and the outputs of ``output`` with a leading record axis.
         """
+        if not isinstance(resume, (bool, np.bool_)):
+            raise StcError(f"resume must be True or False, got {shown(resume)}", field="resume")
         samples_per_step, every = _whole(samples_per_step, "samples_per_step"), _whole(every, "every")
         interp_order = _whole(interp_order, "interp_order")
         t, dt, series, _arrays = input_series(t, u, self.n_points)
