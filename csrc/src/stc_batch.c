@@ -156,7 +156,7 @@ static int run_block(const batch *b, int d0, int n, char *msg)
     const StC_InputSeriesType *u = b->u;
     stc_ring ring;
     stc_ring_init(&ring);
-    const StC_InputType *lev[3], *now;
+    const StC_InputType *lev[3], *now = NULL;  /* set before use whenever outputs are kept */
     double lev_t[3];
     const double dt = u->dt * b->samples_per_step;
     StC_MiscVarType m[1];
