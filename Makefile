@@ -28,7 +28,7 @@ $(BUILD):
 	mkdir -p $(BUILD)
 
 python:
-	$(PYTHON) -m pip install -e . --no-deps --no-build-isolation -q
+	$(PYTHON) -m pip install -e . --no-deps -q  # build isolation brings setuptools, wheel and cffi
 
 regen:
 	$(PYTHON) tools/regen.py
