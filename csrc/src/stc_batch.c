@@ -56,51 +56,20 @@ static int run_device(const batch *b, int d, char *msg)
                         b->x_last ? &b->x_last[(size_t)d * np] : NULL, other, m, msg);
 }
 
-/* Stop force over Meff of stc_stop_force, with 0/1 factors instead of branches, so the loop over
- * devices vectorises (off the stops every term is zero, and a is unchanged). */
-static inline double stop(const soa *s, int j, int e, double q, double v)
-{
-    const double psp = s->PSP[j][e], nsp = s->NSP[j][e];
-    const double hi = q > psp ? 1.0 : 0.0, lo = q < nsp ? 1.0 : 0.0;
-    const double vp = v > 0.0 ? v : 0.0, vn = v < 0.0 ? v : 0.0;
-    return s->KS[j][e] * (hi * (psp - q) + lo * (nsp - q)) - s->CS[j][e] * (hi * vp + lo * vn);
-}
-
-/* qdd on axis j of device e at a stage time (kinematic scalars c: cent, aG - rdd, rdd - rddT). */
-static inline double accel(const soa *s, int j, int e, const double c[3], double q, double v)
-{
-    return (s->MI[j][e] * c[0] - s->KI[j][e]) * q - s->CI[j][e] * v + s->MI[j][e] * c[1] -
-           s->bI[j][e] * c[2] + s->Z[j][e] + stop(s, j, e, q, v);
-}
-
-/* Axis j's scalars of the blocks at one stage time (Eqs. 7, 12, 17; stc_tmd_coef). */
-static void scalars(const stc_kin *k, int j, double c[3])
-{
-    c[0] = stc_centripetal(k->w, j);
-    c[1] = k->aG[j] - k->rdd[j];
-    c[2] = k->rdd[j] - k->rddT[j];
-}
-
-/* One RK4 step of every device of the block, axis by axis (the axes are independent). */
+/* One RK4 step of every device of the block, axis by axis (the axes are independent), with the one
+ * kernel of the single-device step (stc_axis_rk4), inlined into a loop over devices. */
 static void soa_rk4(soa *s, int n, double dt, const stc_kin *k0, const stc_kin *km, const stc_kin *k1)
 {
     for (int j = 0; j < 3; ++j) {
         if (!s->any[j]) continue;
-        double c0[3], cm[3], c1[3];
-        scalars(k0, j, c0);
-        scalars(km, j, cm);
-        scalars(k1, j, c1);
         for (int e = 0; e < n; ++e) {
-            const double q = s->q[j][e], v = s->v[j][e], on = s->on[j][e];
-            const double a1 = accel(s, j, e, c0, q, v);
-            const double q2 = q + 0.5 * dt * on * v, v2 = v + 0.5 * dt * a1;
-            const double a2 = accel(s, j, e, cm, q2, v2);
-            const double q3 = q + 0.5 * dt * on * v2, v3 = v + 0.5 * dt * a2;
-            const double a3 = accel(s, j, e, cm, q3, v3);
-            const double q4 = q + dt * on * v3, v4 = v + dt * a3;
-            const double a4 = accel(s, j, e, c1, q4, v4);
-            s->q[j][e] = q + dt / 6.0 * on * (v + 2.0 * v2 + 2.0 * v3 + v4);
-            s->v[j][e] = v + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+            const stc_axis ax = {s->MI[j][e], s->KI[j][e], s->CI[j][e], s->bI[j][e], s->Z[j][e],
+                                 s->PSP[j][e], s->NSP[j][e], s->KS[j][e], s->CS[j][e], s->on[j][e]};
+            double b0[2], bm[2], b1[2], f0v;
+            stc_axis_block(&ax, k0->cent[j], k0->ga[j], k0->d[j], b0);
+            stc_axis_block(&ax, km->cent[j], km->ga[j], km->d[j], bm);
+            stc_axis_block(&ax, k1->cent[j], k1->ga[j], k1->d[j], b1);
+            stc_axis_rk4(&ax, b0, bm, b1, dt, &s->q[j][e], &s->v[j][e], &f0v, 1);
         }
     }
 }

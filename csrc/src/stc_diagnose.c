@@ -70,7 +70,7 @@ enum { RUN1 = RUN_DOUBLES(M, Gravity), RUN2 = RUN_DOUBLES(X0, rho_Y) };
 _Static_assert(RUN1 + RUN2 == 0 STC_PARAMETERTYPE_REALS(SIZE), "the parameters' reals are the two runs");
 #undef SIZE
 
-static uint64_t params_bits(const StC_ParameterType *p)
+static inline uint64_t params_bits(const StC_ParameterType *p)
 {
     uint64_t bits = stc_nonfinite_bits(p->M, RUN1) | stc_nonfinite_bits(p->X0, RUN2);
     if (p->Use_F_TBL && p->F_TBL) bits |= stc_nonfinite_bits(p->F_TBL, 6 * p->NKInpSt);
@@ -116,30 +116,41 @@ enum { NODE_DOUBLES = STC_NODEMOTIONTYPE_N_DOUBLES,
 
 /* Node P alone, P and T, and the commands, each a run of constant length (a loop the compiler
  * unrolls and vectorises: this runs at every entry point and every StC_Simulate sample). */
-static uint64_t inputs_bits(const StC_ParameterType *p, const StC_InputType *u)
+static inline uint64_t inputs_bits(const StC_ParameterType *p, const StC_InputType *u, int n)
 {
     uint64_t bits = 0;
-    const int commands = reads_commands(p), both = p->NumNodes == 2;
-    for (int i = 0; i < p->NumMeshPts; ++i) {
+    const int commands = reads_commands(p);
+    for (int i = 0; i < n; ++i) {
         const double *v = (const double *)&u[i];
-        bits |= both ? stc_nonfinite_bits(v, 2 * NODE_DOUBLES) : stc_nonfinite_bits(v, NODE_DOUBLES);
+        bits |= p->NumNodes == 2 ? stc_nonfinite_bits(v, 2 * NODE_DOUBLES) : stc_nonfinite_bits(v, NODE_DOUBLES);
         if (commands) bits |= stc_nonfinite_bits(v + 2 * NODE_DOUBLES, COMMAND_DOUBLES);
     }
     return bits;
 }
 
-static int inputs_finite(const StC_ParameterType *p, const StC_InputType *u)
+/* The bulk tests run at every call, so they are built twice, for any x86-64 and for AVX2 (four
+ * numbers per operation, and no alignment needed for a memory operand), the loader choosing by
+ * the processor (STC_SIMD_CLONES, stc_internal.h).  The results are the same bits either way. */
+STC_SIMD_CLONES static int inputs_finite(const StC_ParameterType *p, const StC_InputType *u)
 {
-    return !(inputs_bits(p, u) >> 63);
+    return !(inputs_bits(p, u, p->NumMeshPts) >> 63);
 }
 
+STC_SIMD_CLONES static int all_finite_call(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
+                                           const StC_ContinuousStateType *x)
+{
+    const int np = p->NumMeshPts;
+    uint64_t bits = params_bits(p) | inputs_bits(p, u, n_levels * np);
+    if (np == 1) bits |= stc_nonfinite_bits((const double *)x, STC_CONTINUOUSSTATETYPE_N_DOUBLES);
+    else bits |= stc_nonfinite_bits((const double *)x, np * STC_CONTINUOUSSTATETYPE_N_DOUBLES);
+    return !(bits >> 63);
+}
+
+/* (A clone of static linkage: the resolver of an external one would be exported.) */
 int stc_all_finite_call(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
                         const StC_ContinuousStateType *x)
 {
-    uint64_t bits = params_bits(p) |
-                    stc_nonfinite_bits((const double *)x, p->NumMeshPts * STC_CONTINUOUSSTATETYPE_N_DOUBLES);
-    for (int k = 0; k < n_levels; ++k) bits |= inputs_bits(p, &u[k * p->NumMeshPts]);
-    return !(bits >> 63);
+    return all_finite_call(p, u, n_levels, x);
 }
 
 int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const char *who,

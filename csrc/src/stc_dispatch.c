@@ -102,7 +102,7 @@ int stc_outputs(double t, const StC_ParameterType *p, const StC_InputType *u,
 {
     for (int i = 0; i < p->NumMeshPts; ++i)
         if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK ||
-            !stc_finite_sum((const double *)&y[i], STC_OUTPUTTYPE_N_DOUBLES))  /* every output */
+            !stc_all_finite((const double *)&y[i], STC_OUTPUTTYPE_N_DOUBLES))  /* every output */
             return overflow(who, t, i, msg);
     stc_clear(msg);
     return STC_OK;

@@ -20,23 +20,20 @@ static int deriv_all(const StC_ParameterType *p, const StC_InputType *u, const d
     return 0;
 }
 
-/* The state of the step and its work arrays (all on the stack: no allocation).  fast: the
- * passive mode-1 deck, whose derivative is a coefficient block per input time (stc_tmd_coef.h). */
+/* The state of the general step and its work arrays (all on the stack: no allocation). */
 typedef struct {
     const StC_ParameterType *p;
     const StC_InputType *const *lev;  /* lev[k]: the mesh points of input level k */
     const double *times;
     int n;
-    int fast;
     StC_MiscVarType *m;
 } step_ctx;
 
-/* What the derivatives at one input time read: the inputs (general path) or the blocks (fast). */
+/* What the derivatives at one input time read. */
 typedef struct {
     double tau;
     const StC_InputType *u;
     StC_InputType ui[STC_MAX_POINTS];  /* interpolated inputs, when tau is not a level */
-    stc_coef cf[STC_MAX_POINTS];
 } at_time;
 
 /* The level at tau, when tau is one of the levels ("is" allows for the rounding of t + dt against
@@ -53,26 +50,19 @@ static const StC_InputType *level_at(const StC_InputType *const lev[3], const do
 void stc_kin_at(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
                 int n, double tau, stc_kin *kin)
 {
-    StC_InputType ui[STC_MAX_POINTS];
     const StC_InputType *u = level_at(lev, times, n, tau);
     if (!u) {
-        stc_interp_passive(p, lev, times, n, tau, ui);
-        u = ui;
+        stc_kin_interp(p, lev, times, n, tau, kin);
+        return;
     }
-    for (int i = 0; i < p->NumMeshPts; ++i) stc_tmd_kin(p, &u[i], &kin[i]);
+    for (int i = 0; i < p->NumMeshPts; ++i) stc_kin_level(p, &u[i], &kin[i]);
 }
 
-/* Inputs (and blocks) at tau: the level itself when tau is one of the levels (every RK4 stage but
- * the middle one), else interpolated (the fast path only the fields it reads). */
+/* Inputs at tau: the level itself when tau is one of the levels (every RK4 stage but the middle
+ * one), else interpolated. */
 static const at_time *prepare(const step_ctx *c, double tau, at_time *a)
 {
     a->tau = tau;
-    if (c->fast) {
-        stc_kin kin[STC_MAX_POINTS];
-        stc_kin_at(c->p, c->lev, c->times, c->n, tau, kin);
-        for (int i = 0; i < c->p->NumMeshPts; ++i) stc_tmd_coef_passive(c->p, &kin[i], &a->cf[i]);
-        return a;
-    }
     a->u = level_at(c->lev, c->times, c->n, tau);
     if (!a->u) {
         stc_interp_inputs(c->p, c->lev, c->times, c->n, tau, a->ui);
@@ -81,15 +71,9 @@ static const at_time *prepare(const step_ctx *c, double tau, at_time *a)
     return a;
 }
 
-/* f(tau, x) of every mesh point.  The fast path tests nothing here: stc_step tests the step's
- * result once, and runs the step again on the general path if it is not finite. */
+/* f(tau, x) of every mesh point. */
 static int eval(const step_ctx *c, const at_time *a, const double (*x)[6], double (*f)[6], char *msg)
 {
-    const int np = c->p->NumMeshPts;
-    if (c->fast) {
-        for (int i = 0; i < np; ++i) stc_tmd_coef_deriv(c->p, &a->cf[i], x[i], f[i]);
-        return STC_OK;
-    }
     int bad = deriv_all(c->p, a->u, x, c->m, f);
     if (bad)
         return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: t = %g s, mesh point %d: the derivative is "
@@ -131,8 +115,8 @@ static void record_step(StC_OtherStateType *other, int np, int n, const double (
     const int push = pushes(other, n);
     for (int i = 0; i < np; ++i) {
         StC_OtherStateType *o = &other[i];
-        if (push) {
-            memmove(o->xdot_hist[1], o->xdot_hist[0], 3 * sizeof o->xdot_hist[0]);
+        if (push) {  /* the levels one older, the oldest first (constant sizes: no library call) */
+            for (int k = 2; k >= 0; --k) memcpy(o->xdot_hist[k + 1], o->xdot_hist[k], sizeof o->xdot_hist[k]);
             if (o->n_hist < 4) o->n_hist += 1;
         }
         memcpy(o->xdot_hist[0], f0[i], sizeof o->xdot_hist[0]);
@@ -240,6 +224,52 @@ int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const d
     return stc_step(t, n, dt, lev, u_times, interp_order, method, p, x, other, m, msg);
 }
 
+/* The passive mode-1 step (stc_tmd_coef.h): the motion's scalars of every mesh point at the stage
+ * times, then RK4 or ABM4 axis by axis (the axes are independent; a locked axis keeps its states
+ * and has f0 = 0).  No finiteness test here: stc_step tests the result. */
+static void fast_step(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+                      int nl, double t, double dt, int abm4, int push, const StC_OtherStateType *other,
+                      double (*x)[6], double (*f0)[6])
+{
+    const int np = p->NumMeshPts;
+    stc_kin k0[STC_MAX_POINTS], km[STC_MAX_POINTS], k1[STC_MAX_POINTS];
+    stc_kin_at(p, lev, times, nl, t, k0);
+    stc_kin_at(p, lev, times, nl, t + dt, k1);
+    if (!abm4) stc_kin_at(p, lev, times, nl, t + 0.5 * dt, km);
+    for (int j = 0; j < 3; ++j) {
+        if (!p->DOF[j]) {
+            for (int i = 0; i < np; ++i) f0[i][2 * j] = f0[i][2 * j + 1] = 0.0;
+            continue;
+        }
+        stc_axis ax;
+        stc_axis_of(p, j, &ax);
+        for (int i = 0; i < np; ++i) {
+            double b0[2], b1[2];
+            stc_axis_block(&ax, k0[i].cent[j], k0[i].ga[j], k0[i].d[j], b0);
+            stc_axis_block(&ax, k1[i].cent[j], k1[i].ga[j], k1[i].d[j], b1);
+            double *q = &x[i][2 * j], *v = &x[i][2 * j + 1];
+            f0[i][2 * j] = *v;
+            if (!abm4) {
+                double bm[2];
+                stc_axis_block(&ax, km[i].cent[j], km[i].ga[j], km[i].d[j], bm);
+                stc_axis_rk4(&ax, b0, bm, b1, dt, q, v, &f0[i][2 * j + 1], 0);
+                continue;
+            }
+            /* AB4 predictor, AM4 corrector (abm4() below), on this axis' two rows */
+            const double *h1 = other[i].xdot_hist[1 - push], *h2 = other[i].xdot_hist[2 - push],
+                         *h3 = other[i].xdot_hist[3 - push];
+            const int r = 2 * j, s = 2 * j + 1;
+            const double fq = *v, fv = stc_axis_acc(&ax, b0, *q, *v, 0);
+            const double qp = *q + dt / 24.0 * (55.0 * fq - 59.0 * h1[r] + 37.0 * h2[r] - 9.0 * h3[r]);
+            const double vp = *v + dt / 24.0 * (55.0 * fv - 59.0 * h1[s] + 37.0 * h2[s] - 9.0 * h3[s]);
+            const double pq = vp, pv = stc_axis_acc(&ax, b1, qp, vp, 0);
+            *q += dt / 24.0 * (9.0 * pq + 19.0 * fq - 5.0 * h1[r] + h2[r]);
+            *v += dt / 24.0 * (9.0 * pv + 19.0 * fv - 5.0 * h1[s] + h2[s]);
+            f0[i][s] = fv;
+        }
+    }
+}
+
 int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], const double *u_times,
              int interp_order, int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
              StC_OtherStateType *other, StC_MiscVarType *m, char *msg)
@@ -247,19 +277,26 @@ int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], cons
     const int np = p->NumMeshPts;
     int s = check_step(other, n, msg);
     if (s) return s;
-    step_ctx c = {p, lev, u_times, interp_order + 1, stc_tmd_passive(p), m};
     /* computed into a copy and committed on success: a failed step leaves x and other as they were */
     double xs[STC_MAX_POINTS][6], f0[STC_MAX_POINTS][6];  /* StC_ContinuousStateType is double[6] */
-    memcpy(xs, x, np * sizeof xs[0]);
-    s = step(&c, t, n, dt, method, xs, other, f0, msg);
-    if (c.fast && !stc_all_finite(&xs[0][0], 6 * np)) {
-        /* an overflow: the general path's step, which tests each stage and names it */
-        c.fast = 0;
-        memcpy(xs, x, np * sizeof xs[0]);
-        s = step(&c, t, n, dt, method, xs, other, f0, msg);
+    for (int i = 0; i < np; ++i) memcpy(xs[i], x[i].StC_x, sizeof xs[i]);  /* constant size: inline */
+    const int push = other ? pushes(other, n) : 1;
+    const int abm4 = method == STC_METHOD_ABM4 && other[0].n_hist + push >= 4;
+    const int fast = stc_tmd_passive(p);
+    if (fast) {
+        fast_step(p, lev, u_times, interp_order + 1, t, dt, abm4, push, other, xs, f0);
+        if (!stc_all_finite(&xs[0][0], 6 * np)) {
+            /* an overflow: the general path's step, which tests each stage and names it */
+            for (int i = 0; i < np; ++i) memcpy(xs[i], x[i].StC_x, sizeof xs[i]);
+            s = STC_WARNING;
+        }
     }
-    if (s) return s;
-    memcpy(x, xs, np * sizeof xs[0]);
+    if (!fast || s == STC_WARNING) {
+        step_ctx c = {p, lev, u_times, interp_order + 1, m};
+        s = step(&c, t, n, dt, method, xs, other, f0, msg);
+        if (s) return s;
+    }
+    for (int i = 0; i < np; ++i) memcpy(x[i].StC_x, xs[i], sizeof xs[i]);
     if (other) record_step(other, np, n, (const double(*)[6])f0);
     return STC_OK;
 }

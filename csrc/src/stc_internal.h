@@ -15,6 +15,15 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+/* Functions built for any x86-64 and again for AVX2, the dynamic loader picking one by the
+ * processor (GCC and Clang on ELF systems; elsewhere, or with -DSTC_NO_SIMD_CLONES, one build).
+ * For loops of integer or exact operations only: the results are the same bits either way. */
+#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(STC_NO_SIMD_CLONES)
+#define STC_SIMD_CLONES __attribute__((target_clones("default", "avx2")))
+#else
+#define STC_SIMD_CLONES
+#endif
+
 /* Writes a formatted message into msg (STC_MSG_LEN bytes) unless msg is NULL; returns status. */
 static inline int stc_fail(char *msg, int status, const char *fmt, ...)
 {
@@ -59,9 +68,24 @@ static inline int stc_finite_sum(const double *v, int n)
  * stc_diagnose.c run at every public entry point and every StC_Simulate sample). */
 static inline uint64_t stc_nonfinite_bits(const double *v, int n)
 {
-    uint64_t carry = 0;
-#pragma GCC unroll 8
-    for (int k = 0; k < n; ++k) {
+    /* four numbers at a time (two SSE2 or one AVX2 operation each); with n a constant at the call,
+     * the loops unroll completely */
+    typedef uint64_t u64x4 __attribute__((vector_size(32)));
+    const u64x4 mag = {UINT64_C(0x7fffffffffffffff), UINT64_C(0x7fffffffffffffff),
+                       UINT64_C(0x7fffffffffffffff), UINT64_C(0x7fffffffffffffff)};
+    const u64x4 inf = {UINT64_C(0x0010000000000000), UINT64_C(0x0010000000000000),
+                       UINT64_C(0x0010000000000000), UINT64_C(0x0010000000000000)};
+    u64x4 acc = {0, 0, 0, 0};
+    int k = 0;
+    for (; k + 4 <= n; k += 4) {
+        u64x4 b;
+        memcpy(&b, &v[k], sizeof b);
+        acc |= (b & mag) + inf;
+    }
+    uint64_t lanes[4], carry;
+    memcpy(lanes, &acc, sizeof lanes);
+    carry = lanes[0] | lanes[1] | lanes[2] | lanes[3];
+    for (; k < n; ++k) {
         uint64_t b;
         memcpy(&b, &v[k], sizeof b);
         carry |= (b & UINT64_C(0x7fffffffffffffff)) + UINT64_C(0x0010000000000000);

@@ -89,28 +89,86 @@ void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *const le
     }
 }
 
-/* Only the fields the passive mode-1 derivative reads (stc_tmd_coef_passive): P's orientation,
- * acceleration and rotation rate, and T's acceleration with node T; the rest of out is not set. */
-void stc_interp_passive(const StC_ParameterType *p, const StC_InputType *const lev[3],
-                        const double *times, int n, double tau, StC_InputType *out)
+/* The passive mode-1 scalars (stc_tmd_coef.h) of one mesh point between the levels u[0 .. n) with
+ * Lagrange weights w: the vectors blended, taken into level 0's frame, then turned by the
+ * interpolated rotation exp(lambda), lambda = sum_k w_k log(R_k R_0^T) (R(tau) = exp(lambda) R_0,
+ * as in interp_orientation, without forming R(tau)).  When every level has the same orientation,
+ * lambda is exactly 0 and the vectors are R_0's.  n is a constant at each call (stc_kin_interp),
+ * so every loop unrolls.  This sits on the longest chain of dependent operations of a step (the
+ * middle RK4 stages wait for it), so the small-angle case of two levels, lambda = w_1 f v with
+ * log(R_1 R_0^T) = f v (stc_dcm_logmap_small), turns the vectors by the cross products with v,
+ * which need not wait for f, and the factors of exp(lambda) from |lambda|^2 = w_1^2 f^2 |v|^2. */
+static inline void kin_interp_point(const StC_ParameterType *restrict p, const StC_InputType *const u[3],
+                                    const double w[3], const int n, stc_kin *restrict kin)
+{
+    const int two = p->NumNodes == 2;
+    double a[3], om[3], aT[3];
+    for (int c = 0; c < 3; ++c) {
+        a[c] = w[0] * u[0]->P.TranslationAcc[c] + w[1] * u[1]->P.TranslationAcc[c];
+        om[c] = w[0] * u[0]->P.RotationVel[c] + w[1] * u[1]->P.RotationVel[c];
+        aT[c] = two ? w[0] * u[0]->T.TranslationAcc[c] + w[1] * u[1]->T.TranslationAcc[c] : 0.0;
+        if (n == 3) {
+            a[c] += w[2] * u[2]->P.TranslationAcc[c];
+            om[c] += w[2] * u[2]->P.RotationVel[c];
+            if (two) aT[c] += w[2] * u[2]->T.TranslationAcc[c];
+        }
+    }
+    /* y: g - a_P, a_P - a_T (zero without node T, where bI = 0 leaves it unread) and omega_P, in
+     * level 0's frame */
+    double y[3][3], z[3][3];
+    for (int c = 0; c < 3; ++c) {
+        y[0][c] = p->Gravity[c] - a[c];
+        y[1][c] = two ? a[c] - aT[c] : 0.0;
+        y[2][c] = om[c];
+    }
+    const double (*R0)[3] = u[0]->P.Orientation;
+    for (int r = 0; r < 3; ++r) {
+        if (r == 1 && !two) z[1][0] = z[1][1] = z[1][2] = 0.0;
+        else stc_matvec(R0, y[r], z[r]);
+    }
+    double rel[3][3], lam[3] = {0.0, 0.0, 0.0}, v[3], f = 0.0;
+    int small = 0;
+    for (int k = 1; k < n; ++k) {
+        const double (*Rk)[3] = u[k]->P.Orientation;
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                rel[r][c] = Rk[r][0] * R0[c][0] + Rk[r][1] * R0[c][1] + Rk[r][2] * R0[c][2];
+        if (n == 2 && (small = stc_dcm_logmap_small_parts((const double(*)[3])rel, v, &f))) break;
+        double l[3];
+        if (!stc_dcm_logmap_small((const double(*)[3])rel, l)) stc_dcm_logmap((const double(*)[3])rel, l);
+        for (int c = 0; c < 3; ++c) lam[c] += w[k] * l[c];
+    }
+    double out[3][3];
+    if (small) {
+        /* exp(lambda) y = y + s (lambda x y) + c lambda x (lambda x y), lambda = wf v */
+        const double wf = w[1] * f, v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        double s, cc;
+        stc_exp_factors(wf * wf * v2, &s, &cc);
+        const double sv = s * wf, cv = cc * wf * wf;
+        for (int r = 0; r < 3; ++r) {
+            if (r == 1 && !two) out[1][0] = out[1][1] = out[1][2] = 0.0;
+            else stc_exp_rotate(v, sv, cv, z[r], out[r]);
+        }
+    } else {
+        double s, cc;
+        stc_exp_factors(lam[0] * lam[0] + lam[1] * lam[1] + lam[2] * lam[2], &s, &cc);
+        for (int r = 0; r < 3; ++r) stc_exp_rotate(lam, s, cc, z[r], out[r]);
+    }
+    for (int c = 0; c < 3; ++c) {
+        kin->ga[c] = out[0][c];
+        kin->d[c] = out[1][c];
+    }
+    stc_kin_cent(out[2], kin);
+}
+
+void stc_kin_interp(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+                    int n, double tau, stc_kin *kin)
 {
     double w[3];
     lagrange(times, n, tau, w);
-    const int acc = (int)(offsetof(StC_NodeMotionType, TranslationAcc) / sizeof(double));
-    const int rot = (int)(offsetof(StC_NodeMotionType, RotationVel) / sizeof(double));
-    _Static_assert(offsetof(StC_NodeMotionType, TranslationAcc) ==
-                   offsetof(StC_NodeMotionType, RotationVel) + 3 * sizeof(double),
-                   "RotationVel and TranslationAcc are one run of six doubles");
     for (int i = 0; i < p->NumMeshPts; ++i) {
-        const StC_InputType *u0 = &lev[0][i], *u1 = &lev[1][i], *u2 = n == 3 ? &lev[2][i] : u1;
-        blend((double *)&out[i].P, (const double *)&u0->P, (const double *)&u1->P,
-              (const double *)&u2->P, w, n, rot, acc + 3);
-        if (p->NumNodes == 2)
-            blend((double *)&out[i].T, (const double *)&u0->T, (const double *)&u1->T,
-                  (const double *)&u2->T, w, n, acc, acc + 3);
-        const double (*RP[3])[3] = {(const double(*)[3])u0->P.Orientation,
-                                    (const double(*)[3])u1->P.Orientation,
-                                    (const double(*)[3])u2->P.Orientation};
-        interp_orientation(RP, n, w, out[i].P.Orientation);
+        const StC_InputType *u[3] = {&lev[0][i], &lev[1][i], n == 3 ? &lev[2][i] : &lev[1][i]};
+        if (n == 2) kin_interp_point(p, u, w, 2, &kin[i]);
+        else kin_interp_point(p, u, w, 3, &kin[i]);
     }
 }

@@ -2,16 +2,16 @@
 #ifndef STC_INTERP_H
 #define STC_INTERP_H
 
-#include "stc_internal.h"
+#include "stc_tmd_coef.h"
 
 /* Inputs of every mesh point at tau from the first n levels (2 or 3) at distinct times, level k's
  * points at lev[k]; without node T its fields are neither read nor interpolated (they are zeroed). */
 void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *const lev[3],
                        const double *times, int n, double tau, StC_InputType *out);
 
-/* Only what the passive mode-1 derivative reads (stc_tmd_coef.h); the other fields of out are
- * not set. */
-void stc_interp_passive(const StC_ParameterType *p, const StC_InputType *const lev[3],
-                        const double *times, int n, double tau, StC_InputType *out);
+/* The passive mode-1 scalars (stc_tmd_coef.h) of every mesh point at tau, between the first n
+ * levels (2 or 3). */
+void stc_kin_interp(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+                    int n, double tau, stc_kin *kin);
 
 #endif

@@ -6,18 +6,9 @@
 
 void stc_dcm_logmap(const double R[3][3], double lambda[3])
 {
+    if (stc_dcm_logmap_small(R, lambda)) return;
     const double tr = R[0][0] + R[1][1] + R[2][2];
     const double v[3] = {R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]};
-    /* A small rotation (the change of orientation over a time step): with s = sin(theta) =
-     * |v| / 2 and cos(theta) > 0, theta / (2 sin theta) = asin(s) / (2 s) = (1 + s^2/6 + 3 s^4/40
-     * + 5 s^6/112 + ...) / 2, whose next term (35/1152 s^8) is below 1e-17 for s^2 < 1e-4
-     * (theta < 0.01): no atan2, sqrt or sin on the path every interpolated input takes. */
-    const double s2 = 0.25 * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (s2 < 1e-4 && tr > 1.0) {
-        const double f = 0.5 + s2 * (1.0 / 12.0 + s2 * (3.0 / 80.0 + s2 * (5.0 / 224.0)));
-        for (int i = 0; i < 3; ++i) lambda[i] = f * v[i];
-        return;
-    }
     /* atan2 of sin and cos keeps the angle accurate near a half turn, where acos of the trace
      * loses it (eps / sin theta) */
     const double theta = atan2(0.5 * sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), 0.5 * (tr - 1.0));
@@ -44,17 +35,9 @@ void stc_dcm_logmap(const double R[3][3], double lambda[3])
 
 void stc_dcm_expmap(const double lambda[3], double R[3][3])
 {
-    const double t2 = lambda[0] * lambda[0] + lambda[1] * lambda[1] + lambda[2] * lambda[2];
-    double s, c;  /* sin(theta)/theta and (1 - cos(theta))/theta^2 */
-    if (t2 < 1e-4) {  /* theta < 0.01: their series, the first term left out below 1e-20 */
-        s = 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)));
-        c = 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0 * (1.0 - t2 / 90.0))));
-    } else {
-        const double theta = sqrt(t2);
-        s = sin(theta) / theta;
-        c = (1.0 - cos(theta)) / t2;
-    }
     const double x = lambda[0], y = lambda[1], z = lambda[2];
+    double s, c;
+    stc_exp_factors(x * x + y * y + z * z, &s, &c);
     /* Rodrigues: R = I + s K + c K^2, K = skew(lambda) */
     R[0][0] = 1.0 - c * (y * y + z * z);
     R[0][1] = -s * z + c * x * y;

@@ -1,18 +1,35 @@
-/* DOF mode 1's equations of motion (Eqs. 7, 12, 17: rows 2, 4, 6 of Eqs. 20-22) as, per axis j,
- *     qdd_j = (A_j q_j + D_j qd_j + B_j + F_j) / Meff_j,
- * A, D and B depending on the inputs only (a coefficient block per input time) and F the forces
- * that depend on the state (stops, spring table, friction) or on the controller.  The general
- * derivative (stc_tmd.c) evaluates it with every force; the passive fast path (a deck without
- * control or spring table, stc_integrate.c) computes the blocks once per input time instead of
- * once per RK4 stage, and adds only the stop force.  Inline: it sits in the hot path. */
+/* DOF mode 1's equations of motion (Eqs. 7, 12, 17: rows 2, 4, 6 of Eqs. 20-22) for a passive
+ * deck (stc_tmd_passive: no control, no spring table), per axis j:
+ *     qdd_j = (mI_j cent_j - kI_j) q_j - cI_j qd_j + mI_j ga_j - bI_j d_j + zI_j + stop_j(q_j, qd_j),
+ * the deck's constants over Meff_j = m_j + b_j (mI = m / Meff, kI = K / Meff, ...: stc_axis) and
+ * three scalars of the motion at one time (stc_kin): cent_j the centripetal factor, ga = R (g -
+ * a_P) = a_G - rddot_P and d = R (a_P - a_T) = rddot_P - rddot_T (T's acceleration with P's DCM,
+ * stc-notes.md errata).  Input-only terms are then computed once per input time, not once per
+ * RK4 stage, and the axes are independent.  The one RK4 kernel of the single-device step
+ * (stc_integrate.c) and of the batch over devices (stc_batch.c); the general derivative
+ * (stc_tmd.c) evaluates the same equations with every force.  Inline: it is the hot path. */
 #ifndef STC_TMD_COEF_H
 #define STC_TMD_COEF_H
 
 #include "stc_forces.h"
 
+/* The motion's scalars at one time, per axis (the same for every device on the same motion). */
 typedef struct {
-    double A[3], D[3], B[3];
-} stc_coef;
+    double cent[3], ga[3], d[3];
+} stc_kin;
+
+/* One axis' constants over Meff (all zero on a locked axis, where InvMeff is 0); on: 1 on an
+ * enabled axis, else 0 (the velocity row, Eq. 20's rows 1, 3, 5). */
+typedef struct {
+    double mI, kI, cI, bI, zI, psp, nsp, ksI, csI, on;
+} stc_axis;
+
+static inline void stc_axis_of(const StC_ParameterType *p, int j, stc_axis *a)
+{
+    const double I = p->InvMeff[j];
+    *a = (stc_axis){p->M[j] * I, p->K[j] * I, p->C[j] * I, p->B[j] * I, j == 2 ? p->Z_PreLd * I : 0.0,
+                    p->P_SP[j], p->N_SP[j], p->K_S[j] * I, p->C_S[j] * I, p->DOF[j] ? 1.0 : 0.0};
+}
 
 /* Sum of squares of the two rotation rates normal to axis j: the centripetal factor of
  * Eq. 7 (phi_dot^2 + psi_dot^2), Eq. 12 (theta_dot^2 + psi_dot^2), Eq. 17 (theta_dot^2 + phi_dot^2). */
@@ -22,9 +39,98 @@ static inline double stc_centripetal(const double w[3], int j)
     return a * a + b * b;
 }
 
-/* The blocks of Eqs. 7, 12, 17 from the local-frame motion of P (rotation rate w, acceleration
- * rdd, gravity aG), T's acceleration in P's frame (rddT, stc-notes.md errata), the stiffness K and
- * the total damping Cd (control and brake) in use. */
+/* The centripetal factors from the local-frame rotation rate R omega_P. */
+static inline void stc_kin_cent(const double w[3], stc_kin *k)
+{
+    for (int j = 0; j < 3; ++j) k->cent[j] = stc_centripetal(w, j);
+}
+
+/* The global-frame vectors g - a_P and a_P - a_T (a_P alone without node T: aT NULL). */
+static inline void stc_kin_vectors(const double g[3], const double a[3], const double *aT,
+                                   double ga[3], double d[3])
+{
+    for (int c = 0; c < 3; ++c) {
+        ga[c] = g[c] - a[c];
+        d[c] = aT ? a[c] - aT[c] : a[c];
+    }
+}
+
+/* The scalars of one input level (v_local = R v_global, R P's orientation). */
+static inline void stc_kin_level(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                                 stc_kin *restrict k)
+{
+    const double (*R)[3] = u->P.Orientation;
+    double ga[3], d[3], w[3];
+    stc_kin_vectors(p->Gravity, u->P.TranslationAcc, p->NumNodes == 2 ? u->T.TranslationAcc : NULL, ga, d);
+    stc_matvec(R, ga, k->ga);
+    if (p->NumNodes == 2) stc_matvec(R, d, k->d);
+    else k->d[0] = k->d[1] = k->d[2] = 0.0;  /* b = 0 without node T: d is not read */
+    stc_matvec(R, u->P.RotationVel, w);
+    stc_kin_cent(w, k);
+}
+
+/* Stop spring and damper over Meff (stc_stop_force) with 0/1 factors instead of branches, so a
+ * loop over devices vectorises; off the stops every term is zero. */
+static inline double stc_axis_stop(const stc_axis *a, double q, double v)
+{
+    const double hi = q > a->psp ? 1.0 : 0.0, lo = q < a->nsp ? 1.0 : 0.0;
+    const double vp = v > 0.0 ? v : 0.0, vn = v < 0.0 ? v : 0.0;
+    return a->ksI * (hi * (a->psp - q) + lo * (a->nsp - q)) - a->csI * (hi * vp + lo * vn);
+}
+
+/* An axis' block at one time from its scalars {cent, ga, d} (Eqs. 7, 12, 17): qdd = blk[0] q +
+ * blk[1] - cI qd + stop, blk[0] = mI cent - kI and blk[1] = mI ga - bI d + zI depending on the
+ * inputs only. */
+static inline void stc_axis_block(const stc_axis *a, double cent, double ga, double d, double blk[2])
+{
+    blk[0] = a->mI * cent - a->kI;
+    blk[1] = a->mI * ga - a->bI * d + a->zI;
+}
+
+/* qdd on one axis at (q, v) from its block at one time.  vector (a constant): the stop force with
+ * 0/1 factors, for a loop over devices the compiler vectorises; else behind a branch, off the
+ * chain of dependent operations of a single device (the same value either way). */
+static inline double stc_axis_acc(const stc_axis *a, const double blk[2], double q, double v,
+                                  const int vector)
+{
+    const double lin = blk[0] * q + blk[1] - a->cI * v;
+    if (vector) return lin + stc_axis_stop(a, q, v);
+    if (__builtin_expect(q > a->psp || q < a->nsp, 0)) return lin + stc_axis_stop(a, q, v);
+    return lin;
+}
+
+/* One classical RK4 step of one axis, (q, v) in place, from its blocks at t (b0), t + dt/2 (bm)
+ * and t + dt (b1); *f0v = qdd at (t, q, v), for the ABM4 history (the velocity row is on * v). */
+static inline void stc_axis_rk4(const stc_axis *a, const double b0[2], const double bm[2],
+                                const double b1[2], double dt, double *q_, double *v_, double *f0v,
+                                const int vector)
+{
+    const double q = *q_, v = *v_, on = a->on, h = 0.5 * dt;
+    const double a1 = stc_axis_acc(a, b0, q, v, vector);
+    const double q2 = q + h * on * v, v2 = v + h * a1;
+    const double a2 = stc_axis_acc(a, bm, q2, v2, vector);
+    const double q3 = q + h * on * v2, v3 = v + h * a2;
+    const double a3 = stc_axis_acc(a, bm, q3, v3, vector);
+    const double q4 = q + dt * on * v3, v4 = v + dt * a3;
+    const double a4 = stc_axis_acc(a, b1, q4, v4, vector);
+    *q_ = q + dt / 6.0 * on * (v + 2.0 * v2 + 2.0 * v3 + v4);
+    *v_ = v + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    *f0v = a1;
+}
+
+/* The decks the fast path serves: mode 1 without control (semi-active and active control change
+ * the gains with the state or the commands) and without the spring table. */
+static inline int stc_tmd_passive(const StC_ParameterType *p)
+{
+    return p->StC_DOF_MODE == STC_DOF_MODE_INDEPT && p->StC_CMODE == STC_CMODE_NONE && !p->Use_F_TBL;
+}
+
+/* The blocks of Eqs. 7, 12, 17 for the general derivative (stc_tmd.c), with any stiffness K and
+ * damping Cd (control and brake) in use: qdd_j = (A_j q_j + D_j qd_j + B_j + F_j) / Meff_j. */
+typedef struct {
+    double A[3], D[3], B[3];
+} stc_coef;
+
 static inline void stc_tmd_coef(const StC_ParameterType *restrict p, const double K[3],
                                 const double Cd[3], const double w[3], const double rdd[3],
                                 const double rddT[3], const double aG[3], stc_coef *restrict c)
@@ -36,63 +142,6 @@ static inline void stc_tmd_coef(const StC_ParameterType *restrict p, const doubl
         c->B[j] = -mj * rdd[j] - bj * (rdd[j] - rddT[j]) + mj * aG[j];
     }
     c->B[2] += p->Z_PreLd;  /* Eq. 17: the Z pre-load */
-}
-
-/* What the blocks read of the inputs at one time: P's rotation rate, acceleration and gravity in
- * the local frame, v_L = R v_G, and T's acceleration with P's direction cosine matrix
- * (stc-notes.md errata; zero without node T).  The same for every device on the same motion. */
-typedef struct {
-    double w[3], rdd[3], rddT[3], aG[3];
-} stc_kin;
-
-static inline void stc_tmd_kin(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
-                               stc_kin *restrict k)
-{
-    const double (*R)[3] = u->P.Orientation;
-    stc_matvec(R, p->Gravity, k->aG);
-    stc_matvec(R, u->P.TranslationAcc, k->rdd);
-    stc_matvec(R, u->P.RotationVel, k->w);
-    if (p->NumNodes == 2) stc_matvec(R, u->T.TranslationAcc, k->rddT);
-    else k->rddT[0] = k->rddT[1] = k->rddT[2] = 0.0;
-}
-
-/* The passive deck's blocks at one input time, divided by Meff already (InvMeff is 0 on a locked
- * axis, whose rows then vanish): K and C of the deck. */
-static inline void stc_tmd_coef_passive(const StC_ParameterType *restrict p, const stc_kin *restrict k,
-                                        stc_coef *restrict c)
-{
-    stc_tmd_coef(p, p->K, p->C, k->w, k->rdd, k->rddT, k->aG, c);
-    for (int j = 0; j < 3; ++j) {
-        c->A[j] *= p->InvMeff[j];
-        c->D[j] *= p->InvMeff[j];
-        c->B[j] *= p->InvMeff[j];
-    }
-}
-
-/* dx/dt of one mesh point from its passive blocks (Eq. 20: rows 1, 3, 5 the velocities, zero on a
- * locked axis; rows 2, 4, 6 the blocks plus the stop force).  No finiteness test: the caller tests
- * the step's result once. */
-static inline void stc_tmd_coef_deriv(const StC_ParameterType *restrict p, const stc_coef *restrict c,
-                                      const double *restrict x, double *restrict f)
-{
-    for (int j = 0; j < 3; ++j) {
-        const double q = x[2 * j], v = x[2 * j + 1];
-        if (!p->DOF[j]) {
-            f[2 * j] = f[2 * j + 1] = 0.0;
-            continue;
-        }
-        double a = c->A[j] * q + c->D[j] * v + c->B[j];
-        if (q > p->P_SP[j] || q < p->N_SP[j]) a += stc_stop_force(p, j, q, v) * p->InvMeff[j];
-        f[2 * j] = v;
-        f[2 * j + 1] = a;
-    }
-}
-
-/* The decks the fast path serves: mode 1 without control (semi-active and active control change
- * the gains with the state or the commands) and without the spring table. */
-static inline int stc_tmd_passive(const StC_ParameterType *p)
-{
-    return p->StC_DOF_MODE == STC_DOF_MODE_INDEPT && p->StC_CMODE == STC_CMODE_NONE && !p->Use_F_TBL;
 }
 
 #endif
