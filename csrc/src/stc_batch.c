@@ -124,7 +124,7 @@ static int run_block(const batch *b, int d0, int n, char *msg)
     const StC_ParameterType *p = &b->p[d0];
     const StC_InputSeriesType *u = b->u;
     stc_ring ring;
-    stc_ring_init(&ring);
+    stc_ring_init(&ring, p, u);
     const StC_InputType *lev[3], *now = NULL;  /* set before use whenever outputs are kept */
     double lev_t[3];
     const double dt = u->dt * b->samples_per_step;

@@ -153,6 +153,13 @@ int stc_all_finite_call(const StC_ParameterType *p, const StC_InputType *u, int 
     return all_finite_call(p, u, n_levels, x);
 }
 
+int stc_reads_input(const StC_ParameterType *p, size_t offset)
+{
+    if (offset < offsetof(StC_InputType, T)) return 1;
+    if (offset < offsetof(StC_InputType, CmdStiff)) return p->NumNodes == 2;
+    return reads_commands(p);
+}
+
 int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const char *who,
                      const char *label, int index, double t, char *msg)
 {

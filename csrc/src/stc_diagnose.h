@@ -4,6 +4,8 @@
 #ifndef STC_DIAGNOSE_H
 #define STC_DIAGNOSE_H
 
+#include <stddef.h>
+
 #include "stc_internal.h"
 
 /* Each returns STC_OK, or STC_SEVERE with "<who>: <where>, mesh point i: <field> is not finite"
@@ -19,6 +21,10 @@ int stc_check_params(const StC_ParameterType *p, const char *who, char *msg);
  * "P Orientation". */
 int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const char *who,
                      const char *label, int index, double t, char *msg);
+
+/* 1 when stc_check_inputs tests the input field at this byte offset of StC_InputType (node P,
+ * node T with an inerter, the commands when the mode reads them). */
+int stc_reads_input(const StC_ParameterType *p, size_t offset);
 
 /* All six states of every point, used or not (a locked axis' state is still an output): "state
  * StC_x 3". */

@@ -95,6 +95,12 @@ int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_Parameter
 _Static_assert(sizeof(StC_OutputType) == STC_OUTPUTTYPE_N_DOUBLES * sizeof(double),
                "StC_OutputType is its registry's doubles, without padding");
 
+/* Every output of one mesh point finite (built for AVX2 too: it runs at every output). */
+STC_SIMD_CLONES static int outputs_finite(const StC_OutputType *y)
+{
+    return stc_all_finite((const double *)y, STC_OUTPUTTYPE_N_DOUBLES);
+}
+
 /* The loads of every mesh point, the arguments checked (StC_CalcOutput, StC_Simulate's records). */
 int stc_outputs(double t, const StC_ParameterType *p, const StC_InputType *u,
                 const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
@@ -102,7 +108,7 @@ int stc_outputs(double t, const StC_ParameterType *p, const StC_InputType *u,
 {
     for (int i = 0; i < p->NumMeshPts; ++i)
         if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK ||
-            !stc_all_finite((const double *)&y[i], STC_OUTPUTTYPE_N_DOUBLES))  /* every output */
+            !outputs_finite(&y[i]))
             return overflow(who, t, i, msg);
     stc_clear(msg);
     return STC_OK;

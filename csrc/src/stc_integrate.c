@@ -36,26 +36,38 @@ typedef struct {
     StC_InputType ui[STC_MAX_POINTS];  /* interpolated inputs, when tau is not a level */
 } at_time;
 
-/* The level at tau, when tau is one of the levels ("is" allows for the rounding of t + dt against
- * the level's own time), else NULL. */
-static const StC_InputType *level_at(const StC_InputType *const lev[3], const double *times, int n,
-                                     double tau)
+/* The index of the level at tau, when tau is one of the levels ("is" allows for the rounding of
+ * t + dt against the level's own time), else -1. */
+static int level_index(const double *times, int n, double tau)
 {
     const double tol = 1e-9 * fabs(times[1] - times[0]);
     for (int k = 0; k < n; ++k)
-        if (fabs(tau - times[k]) <= tol) return lev[k];
-    return NULL;
+        if (fabs(tau - times[k]) <= tol) return k;
+    return -1;
+}
+
+static const StC_InputType *level_at(const StC_InputType *const lev[3], const double *times, int n,
+                                     double tau)
+{
+    const int k = level_index(times, n, tau);
+    return k < 0 ? NULL : lev[k];
+}
+
+/* The scalars at tau of the level l (l >= 0) or between the levels. */
+static void kin_of(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+                   int n, double tau, int l, stc_kin *kin)
+{
+    if (l < 0) {
+        stc_kin_interp(p, lev, times, n, tau, kin);
+        return;
+    }
+    for (int i = 0; i < p->NumMeshPts; ++i) stc_kin_level(p, &lev[l][i], &kin[i]);
 }
 
 void stc_kin_at(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
                 int n, double tau, stc_kin *kin)
 {
-    const StC_InputType *u = level_at(lev, times, n, tau);
-    if (!u) {
-        stc_kin_interp(p, lev, times, n, tau, kin);
-        return;
-    }
-    for (int i = 0; i < p->NumMeshPts; ++i) stc_kin_level(p, &u[i], &kin[i]);
+    kin_of(p, lev, times, n, tau, level_index(times, n, tau), kin);
 }
 
 /* Inputs at tau: the level itself when tau is one of the levels (every RK4 stage but the middle
@@ -221,58 +233,93 @@ int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const d
 
     const StC_InputType *lev[3];
     for (int k = 0; k < interp_order + 1; ++k) lev[k] = &u[k * p->NumMeshPts];
-    return stc_step(t, n, dt, lev, u_times, interp_order, method, p, x, other, m, msg);
+    return stc_step(t, n, dt, lev, u_times, interp_order, method, p, x, other, m, NULL, msg);
 }
 
-/* The passive mode-1 step (stc_tmd_coef.h): the motion's scalars of every mesh point at the stage
- * times, then RK4 or ABM4 axis by axis (the axes are independent; a locked axis keeps its states
- * and has f0 = 0).  No finiteness test here: stc_step tests the result. */
-static void fast_step(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
-                      int nl, double t, double dt, int abm4, int push, const StC_OtherStateType *other,
-                      double (*x)[6], double (*f0)[6])
+/* RK4 of every mesh point's enabled axes from the scalars at t, t + dt/2 and t + dt. */
+static void fast_rk4(const StC_ParameterType *p, const stc_kin *k0, const stc_kin *km, const stc_kin *k1,
+                     double dt, double (*x)[6], double (*f0)[6])
 {
-    const int np = p->NumMeshPts;
-    stc_kin k0[STC_MAX_POINTS], km[STC_MAX_POINTS], k1[STC_MAX_POINTS];
-    stc_kin_at(p, lev, times, nl, t, k0);
-    stc_kin_at(p, lev, times, nl, t + dt, k1);
-    if (!abm4) stc_kin_at(p, lev, times, nl, t + 0.5 * dt, km);
     for (int j = 0; j < 3; ++j) {
-        if (!p->DOF[j]) {
-            for (int i = 0; i < np; ++i) f0[i][2 * j] = f0[i][2 * j + 1] = 0.0;
-            continue;
-        }
         stc_axis ax;
         stc_axis_of(p, j, &ax);
-        for (int i = 0; i < np; ++i) {
+        for (int i = 0; i < p->NumMeshPts; ++i) {
+            if (!p->DOF[j]) {
+                f0[i][2 * j] = f0[i][2 * j + 1] = 0.0;
+                continue;
+            }
+            double b0[2], bm[2], b1[2];
+            stc_axis_block(&ax, k0[i].cent[j], k0[i].ga[j], k0[i].d[j], b0);
+            stc_axis_block(&ax, km[i].cent[j], km[i].ga[j], km[i].d[j], bm);
+            stc_axis_block(&ax, k1[i].cent[j], k1[i].ga[j], k1[i].d[j], b1);
+            f0[i][2 * j] = x[i][2 * j + 1];
+            stc_axis_rk4(&ax, b0, bm, b1, dt, &x[i][2 * j], &x[i][2 * j + 1], &f0[i][2 * j + 1], 0);
+        }
+    }
+}
+
+/* ABM4 (abm4() below) of every mesh point's enabled axes from the scalars at t and t + dt and the
+ * history as record_step will leave it. */
+static void fast_abm4(const StC_ParameterType *p, const stc_kin *k0, const stc_kin *k1, double dt,
+                      const StC_OtherStateType *other, int push, double (*x)[6], double (*f0)[6])
+{
+    for (int j = 0; j < 3; ++j) {
+        stc_axis ax;
+        stc_axis_of(p, j, &ax);
+        const int r = 2 * j, s = 2 * j + 1;
+        for (int i = 0; i < p->NumMeshPts; ++i) {
+            if (!p->DOF[j]) {
+                f0[i][r] = f0[i][s] = 0.0;
+                continue;
+            }
             double b0[2], b1[2];
             stc_axis_block(&ax, k0[i].cent[j], k0[i].ga[j], k0[i].d[j], b0);
             stc_axis_block(&ax, k1[i].cent[j], k1[i].ga[j], k1[i].d[j], b1);
-            double *q = &x[i][2 * j], *v = &x[i][2 * j + 1];
-            f0[i][2 * j] = *v;
-            if (!abm4) {
-                double bm[2];
-                stc_axis_block(&ax, km[i].cent[j], km[i].ga[j], km[i].d[j], bm);
-                stc_axis_rk4(&ax, b0, bm, b1, dt, q, v, &f0[i][2 * j + 1], 0);
-                continue;
-            }
-            /* AB4 predictor, AM4 corrector (abm4() below), on this axis' two rows */
             const double *h1 = other[i].xdot_hist[1 - push], *h2 = other[i].xdot_hist[2 - push],
                          *h3 = other[i].xdot_hist[3 - push];
-            const int r = 2 * j, s = 2 * j + 1;
+            double *q = &x[i][r], *v = &x[i][s];
             const double fq = *v, fv = stc_axis_acc(&ax, b0, *q, *v, 0);
             const double qp = *q + dt / 24.0 * (55.0 * fq - 59.0 * h1[r] + 37.0 * h2[r] - 9.0 * h3[r]);
             const double vp = *v + dt / 24.0 * (55.0 * fv - 59.0 * h1[s] + 37.0 * h2[s] - 9.0 * h3[s]);
             const double pq = vp, pv = stc_axis_acc(&ax, b1, qp, vp, 0);
             *q += dt / 24.0 * (9.0 * pq + 19.0 * fq - 5.0 * h1[r] + h2[r]);
             *v += dt / 24.0 * (9.0 * pv + 19.0 * fv - 5.0 * h1[s] + h2[s]);
+            f0[i][r] = fq;
             f0[i][s] = fv;
         }
     }
 }
 
+/* The passive mode-1 step (stc_tmd_coef.h): the motion's scalars of every mesh point at the stage
+ * times (at t the cache's, when it holds that level), then RK4 or ABM4 axis by axis (the axes are
+ * independent; a locked axis keeps its states and has f0 = 0).  No finiteness test here:
+ * stc_step tests the result. */
+static void fast_step(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+                      int nl, double t, double dt, int abm4, int push, const StC_OtherStateType *other,
+                      stc_kin_cache *cache, double (*x)[6], double (*f0)[6])
+{
+    stc_kin own[2][STC_MAX_POINTS], km[STC_MAX_POINTS];
+    stc_kin (*kin)[STC_MAX_POINTS] = cache ? cache->kin : own;  /* [cur]: at t, [!cur]: at t + dt */
+    const int cur = cache ? cache->cur : 0;
+    const int l0 = level_index(times, nl, t), l1 = level_index(times, nl, t + dt);
+    if (!(cache && cache->valid && l0 >= 0 && cache->tau == times[l0])) kin_of(p, lev, times, nl, t, l0, kin[cur]);
+    kin_of(p, lev, times, nl, t + dt, l1, kin[!cur]);
+    if (abm4) {
+        fast_abm4(p, kin[cur], kin[!cur], dt, other, push, x, f0);
+    } else {
+        stc_kin_at(p, lev, times, nl, t + 0.5 * dt, km);
+        fast_rk4(p, kin[cur], km, kin[!cur], dt, x, f0);
+    }
+    if (cache) {  /* the level at t + dt starts the next step */
+        cache->valid = l1 >= 0;
+        cache->tau = l1 >= 0 ? times[l1] : 0.0;
+        cache->cur = !cur;
+    }
+}
+
 int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], const double *u_times,
              int interp_order, int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
-             StC_OtherStateType *other, StC_MiscVarType *m, char *msg)
+             StC_OtherStateType *other, StC_MiscVarType *m, stc_kin_cache *cache, char *msg)
 {
     const int np = p->NumMeshPts;
     int s = check_step(other, n, msg);
@@ -284,7 +331,7 @@ int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], cons
     const int abm4 = method == STC_METHOD_ABM4 && other[0].n_hist + push >= 4;
     const int fast = stc_tmd_passive(p);
     if (fast) {
-        fast_step(p, lev, u_times, interp_order + 1, t, dt, abm4, push, other, xs, f0);
+        fast_step(p, lev, u_times, interp_order + 1, t, dt, abm4, push, other, cache, xs, f0);
         if (!stc_all_finite(&xs[0][0], 6 * np)) {
             /* an overflow: the general path's step, which tests each stage and names it */
             for (int i = 0; i < np; ++i) memcpy(xs[i], x[i].StC_x, sizeof xs[i]);

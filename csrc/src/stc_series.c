@@ -1,5 +1,8 @@
 /* The checks of a run's arguments and the ring of input levels (stc_series.h). */
 #include "stc_diagnose.h"
+#include <stddef.h>
+
+#include "stc_fields.h"
 #include "stc_series.h"
 
 int stc_check_run(const char *who, const StC_InputSeriesType *u, int method, int *interp_order,
@@ -26,9 +29,41 @@ int stc_check_run(const char *who, const StC_InputSeriesType *u, int method, int
     return STC_OK;
 }
 
-void stc_ring_init(stc_ring *r)
+#define ONE(series, field, len) +1
+_Static_assert(0 STC_INPUTSERIESTYPE_TARGETS(ONE) <= (int)(sizeof ((stc_ring *)0)->src / sizeof(double *)),
+               "the ring lists every series field");
+#undef ONE
+
+void stc_ring_init(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u)
 {
-    for (int s = 0; s < 3; ++s) r->sample[s] = -1;
+    r->n_fields = 0;
+#define FIELD(series, field, len)                                                       \
+    if (u->series) {                                                                    \
+        const size_t at = offsetof(StC_InputType, field);                               \
+        r->src[r->n_fields] = u->series;                                                \
+        r->at[r->n_fields] = (int)(at / sizeof(double));                                \
+        r->n[r->n_fields] = len;                                                        \
+        r->tested[r->n_fields++] = stc_reads_input(p, at);                              \
+    }
+    STC_INPUTSERIESTYPE_TARGETS(FIELD)
+#undef FIELD
+    for (int s = 0; s < 3; ++s) {
+        r->sample[s] = -1;
+        StC_SeriesSample(u, p->NumMeshPts, 0, r->slot[s], NULL);  /* the fields not given */
+    }
+}
+
+/* One field of every mesh point of a sample (n doubles each, at double offset `at` of the inputs)
+ * into the slot; the bits of stc_nonfinite_bits when the field is tested, else 0. */
+static inline uint64_t take_field(StC_InputType *slot, int np, int at, const double *src, const int n,
+                                  int tested)
+{
+    if (np == 1) {  /* the common case, straight-line */
+        memcpy((double *)slot + at, src, n * sizeof(double));
+        return tested ? stc_nonfinite_bits(src, n) : 0;
+    }
+    for (int i = 0; i < np; ++i) memcpy((double *)&slot[i] + at, src + i * n, n * sizeof(double));
+    return tested ? stc_nonfinite_bits(src, np * n) : 0;
 }
 
 int stc_ring_take(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
@@ -36,10 +71,19 @@ int stc_ring_take(stc_ring *r, const StC_ParameterType *p, const StC_InputSeries
 {
     const int slot = k % 3;  /* a step's levels are at most three consecutive samples */
     if (r->sample[slot] != k) {
-        StC_SeriesSample(u, p->NumMeshPts, k, r->slot[slot], NULL);
+        const int np = p->NumMeshPts;
+        uint64_t bits = 0;
         r->sample[slot] = -1;
-        const int s = stc_check_inputs(p, r->slot[slot], who, "sample", k, u->t0 + k * u->dt, msg);
-        if (s != STC_OK) return s;
+        for (int f = 0; f < r->n_fields; ++f) {
+            const double *src = r->src[f] + (size_t)k * np * r->n[f];
+            /* a vector or a matrix: constant sizes, so no library call and an unrolled test */
+            if (r->n[f] == 3) bits |= take_field(r->slot[slot], np, r->at[f], src, 3, r->tested[f]);
+            else bits |= take_field(r->slot[slot], np, r->at[f], src, 9, r->tested[f]);
+        }
+        if (bits >> 63) {  /* name the field */
+            const int s = stc_check_inputs(p, r->slot[slot], who, "sample", k, u->t0 + k * u->dt, msg);
+            if (s != STC_OK) return s;
+        }
         r->sample[slot] = k;
     }
     *out = r->slot[slot];

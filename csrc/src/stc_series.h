@@ -12,13 +12,18 @@ int stc_check_run(const char *who, const StC_InputSeriesType *u, int method, int
 
 /* The samples of the levels in use, three slots: each sample is taken from the series and checked
  * (stc_check_inputs, "sample k") once, and read through pointers, so nothing is copied from slot
- * to slot.  Zero it ({0}) and set sample[] to -1 with stc_ring_init. */
+ * to slot.  The slots start with every field the series does not give (zeros, the identity for an
+ * orientation), so a sample copies only the fields given and tests only those the mode reads (the
+ * others are finite constants).  Set up with stc_ring_init. */
 typedef struct {
     StC_InputType slot[3][STC_MAX_POINTS];
     int sample[3];
+    int n_fields;                /* the series' fields given: */
+    const double *src[32];       /* the field's samples (n doubles per mesh point) */
+    int at[32], n[32], tested[32];  /* its place in StC_InputType (doubles), length, read by the mode */
 } stc_ring;
 
-void stc_ring_init(stc_ring *r);
+void stc_ring_init(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u);
 
 /* The mesh points of sample k (*out), taken into the ring unless it holds them already. */
 int stc_ring_take(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,

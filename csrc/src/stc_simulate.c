@@ -91,7 +91,8 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
         else memcpy(x[i].StC_x, p->X0, sizeof p->X0);
     }
     stc_ring ring;
-    stc_ring_init(&ring);
+    stc_ring_init(&ring, p, u);
+    stc_kin_cache cache = {0};  /* the scalars of a sample, from one step to the next */
     const StC_InputType *lev[3], *now;
     double lev_t[3];
     const int n_steps = (u->n_times - 1) / samples_per_step;
@@ -124,7 +125,7 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
         if ((s = stc_ring_levels(&ring, p, u, k, samples_per_step, interp_order, lev, lev_t, who, msg)))
             return s;
         /* the arguments of StC_UpdateStates were checked above, once for the whole history */
-        s = stc_step(t, n0 + step, dt, lev, lev_t, interp_order, method, p, x, other, m, msg);
+        s = stc_step(t, n0 + step, dt, lev, lev_t, interp_order, method, p, x, other, m, &cache, msg);
         if (s >= STC_SEVERE) return s;
     }
     return STC_OK;

@@ -125,21 +125,37 @@ int stc_tmd_deriv(const StC_ParameterType *p, const StC_InputType *u, const doub
     return status;
 }
 
-/* The loads; passive (a constant, so each call below is its own specialisation): a deck without
- * control or spring table (stc_tmd_passive), whose branches for them are then left out. */
-static inline int output_impl(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
-                              const double *restrict x, StC_MiscVarType *restrict m,
-                              StC_OutputType *restrict y, const int passive)
+/* point_terms of a passive deck (stc_tmd_passive), straight-line: the deck's K and C, and no brake,
+ * actuator, spring table or friction, so the forces on a mass are its stops alone. */
+static inline void passive_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                                 const double *restrict x, StC_MiscVarType *restrict m, double *restrict qdd)
 {
-    double qdd[3] = {0.0, 0.0, 0.0};
-    point_terms(p, u, x, m, qdd, 1, passive);  /* its result is tested with the loads, below */
-    output_point(p, u, x, m, qdd, y, passive);
-    /* the caller tests every output (stc_outputs) */
-    return STC_OK;
+    stc_local_frame(p, u, m, 1);
+    for (int j = 0; j < 3; ++j) {
+        m->K[j] = p->K[j];
+        m->C_ctrl[j] = p->C[j];
+        m->C_Brake[j] = m->F_fr[j] = m->F_k[j] = m->F_ext[j] = m->F_table[j] = 0.0;
+        m->F_stop[j] = p->DOF[j] ? stc_stop_force(p, j, x[2 * j], x[2 * j + 1]) : 0.0;
+    }
+    stc_coef c;
+    stc_tmd_coef(p, p->K, p->C, m->omega_P, m->rddot_P, m->rddot_T, m->a_G, &c);
+    for (int j = 0; j < 3; ++j)  /* Eqs. 7, 12, 17 */
+        qdd[j] = p->DOF[j] ? (c.A[j] * x[2 * j] + c.D[j] * x[2 * j + 1] + c.B[j] + m->F_stop[j]) * p->InvMeff[j]
+                           : 0.0;
 }
 
+/* The loads (the caller, stc_outputs, tests every one); a passive deck has its own terms and, in
+ * output_point, no branches for control. */
 int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                    StC_MiscVarType *m, StC_OutputType *y)
 {
-    return stc_tmd_passive(p) ? output_impl(p, u, x, m, y, 1) : output_impl(p, u, x, m, y, 0);
+    double qdd[3] = {0.0, 0.0, 0.0};
+    if (stc_tmd_passive(p)) {
+        passive_terms(p, u, x, m, qdd);
+        output_point(p, u, x, m, qdd, y, 1);
+    } else {
+        point_terms(p, u, x, m, qdd, 1, 0);  /* its result is tested with the loads */
+        output_point(p, u, x, m, qdd, y, 0);
+    }
+    return STC_OK;
 }
