@@ -309,7 +309,9 @@ class Model:
         t_out = np.empty(n_keep)
         x_out = np.empty((n_keep, self.n_points, 6))
         x_last = np.empty((self.n_points, 6))
-        y_out = np.zeros((n_keep, self.n_points), dtype=dtype("OutputType"))
+        # not zeroed: the core writes every field of every kept record or fails (stc_outputs;
+        # test_every_returned_array_is_written_by_the_core)
+        y_out = np.empty((n_keep, self.n_points), dtype=dtype("OutputType"))
 
         def run(other):
             return lib.StC_Simulate(self._p, series, x0p, code, int(interp_order),
