@@ -237,7 +237,7 @@ int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const d
 }
 
 /* RK4 of every mesh point's enabled axes from the scalars at t, t + dt/2 and t + dt. */
-static void fast_rk4(const StC_ParameterType *p, const stc_kin *k0, const stc_kin *km, const stc_kin *k1,
+static void fast_rk4_scalar(const StC_ParameterType *p, const stc_kin *k0, const stc_kin *km, const stc_kin *k1,
                      double dt, double (*x)[6], double (*f0)[6])
 {
     for (int j = 0; j < 3; ++j) {
@@ -256,6 +256,30 @@ static void fast_rk4(const StC_ParameterType *p, const stc_kin *k0, const stc_ki
             stc_axis_rk4(&ax, b0, bm, b1, dt, &x[i][2 * j], &x[i][2 * j + 1], &f0[i][2 * j + 1], 0);
         }
     }
+}
+
+#if STC_X86_DISPATCH
+/* The same with the three axes as the lanes of one vector (stc_axes_rk4): the same numbers. */
+__attribute__((target("avx2"))) static void fast_rk4_avx2(const StC_ParameterType *p, const stc_kin *k0,
+                                                         const stc_kin *km, const stc_kin *k1, double dt,
+                                                         double (*x)[6], double (*f0)[6])
+{
+    stc_axes ax;
+    stc_axes_of(p, &ax);
+    for (int i = 0; i < p->NumMeshPts; ++i) stc_axes_rk4(&ax, &k0[i], &km[i], &k1[i], dt, x[i], f0[i]);
+}
+#endif
+
+static void fast_rk4(const StC_ParameterType *p, const stc_kin *k0, const stc_kin *km, const stc_kin *k1,
+                     double dt, double (*x)[6], double (*f0)[6])
+{
+#if STC_X86_DISPATCH
+    if (__builtin_cpu_supports("avx2")) {
+        fast_rk4_avx2(p, k0, km, k1, dt, x, f0);
+        return;
+    }
+#endif
+    fast_rk4_scalar(p, k0, km, k1, dt, x, f0);
 }
 
 /* ABM4 (abm4() below) of every mesh point's enabled axes from the scalars at t and t + dt and the

@@ -20,8 +20,10 @@
  * For loops of integer or exact operations only: the results are the same bits either way. */
 #if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(STC_NO_SIMD_CLONES)
 #define STC_SIMD_CLONES __attribute__((target_clones("default", "avx2")))
+#define STC_X86_DISPATCH 1  /* kernels built for AVX2 beside the plain ones, chosen at run time */
 #else
 #define STC_SIMD_CLONES
+#define STC_X86_DISPATCH 0
 #endif
 
 /* Writes a formatted message into msg (STC_MSG_LEN bytes) unless msg is NULL; returns status. */

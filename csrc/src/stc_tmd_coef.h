@@ -15,7 +15,9 @@
 
 /* The motion's scalars at one time, per axis (the same for every device on the same motion). */
 typedef struct {
-    double cent[3], ga[3], d[3];
+    _Alignas(32) double cent[4];  /* [3]: always 0, so the three axes load as one vector */
+    _Alignas(32) double ga[4];
+    _Alignas(32) double d[4];
 } stc_kin;
 
 /* One axis' constants over Meff (all zero on a locked axis, where InvMeff is 0); on: 1 on an
@@ -43,6 +45,7 @@ static inline double stc_centripetal(const double w[3], int j)
 static inline void stc_kin_cent(const double w[3], stc_kin *k)
 {
     for (int j = 0; j < 3; ++j) k->cent[j] = stc_centripetal(w, j);
+    k->cent[3] = k->ga[3] = k->d[3] = 0.0;  /* the unused lane */
 }
 
 /* The global-frame vectors g - a_P and a_P - a_T (a_P alone without node T: aT NULL). */
@@ -99,24 +102,118 @@ static inline double stc_axis_acc(const stc_axis *a, const double blk[2], double
     return lin;
 }
 
-/* One classical RK4 step of one axis, (q, v) in place, from its blocks at t (b0), t + dt/2 (bm)
- * and t + dt (b1); *f0v = qdd at (t, q, v), for the ABM4 history (the velocity row is on * v). */
+/* Classical RK4 on (q, v) with q' = on v and v' = ACC(block, q, v), from the blocks at t (b0),
+ * t + dt/2 (bm) and t + dt (b1), into (qn, vn), a1 = v' at (t, q, v): the arithmetic of the
+ * kernels below, written once (T: double, or a vector of the three axes' lanes). */
+#define STC_RK4_STAGES(T, ACC, q, v, on, dt, b0, bm, b1, qn, vn, a1)                     \
+    do {                                                                                 \
+        const double h_ = 0.5 * (dt);                                                    \
+        a1 = ACC(b0, q, v);                                                              \
+        const T q2_ = (q) + h_ * (on) * (v), v2_ = (v) + h_ * a1;                        \
+        const T a2_ = ACC(bm, q2_, v2_);                                                 \
+        const T q3_ = (q) + h_ * (on) * v2_, v3_ = (v) + h_ * a2_;                       \
+        const T a3_ = ACC(bm, q3_, v3_);                                                 \
+        const T q4_ = (q) + (dt) * (on) * v3_, v4_ = (v) + (dt) * a3_;                   \
+        const T a4_ = ACC(b1, q4_, v4_);                                                 \
+        qn = (q) + (dt) / 6.0 * (on) * ((v) + 2.0 * v2_ + 2.0 * v3_ + v4_);              \
+        vn = (v) + (dt) / 6.0 * (a1 + 2.0 * a2_ + 2.0 * a3_ + a4_);                      \
+    } while (0)
+
+/* One RK4 step of one axis, (q, v) in place, from its blocks at t, t + dt/2 and t + dt; *f0v =
+ * qdd at (t, q, v), for the ABM4 history (the velocity row is on * v).  vector: 1 in the batch,
+ * whose loop over devices of it vectorises. */
 static inline void stc_axis_rk4(const stc_axis *a, const double b0[2], const double bm[2],
                                 const double b1[2], double dt, double *q_, double *v_, double *f0v,
                                 const int vector)
 {
-    const double q = *q_, v = *v_, on = a->on, h = 0.5 * dt;
-    const double a1 = stc_axis_acc(a, b0, q, v, vector);
-    const double q2 = q + h * on * v, v2 = v + h * a1;
-    const double a2 = stc_axis_acc(a, bm, q2, v2, vector);
-    const double q3 = q + h * on * v2, v3 = v + h * a2;
-    const double a3 = stc_axis_acc(a, bm, q3, v3, vector);
-    const double q4 = q + dt * on * v3, v4 = v + dt * a3;
-    const double a4 = stc_axis_acc(a, b1, q4, v4, vector);
-    *q_ = q + dt / 6.0 * on * (v + 2.0 * v2 + 2.0 * v3 + v4);
-    *v_ = v + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+#define STC_AXIS_ACC(blk, q, v) stc_axis_acc(a, blk, q, v, vector)
+    const double q = *q_, v = *v_, on = a->on;
+    double qn, vn, a1;
+    STC_RK4_STAGES(double, STC_AXIS_ACC, q, v, on, dt, b0, bm, b1, qn, vn, a1);
+    *q_ = qn;
+    *v_ = vn;
     *f0v = a1;
+#undef STC_AXIS_ACC
 }
+
+#if STC_X86_DISPATCH
+/* The three axes of one device as the lanes of one AVX2 vector (the fourth lane 0): the same
+ * operations, lane by lane, as stc_axis_rk4 with vector 0 (so the same numbers), in a quarter of
+ * the instructions.  Only for functions built for AVX2 (target("avx2"), chosen at run time where
+ * the processor has it: stc_integrate.c); elsewhere the scalar kernel runs. */
+typedef double stc_v4 __attribute__((vector_size(32)));
+typedef int64_t stc_m4 __attribute__((vector_size(32)));
+#define STC_AVX2 __attribute__((target("avx2"), always_inline)) static inline
+
+typedef struct {
+    stc_v4 mI, kI, cI, bI, zI, psp, nsp, ksI, csI, on;
+} stc_axes;
+
+STC_AVX2 void stc_axes_of(const StC_ParameterType *p, stc_axes *a)
+{
+    stc_axis ax[3];
+    for (int j = 0; j < 3; ++j) stc_axis_of(p, j, &ax[j]);
+#define LANES(f) a->f = (stc_v4){ax[0].f, ax[1].f, ax[2].f, 0.0}
+    LANES(mI); LANES(kI); LANES(cI); LANES(bI); LANES(zI);
+    LANES(psp); LANES(nsp); LANES(ksI); LANES(csI); LANES(on);
+#undef LANES
+}
+
+STC_AVX2 stc_v4 stc_v4_load(const double v[4])
+{
+    stc_v4 r;
+    memcpy(&r, v, sizeof r);
+    return r;
+}
+
+/* 1.0 where the mask is set, else 0.0 (the 0/1 factors of stc_axis_stop). */
+STC_AVX2 stc_v4 stc_v4_ones(stc_m4 mask)
+{
+    const stc_v4 one = {1.0, 1.0, 1.0, 1.0};
+    stc_m4 bits;
+    memcpy(&bits, &one, sizeof bits);
+    bits &= mask;
+    stc_v4 r;
+    memcpy(&r, &bits, sizeof r);
+    return r;
+}
+
+/* stc_axis_acc on the lanes: the stop terms only when some lane is beyond a stop. */
+STC_AVX2 stc_v4 stc_axes_acc(const stc_axes *a, const stc_v4 b[2], stc_v4 q, stc_v4 v)
+{
+    const stc_v4 lin = b[0] * q + b[1] - a->cI * v;
+    const stc_m4 hi = q > a->psp, lo = q < a->nsp, out = hi | lo;
+    if (__builtin_expect(!(out[0] | out[1] | out[2] | out[3]), 1)) return lin;
+    const stc_v4 zero = {0.0, 0.0, 0.0, 0.0}, H = stc_v4_ones(hi), L = stc_v4_ones(lo);
+    const stc_v4 vp = stc_v4_ones(v > zero) * v, vn = stc_v4_ones(v < zero) * v;
+    return lin + (a->ksI * (H * (a->psp - q) + L * (a->nsp - q)) - a->csI * (H * vp + L * vn));
+}
+
+/* One RK4 step of the three axes of one mesh point, x (x, xd, y, yd, z, zd) in place, from the
+ * scalars at t, t + dt/2 and t + dt; f0 = dx/dt at (t, x) for the ABM4 history. */
+STC_AVX2 void stc_axes_rk4(const stc_axes *a, const stc_kin *k0, const stc_kin *km, const stc_kin *k1,
+                           double dt, double x[6], double f0[6])
+{
+    stc_v4 b[3][2];
+    const stc_kin *k[3] = {k0, km, k1};
+    for (int s = 0; s < 3; ++s) {  /* stc_axis_block */
+        b[s][0] = a->mI * stc_v4_load(k[s]->cent) - a->kI;
+        b[s][1] = a->mI * stc_v4_load(k[s]->ga) - a->bI * stc_v4_load(k[s]->d) + a->zI;
+    }
+    const stc_v4 q = {x[0], x[2], x[4], 0.0}, v = {x[1], x[3], x[5], 0.0}, on = a->on;
+    stc_v4 qn, vn, a1;
+#define STC_AXES_ACC(blk, q, v) stc_axes_acc(a, blk, q, v)
+    STC_RK4_STAGES(stc_v4, STC_AXES_ACC, q, v, on, dt, b[0], b[1], b[2], qn, vn, a1);
+#undef STC_AXES_ACC
+    const stc_v4 f0q = on * v;
+    for (int j = 0; j < 3; ++j) {
+        x[2 * j] = qn[j];
+        x[2 * j + 1] = vn[j];
+        f0[2 * j] = f0q[j];
+        f0[2 * j + 1] = a1[j];
+    }
+}
+#endif
 
 /* The decks the fast path serves: mode 1 without control (semi-active and active control change
  * the gains with the state or the commands) and without the spring table. */
