@@ -1,0 +1,80 @@
+/* The passive mode-1 RK4 has two kernels, the three axes as AVX2 vector lanes where the processor
+ * has AVX2 and the scalar one elsewhere (stc_tmd_coef.h).  This program runs a few decks through
+ * StC_Simulate (and StC_UpdateStates) and prints every kept state; tests/test_kernel_paths.py
+ * builds it as is and with -DSTC_NO_SIMD_CLONES (the scalar kernel only) and compares. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "stc_tmdi.h"
+
+#define N 4001
+#define EVERY 50
+
+static void deck(int which, StC_InputFile *in)
+{
+    memset(in, 0, sizeof *in);
+    in->StC_DOF_MODE = STC_DOF_MODE_INDEPT;
+    in->StC_X_DOF = 1;
+    in->StC_Y_DOF = which != 2;  /* deck 2: y locked */
+    in->StC_Z_DOF = which != 1;  /* deck 1: the paper's tower-top TMDI, x and y */
+    in->StC_X_M = in->StC_Y_M = in->StC_Z_M = which == 1 ? 322.2 : 2.0e4;
+    in->StC_X_K = in->StC_Y_K = in->StC_Z_K = which == 1 ? 399.04e3 : 2.56e4;
+    in->StC_X_C = in->StC_Y_C = in->StC_Z_C = which == 1 ? 42.225e3 : 2.5e3;
+    if (which == 1) in->StC_X_b = in->StC_Y_b = 322.2e3, in->StC_T_Z = -28.9;
+    /* the z mass sags under gravity past its stop (deck 0 and 2): the stop terms run */
+    in->StC_X_PSP = in->StC_Y_PSP = in->StC_Z_PSP = 0.5;
+    in->StC_X_NSP = in->StC_Y_NSP = in->StC_Z_NSP = -0.5;
+    in->StC_X_KS = in->StC_Y_KS = in->StC_Z_KS = 1e6;
+    in->StC_X_CS = in->StC_Y_CS = in->StC_Z_CS = 1e4;
+    strcpy(in->StC_Z_PreLdC, "none");
+}
+
+int main(void)
+{
+    static double acc_p[N * 3], acc_t[N * 3], omega[N * 3], orient[N * 9];
+    for (int k = 0; k < N; ++k) {
+        const double t = k * 1e-3, a = 0.02 * sin(0.7 * t), b = 0.01 * cos(1.1 * t);
+        acc_p[3 * k] = 3.0 * sin(2.0 * t);
+        acc_p[3 * k + 1] = 1.5 * cos(1.3 * t);
+        acc_p[3 * k + 2] = 0.2 * sin(3.0 * t);
+        for (int c = 0; c < 3; ++c) acc_t[3 * k + c] = 0.68 * acc_p[3 * k + c];
+        omega[3 * k] = 0.014 * cos(0.7 * t);
+        omega[3 * k + 1] = -0.011 * sin(1.1 * t);
+        const double ca = cos(a), sa = sin(a), cb = cos(b), sb = sin(b);
+        const double R[9] = {ca, 0, -sa, sa * sb, cb, ca * sb, sa * cb, -sb, ca * cb};
+        memcpy(&orient[9 * k], R, sizeof R);
+    }
+    StC_InputSeriesType u;
+    memset(&u, 0, sizeof u);
+    u.n_times = N;
+    u.dt = 1e-3;
+    u.acc_p = acc_p;
+    u.acc_t = acc_t;
+    u.omega_p = omega;
+    u.orient_p = orient;
+    for (int which = 0; which < 3; ++which) {
+        StC_InputFile in;
+        deck(which, &in);
+        StC_InitInputType init;
+        memset(&init, 0, sizeof init);
+        init.NumMeshPts = 1;
+        init.Gravity[2] = -9.80665;
+        for (int i = 0; i < 3; ++i) init.InitRefOrient[0][i][i] = 1.0;
+        StC_ParameterType p;
+        StC_ContinuousStateType x[1], x_out[N / EVERY + 1], x_last[1];
+        StC_OtherStateType other[1];
+        StC_InitOutputType io;
+        StC_MiscVarType m[1];
+        char msg[STC_MSG_LEN];
+        if (StC_Init(&in, &init, &p, x, other, &io, msg) >= STC_SEVERE) return printf("init: %s\n", msg), 1;
+        memset(other, 0, sizeof other);
+        if (StC_Simulate(&p, &u, NULL, STC_METHOD_RK4, 1, 1, EVERY, NULL, x_out, NULL, x_last, other, m, msg)
+            >= STC_SEVERE)
+            return printf("simulate: %s\n", msg), 1;
+        for (int r = 0; r <= (N - 1) / EVERY; ++r)
+            for (int e = 0; e < 6; ++e) printf("deck %d record %d state %d %.17g\n", which, r, e, x_out[r].StC_x[e]);
+        for (int e = 0; e < 6; ++e) printf("deck %d history %d %.17g\n", which, e, other[0].xdot_hist[0][e]);
+    }
+    return 0;
+}

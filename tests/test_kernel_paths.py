@@ -1,0 +1,35 @@
+"""The passive mode-1 RK4 runs the three axes as the lanes of one AVX2 vector where the processor has
+AVX2, and a scalar kernel elsewhere (csrc/src/stc_tmd_coef.h).  Both do the same operations lane by
+lane, so a build without the AVX2 kernel (-DSTC_NO_SIMD_CLONES) must give the same states: the
+suite's other tests check only the kernel this machine runs."""
+import glob
+import os
+import shutil
+import subprocess
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CC = os.environ.get("CC", "cc")
+
+
+def run(tmp_path, *flags):
+    exe = tmp_path / ("kernel" + "".join(f.strip("-").replace("=", "_") for f in flags))
+    sources = sorted(glob.glob(os.path.join(ROOT, "csrc", "src", "*.c")))
+    cmd = [CC, "-O3", "-std=c11", "-pthread", *flags, "-I" + os.path.join(ROOT, "csrc", "include"),
+           "-I" + os.path.join(ROOT, "csrc", "src"), os.path.join(ROOT, "tests", "c", "kernel_paths.c"),
+           *sources, "-lm", "-o", str(exe)]
+    subprocess.run(cmd, check=True, capture_output=True, timeout=300)
+    out = subprocess.run([str(exe)], check=True, capture_output=True, text=True, timeout=60).stdout
+    return [line.rsplit(" ", 1) for line in out.splitlines()]
+
+
+@pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
+def test_the_vector_and_scalar_kernels_give_the_same_states(tmp_path):
+    vector, scalar = run(tmp_path), run(tmp_path, "-DSTC_NO_SIMD_CLONES")
+    assert len(vector) == len(scalar) == 3 * (81 * 6 + 6)
+    assert [name for name, _ in vector] == [name for name, _ in scalar]
+    moved = [float(v) for name, v in vector if "state 4" in name and name.startswith("deck 0")]
+    assert max(abs(v) for v in moved) > 0.5  # the z mass went past its stop: the stop terms ran
+    for (name, a), (_, b) in zip(vector, scalar):
+        assert float(a) == float(b), name  # the same operations: the same numbers (but the sign of 0)
