@@ -66,27 +66,23 @@ static inline uint64_t take_field(StC_InputType *slot, int np, int at, const dou
     return tested ? stc_nonfinite_bits(src, np * n) : 0;
 }
 
-int stc_ring_take(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
-                  const StC_InputType **out, const char *who, char *msg)
+int stc_ring_fill(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
+                  const char *who, char *msg)
 {
-    const int slot = k % 3;  /* a step's levels are at most three consecutive samples */
-    if (r->sample[slot] != k) {
-        const int np = p->NumMeshPts;
-        uint64_t bits = 0;
-        r->sample[slot] = -1;
-        for (int f = 0; f < r->n_fields; ++f) {
-            const double *src = r->src[f] + (size_t)k * np * r->n[f];
-            /* a vector or a matrix: constant sizes, so no library call and an unrolled test */
-            if (r->n[f] == 3) bits |= take_field(r->slot[slot], np, r->at[f], src, 3, r->tested[f]);
-            else bits |= take_field(r->slot[slot], np, r->at[f], src, 9, r->tested[f]);
-        }
-        if (bits >> 63) {  /* name the field */
-            const int s = stc_check_inputs(p, r->slot[slot], who, "sample", k, u->t0 + k * u->dt, msg);
-            if (s != STC_OK) return s;
-        }
-        r->sample[slot] = k;
+    const int slot = k % 3, np = p->NumMeshPts;
+    uint64_t bits = 0;
+    r->sample[slot] = -1;
+    for (int f = 0; f < r->n_fields; ++f) {
+        const double *src = r->src[f] + (size_t)k * np * r->n[f];
+        /* a vector or a matrix: constant sizes, so no library call and an unrolled test */
+        if (r->n[f] == 3) bits |= take_field(r->slot[slot], np, r->at[f], src, 3, r->tested[f]);
+        else bits |= take_field(r->slot[slot], np, r->at[f], src, 9, r->tested[f]);
     }
-    *out = r->slot[slot];
+    if (bits >> 63) {  /* name the field */
+        const int s = stc_check_inputs(p, r->slot[slot], who, "sample", k, u->t0 + k * u->dt, msg);
+        if (s != STC_OK) return s;
+    }
+    r->sample[slot] = k;
     return STC_OK;
 }
 

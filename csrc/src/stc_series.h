@@ -25,9 +25,23 @@ typedef struct {
 
 void stc_ring_init(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u);
 
-/* The mesh points of sample k (*out), taken into the ring unless it holds them already. */
-int stc_ring_take(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
-                  const StC_InputType **out, const char *who, char *msg);
+/* Sample k into its slot (k % 3) of the ring, checked (stc_ring_take when the slot holds another). */
+int stc_ring_fill(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
+                  const char *who, char *msg);
+
+/* The mesh points of sample k (*out), taken into the ring unless it holds them already (inline:
+ * every step asks for a sample it holds). */
+static inline int stc_ring_take(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u,
+                                int k, const StC_InputType **out, const char *who, char *msg)
+{
+    const int slot = k % 3;  /* a step's levels are at most three consecutive samples */
+    if (r->sample[slot] != k) {
+        const int s = stc_ring_fill(r, p, u, k, who, msg);
+        if (s != STC_OK) return s;
+    }
+    *out = r->slot[slot];
+    return STC_OK;
+}
 
 /* The levels of the step that starts at sample k (lev[interp_order + 1], their times lev_t):
  * linear through k, k+1; quadratic through k-1, k, k+1 (k, k+1, k+2 on the first step); with two

@@ -149,21 +149,28 @@ typedef struct {
     stc_v4 mI, kI, cI, bI, zI, psp, nsp, ksI, csI, on;
 } stc_axes;
 
-STC_AVX2 void stc_axes_of(const StC_ParameterType *p, stc_axes *a)
+/* Three doubles into the first lanes, 0 in the fourth. */
+STC_AVX2 stc_v4 stc_v4_load3(const double v[3])
 {
-    stc_axis ax[3];
-    for (int j = 0; j < 3; ++j) stc_axis_of(p, j, &ax[j]);
-#define LANES(f) a->f = (stc_v4){ax[0].f, ax[1].f, ax[2].f, 0.0}
-    LANES(mI); LANES(kI); LANES(cI); LANES(bI); LANES(zI);
-    LANES(psp); LANES(nsp); LANES(ksI); LANES(csI); LANES(on);
-#undef LANES
+    /* element by element: one 32-byte load of numbers just stored one by one would wait for the
+     * stores to reach the cache (a failed store-to-load forwarding) */
+    return (stc_v4){v[0], v[1], v[2], 0.0};
 }
 
-STC_AVX2 stc_v4 stc_v4_load(const double v[4])
+/* stc_axis_of of the three axes, lane by lane. */
+STC_AVX2 void stc_axes_of(const StC_ParameterType *p, stc_axes *a)
 {
-    stc_v4 r;
-    memcpy(&r, v, sizeof r);
-    return r;
+    const stc_v4 I = stc_v4_load3(p->InvMeff);
+    a->mI = stc_v4_load3(p->M) * I;
+    a->kI = stc_v4_load3(p->K) * I;
+    a->cI = stc_v4_load3(p->C) * I;
+    a->bI = stc_v4_load3(p->B) * I;
+    a->zI = (stc_v4){0.0, 0.0, p->Z_PreLd * p->InvMeff[2], 0.0};
+    a->psp = stc_v4_load3(p->P_SP);
+    a->nsp = stc_v4_load3(p->N_SP);
+    a->ksI = stc_v4_load3(p->K_S) * I;
+    a->csI = stc_v4_load3(p->C_S) * I;
+    a->on = (stc_v4){p->DOF[0] ? 1.0 : 0.0, p->DOF[1] ? 1.0 : 0.0, p->DOF[2] ? 1.0 : 0.0, 0.0};
 }
 
 /* 1.0 where the mask is set, else 0.0 (the 0/1 factors of stc_axis_stop). */
@@ -183,7 +190,7 @@ STC_AVX2 stc_v4 stc_axes_acc(const stc_axes *a, const stc_v4 b[2], stc_v4 q, stc
 {
     const stc_v4 lin = b[0] * q + b[1] - a->cI * v;
     const stc_m4 hi = q > a->psp, lo = q < a->nsp, out = hi | lo;
-    if (__builtin_expect(!(out[0] | out[1] | out[2] | out[3]), 1)) return lin;
+    if (__builtin_expect(!__builtin_ia32_movmskpd256((stc_v4)out), 1)) return lin;  /* no lane out */
     const stc_v4 zero = {0.0, 0.0, 0.0, 0.0}, H = stc_v4_ones(hi), L = stc_v4_ones(lo);
     const stc_v4 vp = stc_v4_ones(v > zero) * v, vn = stc_v4_ones(v < zero) * v;
     return lin + (a->ksI * (H * (a->psp - q) + L * (a->nsp - q)) - a->csI * (H * vp + L * vn));
@@ -197,8 +204,8 @@ STC_AVX2 void stc_axes_rk4(const stc_axes *a, const stc_kin *k0, const stc_kin *
     stc_v4 b[3][2];
     const stc_kin *k[3] = {k0, km, k1};
     for (int s = 0; s < 3; ++s) {  /* stc_axis_block */
-        b[s][0] = a->mI * stc_v4_load(k[s]->cent) - a->kI;
-        b[s][1] = a->mI * stc_v4_load(k[s]->ga) - a->bI * stc_v4_load(k[s]->d) + a->zI;
+        b[s][0] = a->mI * stc_v4_load3(k[s]->cent) - a->kI;
+        b[s][1] = a->mI * stc_v4_load3(k[s]->ga) - a->bI * stc_v4_load3(k[s]->d) + a->zI;
     }
     const stc_v4 q = {x[0], x[2], x[4], 0.0}, v = {x[1], x[3], x[5], 0.0}, on = a->on;
     stc_v4 qn, vn, a1;
