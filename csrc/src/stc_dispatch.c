@@ -108,7 +108,7 @@ int stc_outputs(double t, const StC_ParameterType *p, const StC_InputType *u,
 {
     for (int i = 0; i < p->NumMeshPts; ++i)
         if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK ||
-            !outputs_finite(&y[i]))
+            (p->StC_DOF_MODE != STC_DOF_MODE_INDEPT && !outputs_finite(&y[i])))  /* mode 1 tests all */
             return overflow(who, t, i, msg);
     stc_clear(msg);
     return STC_OK;

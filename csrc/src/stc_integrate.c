@@ -260,26 +260,27 @@ static void fast_rk4_scalar(const StC_ParameterType *p, const stc_kin *k0, const
 
 #if STC_X86_DISPATCH
 /* The same with the three axes as the lanes of one vector (stc_axes_rk4): the same numbers. */
-__attribute__((target("avx2"))) static void fast_rk4_avx2(const StC_ParameterType *p, const stc_kin *k0,
-                                                         const stc_kin *km, const stc_kin *k1, double dt,
-                                                         double (*x)[6], double (*f0)[6])
+__attribute__((target("avx2"))) static int fast_rk4_avx2(const StC_ParameterType *p, const stc_kin *k0,
+                                                        const stc_kin *km, const stc_kin *k1, double dt,
+                                                        double (*x)[6], double (*f0)[6])
 {
     stc_axes ax;
     stc_axes_of(p, &ax);
-    for (int i = 0; i < p->NumMeshPts; ++i) stc_axes_rk4(&ax, &k0[i], &km[i], &k1[i], dt, x[i], f0[i]);
+    int ok = 1;
+    for (int i = 0; i < p->NumMeshPts; ++i) ok &= stc_axes_rk4(&ax, &k0[i], &km[i], &k1[i], dt, x[i], f0[i]);
+    return ok;
 }
 #endif
 
-static void fast_rk4(const StC_ParameterType *p, const stc_kin *k0, const stc_kin *km, const stc_kin *k1,
-                     double dt, double (*x)[6], double (*f0)[6])
+/* 1 when the new states are finite. */
+static int fast_rk4(const StC_ParameterType *p, const stc_kin *k0, const stc_kin *km, const stc_kin *k1,
+                    double dt, double (*x)[6], double (*f0)[6])
 {
 #if STC_X86_DISPATCH
-    if (__builtin_cpu_supports("avx2")) {
-        fast_rk4_avx2(p, k0, km, k1, dt, x, f0);
-        return;
-    }
+    if (__builtin_cpu_supports("avx2")) return fast_rk4_avx2(p, k0, km, k1, dt, x, f0);
 #endif
     fast_rk4_scalar(p, k0, km, k1, dt, x, f0);
+    return stc_all_finite(&x[0][0], 6 * p->NumMeshPts);
 }
 
 /* ABM4 (abm4() below) of every mesh point's enabled axes from the scalars at t and t + dt and the
@@ -316,9 +317,9 @@ static void fast_abm4(const StC_ParameterType *p, const stc_kin *k0, const stc_k
 
 /* The passive mode-1 step (stc_tmd_coef.h): the motion's scalars of every mesh point at the stage
  * times (at t the cache's, when it holds that level), then RK4 or ABM4 axis by axis (the axes are
- * independent; a locked axis keeps its states and has f0 = 0).  No finiteness test here:
- * stc_step tests the result. */
-static void fast_step(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+ * independent; a locked axis keeps its states and has f0 = 0).  1 when the new states are
+ * finite (stc_step then runs the general path's step, which names the overflow). */
+static int fast_step(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
                       int nl, double t, double dt, int abm4, int push, const StC_OtherStateType *other,
                       stc_kin_cache *cache, double (*x)[6], double (*f0)[6])
 {
@@ -328,17 +329,20 @@ static void fast_step(const StC_ParameterType *p, const StC_InputType *const lev
     const int l0 = level_index(times, nl, t), l1 = level_index(times, nl, t + dt);
     if (!(cache && cache->valid && l0 >= 0 && cache->tau == times[l0])) kin_of(p, lev, times, nl, t, l0, kin[cur]);
     kin_of(p, lev, times, nl, t + dt, l1, kin[!cur]);
+    int ok;
     if (abm4) {
         fast_abm4(p, kin[cur], kin[!cur], dt, other, push, x, f0);
+        ok = stc_all_finite(&x[0][0], 6 * p->NumMeshPts);
     } else {
         stc_kin_at(p, lev, times, nl, t + 0.5 * dt, km);
-        fast_rk4(p, kin[cur], km, kin[!cur], dt, x, f0);
+        ok = fast_rk4(p, kin[cur], km, kin[!cur], dt, x, f0);
     }
     if (cache) {  /* the level at t + dt starts the next step */
         cache->valid = l1 >= 0;
         cache->tau = l1 >= 0 ? times[l1] : 0.0;
         cache->cur = !cur;
     }
+    return ok;
 }
 
 int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], const double *u_times,
@@ -355,8 +359,7 @@ int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], cons
     const int abm4 = method == STC_METHOD_ABM4 && other[0].n_hist + push >= 4;
     const int fast = stc_tmd_passive(p);
     if (fast) {
-        fast_step(p, lev, u_times, interp_order + 1, t, dt, abm4, push, other, cache, xs, f0);
-        if (!stc_all_finite(&xs[0][0], 6 * np)) {
+        if (!fast_step(p, lev, u_times, interp_order + 1, t, dt, abm4, push, other, cache, xs, f0)) {
             /* an overflow: the general path's step, which tests each stage and names it */
             for (int i = 0; i < np; ++i) memcpy(xs[i], x[i].StC_x, sizeof xs[i]);
             s = STC_WARNING;

@@ -65,8 +65,11 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
     return isfinite(check) ? STC_OK : STC_SEVERE;
 }
 
-/* Loads of one mesh point (Eqs. 23-24) from the states, the misc terms and the derivative. */
-static inline void output_point(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+/* Loads of one mesh point (Eqs. 23-24) from the states, the misc terms and the derivative;
+ * STC_SEVERE when one is not finite.  The test is on the results in registers (0 * v is 0 for
+ * every finite v, NaN otherwise): the outputs are stored one by one, and a wide load of them
+ * right after would wait for the stores (a failed store-to-load forwarding). */
+static inline int output_point(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
                          const double *restrict x, const StC_MiscVarType *restrict m,
                          const double *restrict qdd, StC_OutputType *restrict y, const int passive)
 {
@@ -105,12 +108,23 @@ static inline void output_point(const StC_ParameterType *restrict p, const StC_I
     M[2] = -FXy * xq + FYx * yq;
 
     const double (*R)[3] = u->P.Orientation;
-    stc_loads_to_global(R, F, M, y);
+    double FG[3], MG[3], FTG[3];
+    stc_matTvec(R, F, FG);  /* the loads in global coordinates */
+    stc_matTvec(R, M, MG);
+    stc_matTvec(R, FT, FTG);  /* Eq. 24: rotated back with P's DCM; M_T = 0 */
+    double zero = 0.0;
+    for (int j = 0; j < 3; ++j)
+        zero += 0.0 * F[j] + 0.0 * M[j] + 0.0 * FT[j] + 0.0 * rel[j] + 0.0 * FG[j] + 0.0 * MG[j] + 0.0 * FTG[j];
+    memcpy(y->ForceP, FG, sizeof FG);
+    memcpy(y->MomentP, MG, sizeof MG);
+    memcpy(y->ForcePLocal, F, sizeof F);
+    memcpy(y->MomentPLocal, M, sizeof M);
     memcpy(y->ForceTLocal, FT, sizeof FT);
     memcpy(y->InerterForce, FT, sizeof FT);
     memcpy(y->InerterRelAcc, rel, sizeof rel);
     memset(y->MomentT, 0, sizeof y->MomentT);  /* Eq. 24: force only */
-    stc_matTvec(R, FT, y->ForceT);  /* Eq. 24: rotated back with P's DCM; M_T = 0 */
+    memcpy(y->ForceT, FTG, sizeof FTG);
+    return zero == 0.0 ? STC_OK : STC_SEVERE;  /* MeasDisp, MeasVel: the states, tested on entry */
 }
 
 int stc_tmd_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
@@ -144,7 +158,7 @@ static inline void passive_terms(const StC_ParameterType *restrict p, const StC_
                            : 0.0;
 }
 
-/* The loads (the caller, stc_outputs, tests every one); a passive deck has its own terms and, in
+/* The loads, every one tested (output_point); a passive deck has its own terms and, in
  * output_point, no branches for control. */
 int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                    StC_MiscVarType *m, StC_OutputType *y)
@@ -152,10 +166,8 @@ int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const dou
     double qdd[3] = {0.0, 0.0, 0.0};
     if (stc_tmd_passive(p)) {
         passive_terms(p, u, x, m, qdd);
-        output_point(p, u, x, m, qdd, y, 1);
-    } else {
-        point_terms(p, u, x, m, qdd, 1, 0);  /* its result is tested with the loads */
-        output_point(p, u, x, m, qdd, y, 0);
+        return output_point(p, u, x, m, qdd, y, 1);
     }
-    return STC_OK;
+    point_terms(p, u, x, m, qdd, 1, 0);  /* its result is tested with the loads */
+    return output_point(p, u, x, m, qdd, y, 0);
 }

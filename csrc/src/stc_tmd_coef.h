@@ -137,6 +137,8 @@ static inline void stc_axis_rk4(const stc_axis *a, const double b0[2], const dou
 }
 
 #if STC_X86_DISPATCH
+#include <immintrin.h>
+
 /* The three axes of one device as the lanes of one AVX2 vector (the fourth lane 0): the same
  * operations, lane by lane, as stc_axis_rk4 with vector 0 (so the same numbers), in a quarter of
  * the instructions.  Only for functions built for AVX2 (target("avx2"), chosen at run time where
@@ -173,6 +175,17 @@ STC_AVX2 void stc_axes_of(const StC_ParameterType *p, stc_axes *a)
     a->on = (stc_v4){p->DOF[0] ? 1.0 : 0.0, p->DOF[1] ? 1.0 : 0.0, p->DOF[2] ? 1.0 : 0.0, 0.0};
 }
 
+/* (q0, v0, q1, v1, q2, v2) from the lanes, as three 16-byte stores (which the 16-byte loads of a
+ * later copy forward from). */
+STC_AVX2 void stc_v4_store_pairs(stc_v4 q, stc_v4 v, double out[6])
+{
+    const __m256d lo = _mm256_unpacklo_pd((__m256d)q, (__m256d)v);  /* q0 v0 q2 v2 */
+    const __m256d hi = _mm256_unpackhi_pd((__m256d)q, (__m256d)v);  /* q1 v1 .. */
+    _mm_storeu_pd(out, _mm256_castpd256_pd128(lo));
+    _mm_storeu_pd(out + 2, _mm256_castpd256_pd128(hi));
+    _mm_storeu_pd(out + 4, _mm256_extractf128_pd(lo, 1));
+}
+
 /* 1.0 where the mask is set, else 0.0 (the 0/1 factors of stc_axis_stop). */
 STC_AVX2 stc_v4 stc_v4_ones(stc_m4 mask)
 {
@@ -197,8 +210,9 @@ STC_AVX2 stc_v4 stc_axes_acc(const stc_axes *a, const stc_v4 b[2], stc_v4 q, stc
 }
 
 /* One RK4 step of the three axes of one mesh point, x (x, xd, y, yd, z, zd) in place, from the
- * scalars at t, t + dt/2 and t + dt; f0 = dx/dt at (t, x) for the ABM4 history. */
-STC_AVX2 void stc_axes_rk4(const stc_axes *a, const stc_kin *k0, const stc_kin *km, const stc_kin *k1,
+ * scalars at t, t + dt/2 and t + dt; f0 = dx/dt at (t, x) for the ABM4 history.  1 when the new
+ * states and f0 are finite (tested in registers), else 0. */
+STC_AVX2 int stc_axes_rk4(const stc_axes *a, const stc_kin *k0, const stc_kin *km, const stc_kin *k1,
                            double dt, double x[6], double f0[6])
 {
     stc_v4 b[3][2];
@@ -212,13 +226,11 @@ STC_AVX2 void stc_axes_rk4(const stc_axes *a, const stc_kin *k0, const stc_kin *
 #define STC_AXES_ACC(blk, q, v) stc_axes_acc(a, blk, q, v)
     STC_RK4_STAGES(stc_v4, STC_AXES_ACC, q, v, on, dt, b[0], b[1], b[2], qn, vn, a1);
 #undef STC_AXES_ACC
-    const stc_v4 f0q = on * v;
-    for (int j = 0; j < 3; ++j) {
-        x[2 * j] = qn[j];
-        x[2 * j + 1] = vn[j];
-        f0[2 * j] = f0q[j];
-        f0[2 * j + 1] = a1[j];
-    }
+    stc_v4_store_pairs(qn, vn, x);
+    stc_v4_store_pairs(on * v, a1, f0);
+    /* finite lanes: x - x is 0 exactly for a finite x, NaN otherwise */
+    const stc_m4 ok = (qn - qn == 0.0) & (vn - vn == 0.0) & (a1 - a1 == 0.0);
+    return __builtin_ia32_movmskpd256((stc_v4)ok) == 0xf;
 }
 #endif
 
