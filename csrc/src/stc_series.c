@@ -38,12 +38,10 @@ void stc_ring_init(stc_ring *r, const StC_ParameterType *p, const StC_InputSerie
 {
     r->n_fields = 0;
 #define FIELD(series, field, len)                                                       \
-    if (u->series) {                                                                    \
-        const size_t at = offsetof(StC_InputType, field);                               \
+    if (u->series && stc_reads_input(p, offsetof(StC_InputType, field))) {              \
         r->src[r->n_fields] = u->series;                                                \
-        r->at[r->n_fields] = (int)(at / sizeof(double));                                \
-        r->n[r->n_fields] = len;                                                        \
-        r->tested[r->n_fields++] = stc_reads_input(p, at);                              \
+        r->at[r->n_fields] = (int)(offsetof(StC_InputType, field) / sizeof(double));    \
+        r->n[r->n_fields++] = len;                                                      \
     }
     STC_INPUTSERIESTYPE_TARGETS(FIELD)
 #undef FIELD
@@ -54,16 +52,15 @@ void stc_ring_init(stc_ring *r, const StC_ParameterType *p, const StC_InputSerie
 }
 
 /* One field of every mesh point of a sample (n doubles each, at double offset `at` of the inputs)
- * into the slot; the bits of stc_nonfinite_bits when the field is tested, else 0. */
-static inline uint64_t take_field(StC_InputType *slot, int np, int at, const double *src, const int n,
-                                  int tested)
+ * into the slot; the bits of stc_nonfinite_bits. */
+static inline uint64_t take_field(StC_InputType *slot, int np, int at, const double *src, const int n)
 {
     if (np == 1) {  /* the common case, straight-line */
         memcpy((double *)slot + at, src, n * sizeof(double));
-        return tested ? stc_nonfinite_bits(src, n) : 0;
+        return stc_nonfinite_bits(src, n);
     }
     for (int i = 0; i < np; ++i) memcpy((double *)&slot[i] + at, src + i * n, n * sizeof(double));
-    return tested ? stc_nonfinite_bits(src, np * n) : 0;
+    return stc_nonfinite_bits(src, np * n);
 }
 
 int stc_ring_fill(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
@@ -75,8 +72,8 @@ int stc_ring_fill(stc_ring *r, const StC_ParameterType *p, const StC_InputSeries
     for (int f = 0; f < r->n_fields; ++f) {
         const double *src = r->src[f] + (size_t)k * np * r->n[f];
         /* a vector or a matrix: constant sizes, so no library call and an unrolled test */
-        if (r->n[f] == 3) bits |= take_field(r->slot[slot], np, r->at[f], src, 3, r->tested[f]);
-        else bits |= take_field(r->slot[slot], np, r->at[f], src, 9, r->tested[f]);
+        if (r->n[f] == 3) bits |= take_field(r->slot[slot], np, r->at[f], src, 3);
+        else bits |= take_field(r->slot[slot], np, r->at[f], src, 9);
     }
     if (bits >> 63) {  /* name the field */
         const int s = stc_check_inputs(p, r->slot[slot], who, "sample", k, u->t0 + k * u->dt, msg);

@@ -13,14 +13,15 @@ int stc_check_run(const char *who, const StC_InputSeriesType *u, int method, int
 /* The samples of the levels in use, three slots: each sample is taken from the series and checked
  * (stc_check_inputs, "sample k") once, and read through pointers, so nothing is copied from slot
  * to slot.  The slots start with every field the series does not give (zeros, the identity for an
- * orientation), so a sample copies only the fields given and tests only those the mode reads (the
- * others are finite constants).  Set up with stc_ring_init. */
+ * orientation); a sample then copies and tests only the fields given that the mode reads
+ * (stc_reads_input: the others are never read, and stay as they started).  Set up with
+ * stc_ring_init. */
 typedef struct {
     StC_InputType slot[3][STC_MAX_POINTS];
     int sample[3];
-    int n_fields;                /* the series' fields given: */
-    const double *src[32];       /* the field's samples (n doubles per mesh point) */
-    int at[32], n[32], tested[32];  /* its place in StC_InputType (doubles), length, read by the mode */
+    int n_fields;              /* the series' fields given and read: */
+    const double *src[32];     /* the field's samples (n doubles per mesh point) */
+    int at[32], n[32];         /* its place in StC_InputType (in doubles) and its length */
 } stc_ring;
 
 void stc_ring_init(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u);
