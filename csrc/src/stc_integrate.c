@@ -6,6 +6,7 @@
 #include "stc_fields.h"
 #include "stc_integrate.h"
 #include "stc_interp.h"
+#include "stc_fast_avx2.h"
 #include "stc_tmd_coef.h"
 
 _Static_assert(sizeof(StC_ContinuousStateType) == 6 * sizeof(double) &&
@@ -258,27 +259,10 @@ static void fast_rk4_scalar(const StC_ParameterType *p, const stc_kin *k0, const
     }
 }
 
-#if STC_X86_DISPATCH
-/* The same with the three axes as the lanes of one vector (stc_axes_rk4): the same numbers. */
-__attribute__((target("avx2"))) static int fast_rk4_avx2(const StC_ParameterType *p, const stc_kin *k0,
-                                                        const stc_kin *km, const stc_kin *k1, double dt,
-                                                        double (*x)[6], double (*f0)[6])
-{
-    stc_axes ax;
-    stc_axes_of(p, &ax);
-    int ok = 1;
-    for (int i = 0; i < p->NumMeshPts; ++i) ok &= stc_axes_rk4(&ax, &k0[i], &km[i], &k1[i], dt, x[i], f0[i]);
-    return ok;
-}
-#endif
-
 /* 1 when the new states are finite. */
 static int fast_rk4(const StC_ParameterType *p, const stc_kin *k0, const stc_kin *km, const stc_kin *k1,
                     double dt, double (*x)[6], double (*f0)[6])
 {
-#if STC_X86_DISPATCH
-    if (__builtin_cpu_supports("avx2")) return fast_rk4_avx2(p, k0, km, k1, dt, x, f0);
-#endif
     fast_rk4_scalar(p, k0, km, k1, dt, x, f0);
     return stc_all_finite(&x[0][0], 6 * p->NumMeshPts);
 }
@@ -319,10 +303,55 @@ static void fast_abm4(const StC_ParameterType *p, const stc_kin *k0, const stc_k
  * times (at t the cache's, when it holds that level), then RK4 or ABM4 axis by axis (the axes are
  * independent; a locked axis keeps its states and has f0 = 0).  1 when the new states are
  * finite (stc_step then runs the general path's step, which names the overflow). */
+#if STC_X86_DISPATCH
+/* The scalars of every mesh point at tau on the lanes (stc_fast_avx2.h): of a level, or between
+ * two; three levels through the scalar code (the same numbers). */
+__attribute__((target("avx2"))) static void kin_avx2(const StC_ParameterType *p, const StC_InputType *const lev[3],
+                                                    const double *times, int n, double tau, int l, stc_kin *kin)
+{
+    if (l >= 0) {
+        for (int i = 0; i < p->NumMeshPts; ++i) stc_v4_kin_level(p, &lev[l][i], &kin[i]);
+    } else if (n == 2) {
+        const double w[3] = {(tau - times[1]) / (times[0] - times[1]), (tau - times[0]) / (times[1] - times[0]), 0.0};
+        for (int i = 0; i < p->NumMeshPts; ++i) stc_v4_kin_interp2(p, &lev[0][i], &lev[1][i], w, &kin[i]);
+    } else {
+        stc_kin_interp(p, lev, times, n, tau, kin);
+    }
+}
+
+/* fast_step's RK4 with the three axes as the lanes of one AVX2 vector (stc_fast_avx2.h). */
+__attribute__((target("avx2"))) static int fast_rk4_avx2(const StC_ParameterType *p, const StC_InputType *const lev[3],
+                                                        const double *times, int nl, double t, double dt,
+                                                        stc_kin_cache *cache, double (*x)[6], double (*f0)[6])
+{
+    stc_kin own[2][STC_MAX_POINTS], km[STC_MAX_POINTS];
+    stc_kin (*kin)[STC_MAX_POINTS] = cache ? cache->kin : own;  /* [cur]: at t, [!cur]: at t + dt */
+    const int cur = cache ? cache->cur : 0;
+    const int l0 = level_index(times, nl, t), l1 = level_index(times, nl, t + dt);
+    if (!(cache && cache->valid && l0 >= 0 && cache->tau == times[l0])) kin_avx2(p, lev, times, nl, t, l0, kin[cur]);
+    kin_avx2(p, lev, times, nl, t + dt, l1, kin[!cur]);
+    kin_avx2(p, lev, times, nl, t + 0.5 * dt, level_index(times, nl, t + 0.5 * dt), km);
+    stc_axes ax;
+    stc_axes_of(p, &ax);
+    int ok = 1;
+    for (int i = 0; i < p->NumMeshPts; ++i)
+        ok &= stc_axes_rk4(&ax, &kin[cur][i], &km[i], &kin[!cur][i], dt, x[i], f0[i]);
+    if (cache) {  /* the level at t + dt starts the next step */
+        cache->valid = l1 >= 0;
+        cache->tau = l1 >= 0 ? times[l1] : 0.0;
+        cache->cur = !cur;
+    }
+    return ok;
+}
+#endif
+
 static int fast_step(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
                       int nl, double t, double dt, int abm4, int push, const StC_OtherStateType *other,
                       stc_kin_cache *cache, double (*x)[6], double (*f0)[6])
 {
+#if STC_X86_DISPATCH
+    if (!abm4 && __builtin_cpu_supports("avx2")) return fast_rk4_avx2(p, lev, times, nl, t, dt, cache, x, f0);
+#endif
     stc_kin own[2][STC_MAX_POINTS], km[STC_MAX_POINTS];
     stc_kin (*kin)[STC_MAX_POINTS] = cache ? cache->kin : own;  /* [cur]: at t, [!cur]: at t + dt */
     const int cur = cache ? cache->cur : 0;
