@@ -27,9 +27,11 @@ def run(tmp_path, *flags):
 @pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
 def test_the_vector_and_scalar_kernels_give_the_same_states(tmp_path):
     vector, scalar = run(tmp_path), run(tmp_path, "-DSTC_NO_SIMD_CLONES")
-    assert len(vector) == len(scalar) == 3 * (81 * 6 + 6)
+    assert len(vector) == len(scalar) == 5 * (81 * 6 + 6)
     assert [name for name, _ in vector] == [name for name, _ in scalar]
     moved = [float(v) for name, v in vector if "state 4" in name and name.startswith("deck 0")]
     assert max(abs(v) for v in moved) > 0.5  # the z mass went past its stop: the stop terms ran
+    spun = [float(v) for name, v in vector if "state 4" in name and name.startswith("deck 3")]
+    assert max(abs(v) for v in spun) > 1e-4  # gravity swings round in the spinning blade frame
     for (name, a), (_, b) in zip(vector, scalar):
         assert float(a) == float(b), name  # the same operations: the same numbers (but the sign of 0)

@@ -53,9 +53,28 @@ int main(void)
     u.acc_t = acc_t;
     u.omega_p = omega;
     u.orient_p = orient;
-    for (int which = 0; which < 3; ++which) {
+    /* deck 3: the paper's blade TMDI along the span of a blade spinning at 0.79 rad/s, 0.04 rad a
+     * step: past the small-angle series of the orientation's interpolation */
+    static double spin[N * 9], omega_spin[N * 3];
+    for (int k = 0; k < N; ++k) {
+        const double a = 0.79 * k * 0.05, c = cos(a), s = sin(a);
+        const double R[9] = {1, 0, 0, 0, c, s, 0, -s, c};
+        memcpy(&spin[9 * k], R, sizeof R);
+        omega_spin[3 * k] = 0.79;
+    }
+    StC_InputSeriesType us = u;
+    us.dt = 0.05;
+    us.orient_p = spin;
+    us.omega_p = omega_spin;
+    for (int which = 0; which < 5; ++which) {  /* deck 4: deck 0 with quadratic interpolation */
         StC_InputFile in;
-        deck(which, &in);
+        deck(which == 3 ? 1 : which == 4 ? 0 : which, &in);
+        if (which == 3) {  /* the blade TMDI (Sec. 3): z only */
+            in.StC_X_DOF = in.StC_Y_DOF = 0;
+            in.StC_Z_DOF = 1;
+            in.StC_Z_M = 6.84, in.StC_Z_K = 7.518e4, in.StC_Z_C = 5.65e3, in.StC_Z_b = 6.84e3;
+            in.StC_Z_PSP = 10.0, in.StC_Z_NSP = -10.0;
+        }
         StC_InitInputType init;
         memset(&init, 0, sizeof init);
         init.NumMeshPts = 1;
@@ -69,7 +88,7 @@ int main(void)
         char msg[STC_MSG_LEN];
         if (StC_Init(&in, &init, &p, x, other, &io, msg) >= STC_SEVERE) return printf("init: %s\n", msg), 1;
         memset(other, 0, sizeof other);
-        if (StC_Simulate(&p, &u, NULL, STC_METHOD_RK4, 1, 1, EVERY, NULL, x_out, NULL, x_last, other, m, msg)
+        if (StC_Simulate(&p, which == 3 ? &us : &u, NULL, STC_METHOD_RK4, 1, 1, EVERY, NULL, x_out, NULL, x_last, other, m, msg)
             >= STC_SEVERE)
             return printf("simulate: %s\n", msg), 1;
         for (int r = 0; r <= (N - 1) / EVERY; ++r)
