@@ -88,7 +88,7 @@ int main(void)
         char msg[STC_MSG_LEN];
         if (StC_Init(&in, &init, &p, x, other, &io, msg) >= STC_SEVERE) return printf("init: %s\n", msg), 1;
         memset(other, 0, sizeof other);
-        if (StC_Simulate(&p, which == 3 ? &us : &u, NULL, STC_METHOD_RK4, 1, 1, EVERY, NULL, x_out, NULL, x_last, other, m, msg)
+        if (StC_Simulate(&p, which == 3 ? &us : &u, NULL, STC_METHOD_RK4, which == 4 ? 2 : 1, 1, EVERY, NULL, x_out, NULL, x_last, other, m, msg)
             >= STC_SEVERE)
             return printf("simulate: %s\n", msg), 1;
         for (int r = 0; r <= (N - 1) / EVERY; ++r)
