@@ -184,7 +184,7 @@ static int bench_deck(const StC_InputFile *in, const StC_InputType *ring, int n_
     s_acc.dt = DT;
     s_acc.acc_p = acc_p;
     s_acc.acc_t = acc_t;
-    for (int rep = 0; rep < 2 * (rounds > 3 ? 3 : rounds); ++rep) {
+    for (int rep = 0; rep < 2 * (rounds > 5 ? 5 : rounds); ++rep) {
         memset(other, 0, sizeof other);
         const double t0 = now();
         if (StC_Simulate(&p, rep % 2 ? &s_acc : &s, NULL, STC_METHOD_RK4, 1, 1, every, t_out, x_out, y_out,
@@ -214,7 +214,8 @@ int main(int argc, char **argv)
         motion(k, 1.0, &ring[k]);
         motion(k, 0.0, &fixed[k]);
     }
-    const int n_steps = quick ? 20000 : 2000000, rounds = quick ? 1 : 5;
+    /* many short rounds: the least of them is the code's cost, whatever else the machine does */
+    const int n_steps = quick ? 20000 : 500000, rounds = quick ? 1 : 20;
     const int n_sim = per_step ? 0 : quick ? 20000 : 1000000;
 
     StC_InputFile in;
