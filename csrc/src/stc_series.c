@@ -52,15 +52,19 @@ void stc_ring_init(stc_ring *r, const StC_ParameterType *p, const StC_InputSerie
 }
 
 /* One field of every mesh point of a sample (n doubles each, at double offset `at` of the inputs)
- * into the slot; the bits of stc_nonfinite_bits. */
-static inline uint64_t take_field(StC_InputType *slot, int np, int at, const double *src, const int n)
+ * into the slot, its numbers' non-finite bits (stc_nonfinite_bits) ORed into *carry one by one:
+ * three or nine numbers are too few for a vector loop's set-up and reduction to pay. */
+static inline void take_field(StC_InputType *slot, int np, int at, const double *src, const int n,
+                              uint64_t *carry)
 {
-    if (np == 1) {  /* the common case, straight-line */
-        memcpy((double *)slot + at, src, n * sizeof(double));
-        return stc_nonfinite_bits(src, n);
+    for (int i = 0; i < np; ++i) {
+        memcpy((double *)&slot[i] + at, src + i * n, n * sizeof(double));
+        for (int e = 0; e < n; ++e) {
+            uint64_t b;
+            memcpy(&b, &src[i * n + e], sizeof b);
+            *carry |= (b & UINT64_C(0x7fffffffffffffff)) + UINT64_C(0x0010000000000000);
+        }
     }
-    for (int i = 0; i < np; ++i) memcpy((double *)&slot[i] + at, src + i * n, n * sizeof(double));
-    return stc_nonfinite_bits(src, np * n);
 }
 
 int stc_ring_fill(stc_ring *r, const StC_ParameterType *p, const StC_InputSeriesType *u, int k,
@@ -72,8 +76,8 @@ int stc_ring_fill(stc_ring *r, const StC_ParameterType *p, const StC_InputSeries
     for (int f = 0; f < r->n_fields; ++f) {
         const double *src = r->src[f] + (size_t)k * np * r->n[f];
         /* a vector or a matrix: constant sizes, so no library call and an unrolled test */
-        if (r->n[f] == 3) bits |= take_field(r->slot[slot], np, r->at[f], src, 3);
-        else bits |= take_field(r->slot[slot], np, r->at[f], src, 9);
+        if (r->n[f] == 3) take_field(r->slot[slot], np, r->at[f], src, 3, &bits);
+        else take_field(r->slot[slot], np, r->at[f], src, 9, &bits);
     }
     if (bits >> 63) {  /* name the field */
         const int s = stc_check_inputs(p, r->slot[slot], who, "sample", k, u->t0 + k * u->dt, msg);
