@@ -86,10 +86,8 @@ static void fast_abm4(const StC_ParameterType *p, const stc_kin *k0, const stc_k
 #if STC_X86_DISPATCH
 /* The scalars of every mesh point at tau on the lanes (stc_fast_avx2.h): of a level, or between
  * two; three levels through the scalar code (the same numbers). */
-__attribute__((target("avx2"))) static void kin_avx2(const StC_ParameterType *p,
-                                                    const StC_InputType *const lev[3],
-                                                    const double *times, int n, double tau, int l,
-                                                    stc_kin *kin)
+STC_AVX2 void kin_avx2(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+                       int n, double tau, int l, stc_kin *kin)
 {
     if (l >= 0) {
         for (int i = 0; i < p->NumMeshPts; ++i) stc_v4_kin_level(p, &lev[l][i], &kin[i]);
