@@ -25,14 +25,12 @@ from stc_tmdi.io.deck import Deck, read_deck
 from stc_tmdi.io.motion import read_motion, write_motion
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared" / "decks"
+DECKS = ROOT / "tests" / "data"  # copies of ../shared/decks (tests/data/README.md): a fresh clone has them
 CASES = int(os.environ.get("STC_FUZZ_CASES", "3000")) // 3      # per kind: decks, motion files, API
 SEED = int(os.environ.get("STC_FUZZ_SEED", "13"))
 TIMEOUT = 60 + CASES // 20      # s for a whole test: a guard against a hang, not a measure of speed
 
-_DECKS = sorted((ROOT / "inputs").glob("*.dat"))
-if SHARED.is_dir():
-    _DECKS += sorted(SHARED.glob("*/StC*.dat"))
+_DECKS = sorted((ROOT / "inputs").glob("*.dat")) + sorted(DECKS.glob("*/StC*.dat"))
 _DECK_TEXTS = [p.read_bytes().decode("utf-8", "surrogateescape") for p in _DECKS]
 
 # Tokens that stress the readers: numbers of every Fortran form, huge and non-finite values,
@@ -125,7 +123,7 @@ def _run_cases(kind, one_case):
 
 
 _scratch = Path(tempfile.mkdtemp(prefix="stc_fuzz_"))
-for src in SHARED.glob("*/*.dat") if SHARED.is_dir() else []:
+for src in DECKS.glob("*/*.dat"):
     if not src.name.startswith(("StC", "NREL")):
         (_scratch / src.name).write_bytes(src.read_bytes())     # force series the decks may name
 
