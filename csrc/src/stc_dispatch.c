@@ -37,7 +37,7 @@ static int output_point(double t, int i, const StC_ParameterType *p, const StC_I
             y->MeasDisp[j] = x[2 * j];
             y->MeasVel[j] = x[2 * j + 1];
         }
-        return STC_OK;
+        return stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
     case STC_DOF_MODE_INDEPT:
         return stc_tmd_output(p, u, x, m, y);
     case STC_DOF_MODE_OMNI:
@@ -95,10 +95,16 @@ int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_Parameter
 _Static_assert(sizeof(StC_OutputType) == STC_OUTPUTTYPE_N_DOUBLES * sizeof(double),
                "StC_OutputType is its registry's doubles, without padding");
 
-/* Every output of one mesh point finite (built for AVX2 too: it runs at every output). */
+/* (Built for AVX2 too: it runs at every output.  Static, with a plain wrapper: the resolver of an
+ * external clone would be exported.) */
 STC_SIMD_CLONES static int outputs_finite(const StC_OutputType *y)
 {
     return stc_all_finite((const double *)y, STC_OUTPUTTYPE_N_DOUBLES);
+}
+
+int stc_outputs_finite(const StC_OutputType *y)
+{
+    return outputs_finite(y);
 }
 
 /* The loads of every mesh point, the arguments checked (StC_CalcOutput, StC_Simulate's records). */
@@ -107,8 +113,7 @@ int stc_outputs(double t, const StC_ParameterType *p, const StC_InputType *u,
                 const char *who, char *msg)
 {
     for (int i = 0; i < p->NumMeshPts; ++i)
-        if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK ||
-            (p->StC_DOF_MODE != STC_DOF_MODE_INDEPT && !outputs_finite(&y[i])))  /* mode 1 tests all */
+        if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK)  /* each tests every output */
             return overflow(who, t, i, msg);
     stc_clear(msg);
     return STC_OK;

@@ -53,10 +53,11 @@ int stc_prescribed_output(double t, int i, const StC_ParameterType *p, const StC
         memcpy(y->MomentP, Mo, sizeof Mo);
         stc_matvec(R, y->ForceP, y->ForcePLocal);
         stc_matvec(R, y->MomentP, y->MomentPLocal);
-        return stc_finite_sum(&y->ForceP[0], 6) ? STC_OK : STC_SEVERE;
+        return stc_finite_sum(&y->ForceP[0], 6) && stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
     }
     stc_loads_to_global(R, F, Mo, y);
-    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_SEVERE;
+    const int loads = stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3);
+    return loads && stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
 }
 
 int stc_external_output(const StC_ParameterType *p, const StC_InputType *u, StC_MiscVarType *m,
@@ -71,5 +72,6 @@ int stc_external_output(const StC_ParameterType *p, const StC_InputType *u, StC_
     memcpy(y->MomentP, u->CmdMoment, sizeof y->MomentP);
     stc_matvec(R, y->ForceP, y->ForcePLocal);
     stc_matvec(R, y->MomentP, y->MomentPLocal);
-    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_SEVERE;
+    const int loads = stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3);
+    return loads && stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
 }

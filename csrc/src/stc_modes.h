@@ -1,11 +1,16 @@
 /* The entry points of the DOF-mode files, per mesh point, for the dispatch (stc_dispatch.c) and
  * the Jacobians (stc_jac_*.c).
  * Each derivative fills m and dxdt; each output fills m and y (the derivative's terms first, as
- * OpenFAST's StC_CalcOutput does).  All return STC_SEVERE when a result is not finite. */
+ * OpenFAST's StC_CalcOutput does).  All return STC_SEVERE when a result is not finite: an output
+ * returns it when any of its outputs is (mode 1 tests its results in registers; the others call
+ * stc_outputs_finite, stc_dispatch.c). */
 #ifndef STC_MODES_H
 #define STC_MODES_H
 
 #include "stc_internal.h"
+
+/* 1 when every output of one mesh point is finite. */
+int stc_outputs_finite(const StC_OutputType *y);
 
 /* DOF mode 1, the TMD(I) of the paper (stc_tmd.c). */
 int stc_tmd_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],

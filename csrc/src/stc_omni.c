@@ -148,5 +148,6 @@ int stc_omni_output(const StC_ParameterType *p, const StC_InputType *u, const do
         y->MeasDisp[j] = x[2 * j];
         y->MeasVel[j] = x[2 * j + 1];
     }
-    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_SEVERE;
+    const int loads = stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3);
+    return loads && stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
 }

@@ -108,5 +108,6 @@ int stc_tlcd_output(const StC_ParameterType *p, const StC_InputType *u, const do
     double F[3] = {0.0, 0.0, 0.0}, Mo[3] = {0.0, 0.0, 0.0};
     tlcd_loads(p, x, dxdt[1], dxdt[3], m, F, Mo);
     stc_loads_to_global(u->P.Orientation, F, Mo, y);  /* measured motion: zero (StC_CalcOutput) */
-    return stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3) ? STC_OK : STC_SEVERE;
+    const int loads = stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3);
+    return loads && stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
 }
