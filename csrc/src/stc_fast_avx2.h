@@ -176,10 +176,7 @@ STC_AVX2 void stc_v4_kin_interp2(const StC_ParameterType *restrict p, const StC_
         aT[c] = two ? w[0] * u0->T.TranslationAcc[c] + w[1] * u1->T.TranslationAcc[c] : 0.0;
     }
     double y0[3], y1[3];
-    for (int c = 0; c < 3; ++c) {
-        y0[c] = p->Gravity[c] - a[c];
-        y1[c] = two ? a[c] - aT[c] : 0.0;
-    }
+    stc_kin_vectors(p->Gravity, a, two ? aT : NULL, y0, y1);
     stc_v4 C[3];
     stc_v4_columns(u0->P.Orientation, C);
     const stc_v4 zero = {0.0, 0.0, 0.0, 0.0};

@@ -92,38 +92,30 @@ STC_AVX2 void kin_avx2(const StC_ParameterType *p, const StC_InputType *const le
     if (l >= 0) {
         for (int i = 0; i < p->NumMeshPts; ++i) stc_v4_kin_level(p, &lev[l][i], &kin[i]);
     } else if (n == 2) {
-        const double w[3] = {(tau - times[1]) / (times[0] - times[1]),  /* lagrange() of stc_interp.c */
-                             (tau - times[0]) / (times[1] - times[0]), 0.0};
+        double w[3];
+        stc_lagrange(times, 2, tau, w);
         for (int i = 0; i < p->NumMeshPts; ++i) stc_v4_kin_interp2(p, &lev[0][i], &lev[1][i], w, &kin[i]);
     } else {
         stc_kin_interp(p, lev, times, n, tau, kin);
     }
 }
 
-/* stc_fast_step's RK4 with the three axes as the lanes of one AVX2 vector (stc_fast_avx2.h). */
+/* RK4 with the three axes as the lanes of one AVX2 vector (stc_fast_avx2.h), the scalars at t
+ * (k0, computed here unless given: l0 >= -1) and t + dt (k1, level l1) on the lanes too. */
 __attribute__((target("avx2"))) static int fast_rk4_avx2(const StC_ParameterType *p,
                                                         const StC_InputType *const lev[3],
                                                         const double *times, int nl, double t, double dt,
-                                                        stc_kin_cache *cache, double (*x)[6], double (*f0)[6])
+                                                        int need_k0, int l0, int l1, stc_kin *k0,
+                                                        stc_kin *k1, double (*x)[6], double (*f0)[6])
 {
-    stc_kin own[2][STC_MAX_POINTS], km[STC_MAX_POINTS];
-    stc_kin (*kin)[STC_MAX_POINTS] = cache ? cache->kin : own;  /* [cur]: at t, [!cur]: at t + dt */
-    const int cur = cache ? cache->cur : 0;
-    const int l0 = stc_level_index(times, nl, t), l1 = stc_level_index(times, nl, t + dt);
-    if (!(cache && cache->valid && l0 >= 0 && cache->tau == times[l0]))
-        kin_avx2(p, lev, times, nl, t, l0, kin[cur]);
-    kin_avx2(p, lev, times, nl, t + dt, l1, kin[!cur]);
+    stc_kin km[STC_MAX_POINTS];
+    if (need_k0) kin_avx2(p, lev, times, nl, t, l0, k0);
+    kin_avx2(p, lev, times, nl, t + dt, l1, k1);
     kin_avx2(p, lev, times, nl, t + 0.5 * dt, stc_level_index(times, nl, t + 0.5 * dt), km);
     stc_axes ax;
     stc_axes_of(p, &ax);
     int ok = 1;
-    for (int i = 0; i < p->NumMeshPts; ++i)
-        ok &= stc_axes_rk4(&ax, &kin[cur][i], &km[i], &kin[!cur][i], dt, x[i], f0[i]);
-    if (cache) {  /* the level at t + dt starts the next step */
-        cache->valid = l1 >= 0;
-        cache->tau = l1 >= 0 ? times[l1] : 0.0;
-        cache->cur = !cur;
-    }
+    for (int i = 0; i < p->NumMeshPts; ++i) ok &= stc_axes_rk4(&ax, &k0[i], &km[i], &k1[i], dt, x[i], f0[i]);
     return ok;
 }
 #endif
@@ -136,23 +128,28 @@ int stc_fast_step(const StC_ParameterType *p, const StC_InputType *const lev[3],
                   int nl, double t, double dt, int abm4, int push, const StC_OtherStateType *other,
                   stc_kin_cache *cache, double (*x)[6], double (*f0)[6])
 {
-#if STC_X86_DISPATCH
-    if (!abm4 && __builtin_cpu_supports("avx2")) return fast_rk4_avx2(p, lev, times, nl, t, dt, cache, x, f0);
-#endif
-    stc_kin own[2][STC_MAX_POINTS], km[STC_MAX_POINTS];
+    stc_kin own[2][STC_MAX_POINTS];
     stc_kin (*kin)[STC_MAX_POINTS] = cache ? cache->kin : own;  /* [cur]: at t, [!cur]: at t + dt */
     const int cur = cache ? cache->cur : 0;
     const int l0 = stc_level_index(times, nl, t), l1 = stc_level_index(times, nl, t + dt);
-    if (!(cache && cache->valid && l0 >= 0 && cache->tau == times[l0]))
-        kin_of(p, lev, times, nl, t, l0, kin[cur]);
-    kin_of(p, lev, times, nl, t + dt, l1, kin[!cur]);
+    const int need_k0 = !(cache && cache->valid && l0 >= 0 && cache->tau == times[l0]);
     int ok;
-    if (abm4) {
-        fast_abm4(p, kin[cur], kin[!cur], dt, other, push, x, f0);
-        ok = stc_all_finite(&x[0][0], 6 * p->NumMeshPts);
-    } else {
-        stc_kin_at(p, lev, times, nl, t + 0.5 * dt, km);
-        ok = fast_rk4(p, kin[cur], km, kin[!cur], dt, x, f0);
+#if STC_X86_DISPATCH
+    if (!abm4 && __builtin_cpu_supports("avx2"))
+        ok = fast_rk4_avx2(p, lev, times, nl, t, dt, need_k0, l0, l1, kin[cur], kin[!cur], x, f0);
+    else
+#endif
+    {
+        if (need_k0) kin_of(p, lev, times, nl, t, l0, kin[cur]);
+        kin_of(p, lev, times, nl, t + dt, l1, kin[!cur]);
+        if (abm4) {
+            fast_abm4(p, kin[cur], kin[!cur], dt, other, push, x, f0);
+            ok = stc_all_finite(&x[0][0], 6 * p->NumMeshPts);
+        } else {
+            stc_kin km[STC_MAX_POINTS];
+            stc_kin_at(p, lev, times, nl, t + 0.5 * dt, km);
+            ok = fast_rk4(p, kin[cur], km, kin[!cur], dt, x, f0);
+        }
     }
     if (cache) {  /* the level at t + dt starts the next step */
         cache->valid = l1 >= 0;
@@ -161,4 +158,3 @@ int stc_fast_step(const StC_ParameterType *p, const StC_InputType *const lev[3],
     }
     return ok;
 }
-

@@ -13,16 +13,6 @@ _Static_assert(sizeof(StC_InputType) == STC_INPUTTYPE_N_DOUBLES * sizeof(double)
 _Static_assert(sizeof(StC_NodeMotionType) == STC_NODEMOTIONTYPE_N_DOUBLES * sizeof(double),
                "StC_NodeMotionType is its registry's doubles, without padding");
 
-/* Lagrange weights of the n time levels at tau (n = 1, 2 or 3). */
-static inline void lagrange(const double *times, int n, double tau, double w[3])
-{
-    for (int k = 0; k < n; ++k) {
-        w[k] = 1.0;
-        for (int l = 0; l < n; ++l)
-            if (l != k) w[k] *= (tau - times[l]) / (times[k] - times[l]);
-    }
-}
-
 /* R(tau) = exp(sum_k w_k log(R_k R_0^T)) R_0: rotation-vector interpolation relative to level 0,
  * which stays exact at the levels and well away from the half-turn singularity. */
 static inline void interp_orientation(const double (*const Rk[3])[3], int n, const double w[3],
@@ -70,7 +60,7 @@ void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *const le
     const int t0 = (int)(offsetof(StC_InputType, T) / sizeof(double));
     const int t1 = t0 + STC_NODEMOTIONTYPE_N_DOUBLES;
     double w[3];
-    lagrange(times, n, tau, w);
+    stc_lagrange(times, n, tau, w);
     for (int i = 0; i < np; ++i) {
         const double *s0 = (const double *)&lev[0][i], *s1 = (const double *)&lev[1][i];
         const double *s2 = n == 3 ? (const double *)&lev[2][i] : s1;
@@ -102,25 +92,16 @@ static inline void kin_interp_point(const StC_ParameterType *restrict p, const S
                                     const double w[3], const int n, stc_kin *restrict kin)
 {
     const int two = p->NumNodes == 2;
-    double a[3], om[3], aT[3];
-    for (int c = 0; c < 3; ++c) {
-        a[c] = w[0] * u[0]->P.TranslationAcc[c] + w[1] * u[1]->P.TranslationAcc[c];
-        om[c] = w[0] * u[0]->P.RotationVel[c] + w[1] * u[1]->P.RotationVel[c];
-        aT[c] = two ? w[0] * u[0]->T.TranslationAcc[c] + w[1] * u[1]->T.TranslationAcc[c] : 0.0;
-        if (n == 3) {
-            a[c] += w[2] * u[2]->P.TranslationAcc[c];
-            om[c] += w[2] * u[2]->P.RotationVel[c];
-            if (two) aT[c] += w[2] * u[2]->T.TranslationAcc[c];
-        }
-    }
-    /* y: g - a_P, a_P - a_T (zero without node T, where bI = 0 leaves it unread) and omega_P, in
-     * level 0's frame */
+    double a[3], aT[3] = {0.0, 0.0, 0.0};
+#define BLEND(dst, field) blend(dst, u[0]->field, u[1]->field, u[2]->field, w, n, 0, 3)
+    BLEND(a, P.TranslationAcc);
+    if (two) BLEND(aT, T.TranslationAcc);
+    /* y: g - a_P, a_P - a_T (zero in level 0's frame without node T, where bI = 0 leaves it
+     * unread) and omega_P */
     double y[3][3], z[3][3];
-    for (int c = 0; c < 3; ++c) {
-        y[0][c] = p->Gravity[c] - a[c];
-        y[1][c] = two ? a[c] - aT[c] : 0.0;
-        y[2][c] = om[c];
-    }
+    stc_kin_vectors(p->Gravity, a, two ? aT : NULL, y[0], y[1]);
+    BLEND(y[2], P.RotationVel);
+#undef BLEND
     const double (*R0)[3] = u[0]->P.Orientation;
     for (int r = 0; r < 3; ++r) {
         if (r == 1 && !two) z[1][0] = z[1][1] = z[1][2] = 0.0;
@@ -135,7 +116,7 @@ static inline void kin_interp_point(const StC_ParameterType *restrict p, const S
                 rel[r][c] = Rk[r][0] * R0[c][0] + Rk[r][1] * R0[c][1] + Rk[r][2] * R0[c][2];
         if (n == 2 && (small = stc_dcm_logmap_small_parts((const double(*)[3])rel, v, &f))) break;
         double l[3];
-        if (!stc_dcm_logmap_small((const double(*)[3])rel, l)) stc_dcm_logmap((const double(*)[3])rel, l);
+        stc_dcm_logmap((const double(*)[3])rel, l);
         for (int c = 0; c < 3; ++c) lam[c] += w[k] * l[c];
     }
     double out[3][3];
@@ -165,7 +146,7 @@ void stc_kin_interp(const StC_ParameterType *p, const StC_InputType *const lev[3
                     int n, double tau, stc_kin *kin)
 {
     double w[3];
-    lagrange(times, n, tau, w);
+    stc_lagrange(times, n, tau, w);
     for (int i = 0; i < p->NumMeshPts; ++i) {
         const StC_InputType *u[3] = {&lev[0][i], &lev[1][i], n == 3 ? &lev[2][i] : &lev[1][i]};
         if (n == 2) kin_interp_point(p, u, w, 2, &kin[i]);

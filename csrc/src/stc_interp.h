@@ -4,6 +4,16 @@
 
 #include "stc_tmd_coef.h"
 
+/* Lagrange weights of the n time levels at tau (n = 1, 2 or 3). */
+static inline void stc_lagrange(const double *times, int n, double tau, double w[3])
+{
+    for (int k = 0; k < n; ++k) {
+        w[k] = 1.0;
+        for (int l = 0; l < n; ++l)
+            if (l != k) w[k] *= (tau - times[l]) / (times[k] - times[l]);
+    }
+}
+
 /* Inputs of every mesh point at tau from the first n levels (2 or 3) at distinct times, level k's
  * points at lev[k]; without node T its fields are neither read nor interpolated (they are zeroed). */
 void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *const lev[3],

@@ -10,11 +10,10 @@
  * acceleration enters only the constraint reactions of the loads (Eqs. 8, 13, 18), so the
  * derivative leaves alpha_P unset (with_alpha 0). */
 static inline void local_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
-                               const double *restrict x, StC_MiscVarType *restrict m, int with_alpha,
-                               const int passive)
+                               const double *restrict x, StC_MiscVarType *restrict m, int with_alpha)
 {
     stc_local_frame(p, u, m, with_alpha);
-    const int active = !passive && stc_is_active(p);
+    const int active = stc_is_active(p);
     for (int j = 0; j < 3; ++j) {
         const double q = x[2 * j], v = x[2 * j + 1];
         stc_gains(p, u, active, j, m);
@@ -24,9 +23,8 @@ static inline void local_terms(const StC_ParameterType *restrict p, const StC_In
             continue;
         }
         m->F_ext[j] = active ? u->CmdForce[j] : 0.0;
-        const int table = !passive && p->Use_F_TBL;
-        m->F_stop[j] = table ? 0.0 : stc_stop_force(p, j, q, v);
-        m->F_table[j] = table ? stc_table_force(p, j, q) : 0.0;
+        m->F_stop[j] = p->Use_F_TBL ? 0.0 : stc_stop_force(p, j, q, v);
+        m->F_table[j] = p->Use_F_TBL ? stc_table_force(p, j, q) : 0.0;
     }
 }
 
@@ -34,10 +32,10 @@ static inline void local_terms(const StC_ParameterType *restrict p, const StC_In
  * no store into m aliases the inputs, so they stay in registers. */
 static inline int point_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
                               const double *restrict x, StC_MiscVarType *restrict m,
-                              double *restrict qdd, int with_alpha, const int passive)
+                              double *restrict qdd, int with_alpha)
 {
-    local_terms(p, u, x, m, with_alpha, passive);
-    const int semi = !passive && p->StC_CMODE == STC_CMODE_SEMI;
+    local_terms(p, u, x, m, with_alpha);
+    const int semi = p->StC_CMODE == STC_CMODE_SEMI;
     if (semi) {
         /* StC_GroundHookDamp (stc_semi.c) replaces C_ctrl and C_Brake and adds the friction
          * force; its dxdt(1), dxdt(3), dxdt(5) are zero on locked axes, which get no friction. */
@@ -71,7 +69,7 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
  * right after would wait for the stores (a failed store-to-load forwarding). */
 static inline int output_point(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
                          const double *restrict x, const StC_MiscVarType *restrict m,
-                         const double *restrict qdd, StC_OutputType *restrict y, const int passive)
+                         const double *restrict qdd, StC_OutputType *restrict y)
 {
     for (int j = 0; j < 3; ++j) {
         y->MeasDisp[j] = x[2 * j];
@@ -96,7 +94,7 @@ static inline int output_point(const StC_ParameterType *restrict p, const StC_In
          * force replaces k q (OpenFAST adds both: the double count of stc-notes.md, not copied). */
         F[j] = m->K[j] * q + (m->C_ctrl[j] + m->C_Brake[j]) * v - m->F_stop[j] - m->F_ext[j]
                - react[j] + m->F_table[j];
-        if (!passive && p->StC_CMODE == STC_CMODE_SEMI) F[j] -= m->F_fr[j];  /* OpenFAST StC_CalcOutput: - F_fr */
+        if (p->StC_CMODE == STC_CMODE_SEMI) F[j] -= m->F_fr[j];  /* OpenFAST StC_CalcOutput: - F_fr */
         if (p->DOF[j] && p->B[j] > 0.0) {
             rel[j] = qdd[j] + rdd[j] - m->rddot_T[j];
             FT[j] = p->B[j] * rel[j];  /* Eq. 24 */
@@ -131,7 +129,7 @@ int stc_tmd_deriv(const StC_ParameterType *p, const StC_InputType *u, const doub
                   StC_MiscVarType *m, double dxdt[6])
 {
     double qdd[3];
-    const int status = point_terms(p, u, x, m, qdd, 0, 0);
+    const int status = point_terms(p, u, x, m, qdd, 0);
     for (int j = 0; j < 3; ++j) {
         dxdt[2 * j] = p->DOF[j] ? x[2 * j + 1] : 0.0;  /* Eq. 20, rows 1, 3, 5 */
         dxdt[2 * j + 1] = qdd[j];
@@ -158,16 +156,15 @@ static inline void passive_terms(const StC_ParameterType *restrict p, const StC_
                            : 0.0;
 }
 
-/* The loads, every one tested (output_point); a passive deck has its own terms and, in
- * output_point, no branches for control. */
+/* The loads, every one tested (output_point); a passive deck has its own terms. */
 int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                    StC_MiscVarType *m, StC_OutputType *y)
 {
     double qdd[3] = {0.0, 0.0, 0.0};
     if (stc_tmd_passive(p)) {
         passive_terms(p, u, x, m, qdd);
-        return output_point(p, u, x, m, qdd, y, 1);
+    } else {
+        point_terms(p, u, x, m, qdd, 1);  /* its result is tested with the loads */
     }
-    point_terms(p, u, x, m, qdd, 1, 0);  /* its result is tested with the loads */
-    return output_point(p, u, x, m, qdd, y, 0);
+    return output_point(p, u, x, m, qdd, y);
 }
