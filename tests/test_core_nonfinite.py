@@ -36,10 +36,11 @@ COMMANDS = [n for n, f in FIELDS.items() if f[0] is None]
 
 
 def read_inputs(deck):
-    """The inputs a deck's model reads: P always, T with an inerter, commands when controlled."""
+    """The inputs a deck's model reads: P always, T's acceleration with an inerter (the terminal's
+    acceleration is all the inerter reads of T: stc-notes.md), commands when controlled."""
     names = list(NODE_P)
     if deck == "tmdi":
-        names += NODE_T
+        names += ["acc_t"]
     if deck in ("active", "external"):
         names += COMMANDS
     return names
@@ -101,6 +102,33 @@ def test_inputs_a_model_never_reads_are_not_checked():
     u.acc_t = [[np.nan] * 3]
     u.cmd_force = [[np.nan] * 3]
     np.testing.assert_array_equal(model.deriv(x, u), model.deriv(x, clean))
+
+
+@pytest.mark.parametrize("name", [n for n in NODE_T if n != "acc_t"])
+def test_a_tmdi_reads_only_the_acceleration_of_node_t(name):
+    """T's position, orientation, velocities and rotational acceleration enter no equation of a
+    TMDI (its inerter force is b times the relative acceleration, Eq. 24, with T's acceleration
+    taken into P's frame), so NaN or Inf there leaves every entry point's result unchanged."""
+    model = st.Model(DECKS["tmdi"])
+    x = np.array([[0.1, 0.2, -0.1, 0.3, 0.0, 0.0]])
+    clean = st.Inputs(1)
+    clean.acc_p = [[0.3, -0.2, 0.1]]
+    clean.acc_t = [[0.1, 0.05, -0.02]]
+    clean.omega_p = [[0.01, -0.02, 0.03]]
+    for value in (np.nan, np.inf):
+        u = st.Inputs(1)
+        u.acc_p, u.acc_t, u.omega_p = clean.acc_p, clean.acc_t, clean.omega_p
+        arr = getattr(u, name).copy()
+        arr[...] = value
+        setattr(u, name, arr)
+        np.testing.assert_array_equal(model.deriv(x, u), model.deriv(x, clean))
+        got, want = model.output(x, u), model.output(x, clean)
+        for field in ("force_p", "force_t", "moment_p", "inerter_force"):
+            np.testing.assert_array_equal(getattr(got, field), getattr(want, field))
+        for method in ("rk4", "abm4"):  # a fresh model each: a step counter of its own
+            step = [st.Model(DECKS["tmdi"]).update_states(0.0, 0.01, x.copy(), [v, v], [0.0, 0.01],
+                                                          method=method) for v in (u, clean)]
+            np.testing.assert_array_equal(step[0], step[1])
 
 
 @pytest.mark.parametrize("deck", DECKS)

@@ -1,7 +1,8 @@
 """The passive mode-1 RK4 runs the three axes as the lanes of one AVX2 vector where the processor has
-AVX2, and a scalar kernel elsewhere (csrc/src/stc_tmd_coef.h).  Both do the same operations lane by
-lane, so a build without the AVX2 kernel (-DSTC_NO_SIMD_CLONES) must give the same states: the
-suite's other tests check only the kernel this machine runs."""
+AVX2, and a scalar kernel elsewhere (csrc/src/stc_tmd_coef.h); mode 1's loads are built for AVX2
+and for any x86-64 from one source (csrc/src/stc_tmd.c).  Both do the same operations, so a build
+without the AVX2 code (-DSTC_NO_SIMD_CLONES) must give the same states and loads: the suite's other
+tests check only the build this machine runs."""
 import glob
 import os
 import shutil
@@ -25,13 +26,15 @@ def run(tmp_path, *flags):
 
 
 @pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
-def test_the_vector_and_scalar_kernels_give_the_same_states(tmp_path):
+def test_the_vector_and_scalar_kernels_give_the_same_states_and_loads(tmp_path):
     vector, scalar = run(tmp_path), run(tmp_path, "-DSTC_NO_SIMD_CLONES")
-    assert len(vector) == len(scalar) == 5 * (81 * 6 + 6)
+    assert len(vector) == len(scalar) == 6 * (81 * (6 + 33) + 6)
     assert [name for name, _ in vector] == [name for name, _ in scalar]
     moved = [float(v) for name, v in vector if "state 4" in name and name.startswith("deck 0")]
     assert max(abs(v) for v in moved) > 0.5  # the z mass went past its stop: the stop terms ran
     spun = [float(v) for name, v in vector if "state 4" in name and name.startswith("deck 3")]
     assert max(abs(v) for v in spun) > 1e-4  # gravity swings round in the spinning blade frame
+    force_t = [float(v) for name, v in vector if name.startswith("deck 5") and "output 6" in name]
+    assert max(abs(v) for v in force_t) > 1.0  # the semi-active TMDI's inerter pulls on node T
     for (name, a), (_, b) in zip(vector, scalar):
         assert float(a) == float(b), name  # the same operations: the same numbers (but the sign of 0)

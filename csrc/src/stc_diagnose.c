@@ -4,6 +4,7 @@
  * StC_Simulate sample) and looks for the field only when that fails. */
 #include <stddef.h>
 
+#include "stc_bulk_check.h"
 #include "stc_diagnose.h"
 #include "stc_fields.h"
 
@@ -58,29 +59,11 @@ static int bad_point(char *msg, const char *who, const char *label, int index, d
                     what, name);
 }
 
-/* The parameter struct's reals are two runs of doubles, M .. Gravity and X0 .. rho_Y (the registry's
- * order), so the bulk test is two loops of constant length; the field search below is the
- * registry's table, so a field outside the runs would still be named (and the assertion says the
- * runs hold every real). */
-#define RUN_DOUBLES(first, last) \
-    ((offsetof(StC_ParameterType, last) + sizeof(((StC_ParameterType *)0)->last) - \
-      offsetof(StC_ParameterType, first)) / sizeof(double))
-enum { RUN1 = RUN_DOUBLES(M, Gravity), RUN2 = RUN_DOUBLES(X0, rho_Y) };
-#define SIZE(name, rows, cols) + (rows) * (cols)
-_Static_assert(RUN1 + RUN2 == 0 STC_PARAMETERTYPE_REALS(SIZE), "the parameters' reals are the two runs");
-#undef SIZE
-
-static inline uint64_t params_bits(const StC_ParameterType *p)
-{
-    uint64_t bits = stc_nonfinite_bits(p->M, RUN1) | stc_nonfinite_bits(p->X0, RUN2);
-    if (p->Use_F_TBL && p->F_TBL) bits |= stc_nonfinite_bits(p->F_TBL, 6 * p->NKInpSt);
-    return bits;
-}
-
 int stc_check_params(const StC_ParameterType *p, const char *who, char *msg)
 {
-    const uint64_t bits = params_bits(p);
-    if (!(bits >> 63)) return STC_OK;
+    stc_bits4 acc = {0, 0, 0, 0};
+    stc_params_acc(&acc, p);
+    if (!stc_bits_any(&acc)) return STC_OK;
     char name[64];
     for (int f = 0; f < COUNT(params); ++f) {
         const int k = first_bad(p, &params[f], params[f].rows);
@@ -99,51 +82,20 @@ int stc_check_params(const StC_ParameterType *p, const char *who, char *msg)
     return STC_OK;
 }
 
-/* The commands enter only under active control (stc_gains) and in DOF mode 7 (stc_force.c). */
-static int reads_commands(const StC_ParameterType *p)
-{
-    return p->StC_CMODE == STC_CMODE_ACTIVE_EXTERN || p->StC_CMODE == STC_CMODE_ACTIVE_DLL ||
-           p->StC_DOF_MODE == STC_DOF_MODE_FORCE_DLL;
-}
-
-/* The input struct is node P, node T, then the commands, all doubles (stc_interp.c asserts the
- * size), so each part is one run of doubles for the bulk test. */
-_Static_assert(offsetof(StC_InputType, T) == sizeof(StC_NodeMotionType) &&
-               offsetof(StC_InputType, CmdStiff) == 2 * sizeof(StC_NodeMotionType),
-               "StC_InputType is P, T, then the commands");
-enum { NODE_DOUBLES = STC_NODEMOTIONTYPE_N_DOUBLES,
-       COMMAND_DOUBLES = STC_INPUTTYPE_N_DOUBLES - 2 * STC_NODEMOTIONTYPE_N_DOUBLES };
-
-/* Node P alone, P and T, and the commands, each a run of constant length (a loop the compiler
- * unrolls and vectorises: this runs at every entry point and every StC_Simulate sample). */
-static inline uint64_t inputs_bits(const StC_ParameterType *p, const StC_InputType *u, int n)
-{
-    uint64_t bits = 0;
-    const int commands = reads_commands(p);
-    for (int i = 0; i < n; ++i) {
-        const double *v = (const double *)&u[i];
-        bits |= p->NumNodes == 2 ? stc_nonfinite_bits(v, 2 * NODE_DOUBLES) : stc_nonfinite_bits(v, NODE_DOUBLES);
-        if (commands) bits |= stc_nonfinite_bits(v + 2 * NODE_DOUBLES, COMMAND_DOUBLES);
-    }
-    return bits;
-}
-
 /* The bulk tests run at every call, so they are built twice, for any x86-64 and for AVX2 (four
  * numbers per operation, and no alignment needed for a memory operand), the loader choosing by
  * the processor (STC_SIMD_CLONES, stc_internal.h).  The results are the same bits either way. */
 STC_SIMD_CLONES static int inputs_finite(const StC_ParameterType *p, const StC_InputType *u)
 {
-    return !(inputs_bits(p, u, p->NumMeshPts) >> 63);
+    stc_bits4 acc = {0, 0, 0, 0};
+    stc_inputs_acc(&acc, p, u, p->NumMeshPts);
+    return !stc_bits_any(&acc);
 }
 
 STC_SIMD_CLONES static int all_finite_call(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
                                            const StC_ContinuousStateType *x)
 {
-    const int np = p->NumMeshPts;
-    uint64_t bits = params_bits(p) | inputs_bits(p, u, n_levels * np);
-    if (np == 1) bits |= stc_nonfinite_bits((const double *)x, STC_CONTINUOUSSTATETYPE_N_DOUBLES);
-    else bits |= stc_nonfinite_bits((const double *)x, np * STC_CONTINUOUSSTATETYPE_N_DOUBLES);
-    return !(bits >> 63);
+    return stc_all_finite_inline(p, u, n_levels, x);
 }
 
 /* (A clone of static linkage: the resolver of an external one would be exported.) */
@@ -156,8 +108,10 @@ int stc_all_finite_call(const StC_ParameterType *p, const StC_InputType *u, int 
 int stc_reads_input(const StC_ParameterType *p, size_t offset)
 {
     if (offset < offsetof(StC_InputType, T)) return 1;
-    if (offset < offsetof(StC_InputType, CmdStiff)) return p->NumNodes == 2;
-    return reads_commands(p);
+    if (offset < offsetof(StC_InputType, CmdStiff))
+        return p->NumNodes == 2 && offset >= offsetof(StC_InputType, T.TranslationAcc) &&
+               offset < offsetof(StC_InputType, T.TranslationAcc) + sizeof(double[3]);
+    return stc_reads_commands(p);
 }
 
 int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const char *who,
@@ -169,12 +123,13 @@ int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const c
     static const char *const node_names[] = {STC_INPUTTYPE_STRUCTS(NODE_NAME)};
     for (int i = 0; i < p->NumMeshPts; ++i) {
         const StC_NodeMotionType *nodes[] = {STC_INPUTTYPE_STRUCTS(NODE)};
-        /* nodes in registry order, P then T */
+        /* nodes in registry order, P then T (of which only the acceleration is read) */
         for (int nd = 0; nd < p->NumNodes; ++nd)
             for (int f = 0; f < COUNT(node_fields); ++f)
-                if (first_bad(nodes[nd], &node_fields[f], node_fields[f].rows) >= 0)
+                if ((nd == 0 || node_fields[f].offset == offsetof(StC_NodeMotionType, TranslationAcc)) &&
+                    first_bad(nodes[nd], &node_fields[f], node_fields[f].rows) >= 0)
                     return bad_point(msg, who, label, index, t, i, node_names[nd], node_fields[f].name);
-        if (reads_commands(p))
+        if (stc_reads_commands(p))
             for (int f = 0; f < COUNT(commands); ++f)
                 if (first_bad(&u[i], &commands[f], commands[f].rows) >= 0)
                     return bad_point(msg, who, label, index, t, i, "", commands[f].name);

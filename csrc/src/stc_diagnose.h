@@ -23,7 +23,7 @@ int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const c
                      const char *label, int index, double t, char *msg);
 
 /* 1 when stc_check_inputs tests the input field at this byte offset of StC_InputType (node P,
- * node T with an inerter, the commands when the mode reads them). */
+ * node T's acceleration with an inerter, the commands when the mode reads them). */
 int stc_reads_input(const StC_ParameterType *p, size_t offset);
 
 /* All six states of every point, used or not (a locked axis' state is still an output): "state

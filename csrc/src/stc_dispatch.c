@@ -126,6 +126,14 @@ int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
     static const char who[] = "StC_CalcOutput";
     int status = check_args(t, p, u, x, m, y, who, msg);
     if (status != STC_OK) return status;
+    if (p->NumMeshPts == 1 && p->StC_DOF_MODE == STC_DOF_MODE_INDEPT) {  /* the common case: one call */
+        status = stc_tmd_calc_output(p, u, x, m, y);
+        if (status == STC_SEVERE) return overflow(who, t, 0, msg);
+        if (status == STC_OK) {
+            stc_clear(msg);
+            return STC_OK;
+        }
+    }
     if (!stc_all_finite_call(p, u, 1, x)) {  /* name the field */
         status = stc_check_params(p, who, msg);
         if (status == STC_OK) status = stc_check_inputs(p, u, who, NULL, -1, t, msg);

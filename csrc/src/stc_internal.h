@@ -17,7 +17,9 @@
 
 /* Functions built for any x86-64 and again for AVX2, the dynamic loader picking one by the
  * processor (GCC and Clang on ELF systems; elsewhere, or with -DSTC_NO_SIMD_CLONES, one build).
- * For loops of integer or exact operations only: the results are the same bits either way. */
+ * For code that gives the same bits either way: integer or exact operations, or floating point
+ * without contraction (C11 mode fuses no multiply-add, and the AVX2 build has no FMA); the mode-1
+ * loads are such (tests/test_kernel_paths.py compares both builds). */
 #if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(STC_NO_SIMD_CLONES)
 #define STC_SIMD_CLONES __attribute__((target_clones("default", "avx2")))
 #define STC_X86_DISPATCH 1  /* kernels built for AVX2 beside the plain ones, chosen at run time */
@@ -63,36 +65,71 @@ static inline int stc_finite_sum(const double *v, int n)
     return isfinite(s);
 }
 
-/* Bit 63 of the result is set when one of n numbers is NaN or Inf.  On the bits: a double is not
- * finite exactly when its magnitude bits are at least those of Inf (0x7ff0...), and adding
+/* Four lanes of bits (two SSE2 or one AVX2 register). */
+typedef uint64_t stc_bits4 __attribute__((vector_size(32)));
+
+/* Sets bit 63 of some lane of *acc when one of n numbers is NaN or Inf.  On the bits: a double is
+ * not finite exactly when its magnitude bits are at least those of Inf (0x7ff0...), and adding
  * 0x0010... to them then carries into the sign bit.  An OR of those sums has no chain of
- * comparisons or additions to wait for, and ORs of several arrays make one test (the checks of
- * stc_diagnose.c run at every public entry point and every StC_Simulate sample). */
-static inline uint64_t stc_nonfinite_bits(const double *v, int n)
+ * comparisons or additions to wait for, and one accumulator serves several arrays, reduced once
+ * (stc_bits_any; the checks of stc_diagnose.c run at every public entry point and every
+ * StC_Simulate sample).  Four numbers at a time, the last four overlapping the ones before when n
+ * is not a multiple of 4; with n a constant at the call, the loop unrolls completely. */
+static inline void stc_nonfinite_acc(stc_bits4 *restrict acc_, const double *restrict v, int n)
 {
-    /* four numbers at a time (two SSE2 or one AVX2 operation each); with n a constant at the call,
-     * the loops unroll completely */
-    typedef uint64_t u64x4 __attribute__((vector_size(32)));
-    const u64x4 mag = {UINT64_C(0x7fffffffffffffff), UINT64_C(0x7fffffffffffffff),
-                       UINT64_C(0x7fffffffffffffff), UINT64_C(0x7fffffffffffffff)};
-    const u64x4 inf = {UINT64_C(0x0010000000000000), UINT64_C(0x0010000000000000),
-                       UINT64_C(0x0010000000000000), UINT64_C(0x0010000000000000)};
-    u64x4 acc = {0, 0, 0, 0};
+    stc_bits4 acc = *acc_;
+    const stc_bits4 mag = {UINT64_C(0x7fffffffffffffff), UINT64_C(0x7fffffffffffffff),
+                           UINT64_C(0x7fffffffffffffff), UINT64_C(0x7fffffffffffffff)};
+    const stc_bits4 inf = {UINT64_C(0x0010000000000000), UINT64_C(0x0010000000000000),
+                           UINT64_C(0x0010000000000000), UINT64_C(0x0010000000000000)};
+    stc_bits4 b;
+    if (n < 4) {  /* no whole vector: one by one into the first lane */
+        for (int k = 0; k < n; ++k) {
+            uint64_t w;
+            memcpy(&w, &v[k], sizeof w);
+            acc[0] |= (w & UINT64_C(0x7fffffffffffffff)) + UINT64_C(0x0010000000000000);
+        }
+        *acc_ = acc;
+        return;
+    }
     int k = 0;
     for (; k + 4 <= n; k += 4) {
-        u64x4 b;
         memcpy(&b, &v[k], sizeof b);
         acc |= (b & mag) + inf;
     }
-    uint64_t lanes[4], carry;
-    memcpy(lanes, &acc, sizeof lanes);
-    carry = lanes[0] | lanes[1] | lanes[2] | lanes[3];
-    for (; k < n; ++k) {
-        uint64_t b;
-        memcpy(&b, &v[k], sizeof b);
-        carry |= (b & UINT64_C(0x7fffffffffffffff)) + UINT64_C(0x0010000000000000);
+    if (k < n) {
+        memcpy(&b, &v[n - 4], sizeof b);
+        acc |= (b & mag) + inf;
     }
-    return carry;
+    *acc_ = acc;
+}
+
+/* stc_nonfinite_acc of the last three of four numbers v[0..4) (v[0] is read, not tested): one
+ * vector operation instead of three scalar ones, where the number before the three is in the
+ * same object. */
+static inline void stc_nonfinite_acc_last3(stc_bits4 *restrict acc, const double *restrict v)
+{
+    const stc_bits4 mag = {0, UINT64_C(0x7fffffffffffffff), UINT64_C(0x7fffffffffffffff),
+                           UINT64_C(0x7fffffffffffffff)};
+    const stc_bits4 inf = {UINT64_C(0x0010000000000000), UINT64_C(0x0010000000000000),
+                           UINT64_C(0x0010000000000000), UINT64_C(0x0010000000000000)};
+    stc_bits4 b;
+    memcpy(&b, v, sizeof b);
+    *acc |= (b & mag) + inf;  /* lane 0: 0 + 0x0010..., which sets no sign bit */
+}
+
+/* 1 when some number tested into acc was not finite (bit 63 of the OR of the lanes). */
+static inline int stc_bits_any(const stc_bits4 *acc)
+{
+    return (int)(((*acc)[0] | (*acc)[1] | (*acc)[2] | (*acc)[3]) >> 63);
+}
+
+/* Bit 63 set when one of n numbers is NaN or Inf (stc_nonfinite_acc). */
+static inline uint64_t stc_nonfinite_bits(const double *v, int n)
+{
+    stc_bits4 acc = {0, 0, 0, 0};
+    stc_nonfinite_acc(&acc, v, n);
+    return acc[0] | acc[1] | acc[2] | acc[3];
 }
 
 /* 1 when every one of n numbers is finite. */

@@ -52,13 +52,15 @@ static inline void blend(double *dst, const double *s0, const double *s1, const 
 }
 
 /* Inputs of every mesh point at tau from the first `n` levels (2 or 3); the numeric fields as flat
- * arrays.  Without node T its fields are neither read nor interpolated (they are zeroed). */
+ * arrays.  Of node T only the acceleration is read (the inerter's terminal), so only it is
+ * interpolated, with an inerter; the rest of T is zeroed. */
 void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *const lev[3],
                        const double *times, int n, double tau, StC_InputType *out)
 {
     const int np = p->NumMeshPts;
     const int t0 = (int)(offsetof(StC_InputType, T) / sizeof(double));
     const int t1 = t0 + STC_NODEMOTIONTYPE_N_DOUBLES;
+    const int ta = (int)(offsetof(StC_InputType, T.TranslationAcc) / sizeof(double));
     double w[3];
     stc_lagrange(times, n, tau, w);
     for (int i = 0; i < np; ++i) {
@@ -66,16 +68,12 @@ void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *const le
         const double *s2 = n == 3 ? (const double *)&lev[2][i] : s1;
         double *dst = (double *)&out[i];
         blend(dst, s0, s1, s2, w, n, 0, t0);
-        if (p->NumNodes == 2) blend(dst, s0, s1, s2, w, n, t0, t1);
-        else memset(&out[i].T, 0, sizeof out[i].T);
+        memset(&out[i].T, 0, sizeof out[i].T);
+        if (p->NumNodes == 2) blend(dst, s0, s1, s2, w, n, ta, ta + 3);
         blend(dst, s0, s1, s2, w, n, t1, STC_INPUTTYPE_N_DOUBLES);
-        const double (*RP[3])[3], (*RT[3])[3];
-        for (int k = 0; k < n; ++k) {
-            RP[k] = (const double(*)[3])lev[k][i].P.Orientation;
-            RT[k] = (const double(*)[3])lev[k][i].T.Orientation;
-        }
+        const double (*RP[3])[3];
+        for (int k = 0; k < n; ++k) RP[k] = (const double(*)[3])lev[k][i].P.Orientation;
         interp_orientation(RP, n, w, out[i].P.Orientation);
-        if (p->NumNodes == 2) interp_orientation(RT, n, w, out[i].T.Orientation);
     }
 }
 

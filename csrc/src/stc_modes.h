@@ -18,6 +18,13 @@ int stc_tmd_deriv(const StC_ParameterType *p, const StC_InputType *u, const doub
 int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                    StC_MiscVarType *m, StC_OutputType *y);
 
+/* StC_CalcOutput of one mesh point in mode 1 after its argument checks: STC_NOT_FINITE (nothing
+ * computed) when a parameter, an input it reads or a state is not finite, for the caller to name
+ * the field; else stc_tmd_output's status. */
+enum { STC_NOT_FINITE = -1 };
+int stc_tmd_calc_output(const StC_ParameterType *p, const StC_InputType *u, const StC_ContinuousStateType *x,
+                        StC_MiscVarType *m, StC_OutputType *y);
+
 /* DOF modes 2 and 3, omni-directional XY and XYZ (stc_omni.c). */
 int stc_omni_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                    StC_MiscVarType *m, double dxdt[6]);

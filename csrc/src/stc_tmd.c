@@ -2,6 +2,7 @@
  * at P (Eq. 23) and T (Eq. 24), per mesh point, with the errata of stc-notes.md (Eq. 13's Coriolis
  * sign; node T's acceleration taken into the local frame with P's direction cosine matrix).
  * With b = 0 these are OpenFAST's TMD equations of StrucCtrl.f90 term by term. */
+#include "stc_bulk_check.h"
 #include "stc_modes.h"
 #include "stc_semi.h"
 #include "stc_tmd_coef.h"
@@ -68,8 +69,8 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
  * every finite v, NaN otherwise): the outputs are stored one by one, and a wide load of them
  * right after would wait for the stores (a failed store-to-load forwarding). */
 static inline int output_point(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
-                         const double *restrict x, const StC_MiscVarType *restrict m,
-                         const double *restrict qdd, StC_OutputType *restrict y)
+                               const double *restrict x, const StC_MiscVarType *restrict m,
+                               const double *restrict qdd, StC_OutputType *restrict y)
 {
     for (int j = 0; j < 3; ++j) {
         y->MeasDisp[j] = x[2 * j];
@@ -110,9 +111,11 @@ static inline int output_point(const StC_ParameterType *restrict p, const StC_In
     stc_matTvec(R, F, FG);  /* the loads in global coordinates */
     stc_matTvec(R, M, MG);
     stc_matTvec(R, FT, FTG);  /* Eq. 24: rotated back with P's DCM; M_T = 0 */
-    double zero = 0.0;
-    for (int j = 0; j < 3; ++j)
-        zero += 0.0 * F[j] + 0.0 * M[j] + 0.0 * FT[j] + 0.0 * rel[j] + 0.0 * FG[j] + 0.0 * MG[j] + 0.0 * FTG[j];
+    /* The global loads are finite only when the local ones are (R^T v is Inf or NaN for every
+     * non-finite v, whatever R), and FT = b rel with b > 0: nine numbers test every output.  Summed
+     * as a tree, so the test waits for few dependent additions. */
+    const double zero = ((0.0 * FG[0] + 0.0 * FG[1]) + (0.0 * FG[2] + 0.0 * MG[0])) +
+                        ((0.0 * MG[1] + 0.0 * MG[2]) + (0.0 * FTG[0] + 0.0 * FTG[1])) + 0.0 * FTG[2];
     memcpy(y->ForceP, FG, sizeof FG);
     memcpy(y->MomentP, MG, sizeof MG);
     memcpy(y->ForcePLocal, F, sizeof F);
@@ -138,27 +141,33 @@ int stc_tmd_deriv(const StC_ParameterType *p, const StC_InputType *u, const doub
 }
 
 /* point_terms of a passive deck (stc_tmd_passive), straight-line: the deck's K and C, and no brake,
- * actuator, spring table or friction, so the forces on a mass are its stops alone. */
+ * actuator, spring table or friction, so the forces on a mass are its stops alone; qdd (zeroed by
+ * the caller) only on the axes with an inerter. */
 static inline void passive_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
                                  const double *restrict x, StC_MiscVarType *restrict m, double *restrict qdd)
 {
     stc_local_frame(p, u, m, 1);
-    for (int j = 0; j < 3; ++j) {
-        m->K[j] = p->K[j];
-        m->C_ctrl[j] = p->C[j];
-        m->C_Brake[j] = m->F_fr[j] = m->F_k[j] = m->F_ext[j] = m->F_table[j] = 0.0;
-        m->F_stop[j] = p->DOF[j] ? stc_stop_force(p, j, x[2 * j], x[2 * j + 1]) : 0.0;
-    }
+    /* whole fields, so that neighbouring ones go out in wide stores */
+    memcpy(m->K, p->K, sizeof m->K);
+    memcpy(m->C_ctrl, p->C, sizeof m->C_ctrl);
+    memset(m->F_table, 0, sizeof m->F_table);
+    memset(m->F_ext, 0, sizeof m->F_ext);
+    memset(m->C_Brake, 0, sizeof m->C_Brake);
+    memset(m->F_fr, 0, sizeof m->F_fr);
+    memset(m->F_k, 0, sizeof m->F_k);
+    for (int j = 0; j < 3; ++j) m->F_stop[j] = p->DOF[j] ? stc_stop_force(p, j, x[2 * j], x[2 * j + 1]) : 0.0;
+    if (p->NumNodes != 2) return;  /* the loads read qdd only for the inerter (Eq. 24) */
     stc_coef c;
-    stc_tmd_coef(p, p->K, p->C, m->omega_P, m->rddot_P, m->rddot_T, m->a_G, &c);
-    for (int j = 0; j < 3; ++j)  /* Eqs. 7, 12, 17 */
-        qdd[j] = p->DOF[j] ? (c.A[j] * x[2 * j] + c.D[j] * x[2 * j + 1] + c.B[j] + m->F_stop[j]) * p->InvMeff[j]
-                           : 0.0;
+    for (int j = 0; j < 3; ++j) {  /* Eqs. 7, 12, 17 */
+        if (!(p->DOF[j] && p->B[j] > 0.0)) continue;
+        stc_tmd_coef_axis(p, j, p->K, p->C, m->omega_P, m->rddot_P, m->rddot_T, m->a_G, &c);
+        qdd[j] = (c.A[j] * x[2 * j] + c.D[j] * x[2 * j + 1] + c.B[j] + m->F_stop[j]) * p->InvMeff[j];
+    }
 }
 
 /* The loads, every one tested (output_point); a passive deck has its own terms. */
-int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
-                   StC_MiscVarType *m, StC_OutputType *y)
+static inline int tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                             StC_MiscVarType *m, StC_OutputType *y)
 {
     double qdd[3] = {0.0, 0.0, 0.0};
     if (stc_tmd_passive(p)) {
@@ -167,4 +176,37 @@ int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const dou
         point_terms(p, u, x, m, qdd, 1);  /* its result is tested with the loads */
     }
     return output_point(p, u, x, m, qdd, y);
+}
+
+/* Built for any x86-64 and for AVX2 (three-operand instructions: no register copies), the loader
+ * choosing by the processor (STC_SIMD_CLONES); flatten: every helper inlined into each build.
+ * Static, with plain wrappers: the resolver of an external clone would be exported. */
+STC_SIMD_CLONES __attribute__((flatten)) static int tmd_output_built(const StC_ParameterType *p,
+                                                                    const StC_InputType *u, const double x[6],
+                                                                    StC_MiscVarType *m, StC_OutputType *y)
+{
+    return tmd_output(p, u, x, m, y);
+}
+
+int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                   StC_MiscVarType *m, StC_OutputType *y)
+{
+    return tmd_output_built(p, u, x, m, y);
+}
+
+/* StC_CalcOutput's work for one mesh point: the bulk test and the loads in one function of each
+ * build, with no call between them. */
+STC_SIMD_CLONES __attribute__((flatten)) static int tmd_calc_output(const StC_ParameterType *p,
+                                                                   const StC_InputType *u,
+                                                                   const StC_ContinuousStateType *x,
+                                                                   StC_MiscVarType *m, StC_OutputType *y)
+{
+    if (!stc_all_finite_inline(p, u, 1, x)) return STC_NOT_FINITE;
+    return tmd_output(p, u, x->StC_x, m, y);
+}
+
+int stc_tmd_calc_output(const StC_ParameterType *p, const StC_InputType *u, const StC_ContinuousStateType *x,
+                        StC_MiscVarType *m, StC_OutputType *y)
+{
+    return tmd_calc_output(p, u, x, m, y);
 }

@@ -151,17 +151,23 @@ typedef struct {
     double A[3], D[3], B[3];
 } stc_coef;
 
+/* Axis j's A, D, B. */
+static inline void stc_tmd_coef_axis(const StC_ParameterType *restrict p, int j, const double K[3],
+                                     const double Cd[3], const double w[3], const double rdd[3],
+                                     const double rddT[3], const double aG[3], stc_coef *restrict c)
+{
+    const double mj = p->M[j], bj = p->B[j];
+    c->A[j] = mj * stc_centripetal(w, j) - K[j];
+    c->D[j] = -Cd[j];
+    c->B[j] = -mj * rdd[j] - bj * (rdd[j] - rddT[j]) + mj * aG[j];
+    if (j == 2) c->B[2] += p->Z_PreLd;  /* Eq. 17: the Z pre-load */
+}
+
 static inline void stc_tmd_coef(const StC_ParameterType *restrict p, const double K[3],
                                 const double Cd[3], const double w[3], const double rdd[3],
                                 const double rddT[3], const double aG[3], stc_coef *restrict c)
 {
-    for (int j = 0; j < 3; ++j) {
-        const double mj = p->M[j], bj = p->B[j];
-        c->A[j] = mj * stc_centripetal(w, j) - K[j];
-        c->D[j] = -Cd[j];
-        c->B[j] = -mj * rdd[j] - bj * (rdd[j] - rddT[j]) + mj * aG[j];
-    }
-    c->B[2] += p->Z_PreLd;  /* Eq. 17: the Z pre-load */
+    for (int j = 0; j < 3; ++j) stc_tmd_coef_axis(p, j, K, Cd, w, rdd, rddT, aG, c);
 }
 
 #endif

@@ -1,11 +1,13 @@
 /* The passive mode-1 RK4 has two kernels, the three axes as AVX2 vector lanes where the processor
- * has AVX2 and the scalar one elsewhere (stc_tmd_coef.h).  This program runs a few decks through
- * StC_Simulate (and StC_UpdateStates) and prints every kept state; tests/test_kernel_paths.py
- * builds it as is and with -DSTC_NO_SIMD_CLONES (the scalar kernel only) and compares. */
+ * has AVX2 and the scalar one elsewhere (stc_tmd_coef.h), and mode 1's loads are built for AVX2
+ * and for any x86-64 (stc_tmd.c).  This program runs a few decks through StC_Simulate and prints
+ * every kept state and load; tests/test_kernel_paths.py builds it as is and with
+ * -DSTC_NO_SIMD_CLONES (the scalar builds only) and compares. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "stc_fields.h"
 #include "stc_tmdi.h"
 
 #define N 4001
@@ -66,9 +68,17 @@ int main(void)
     us.dt = 0.05;
     us.orient_p = spin;
     us.omega_p = omega_spin;
-    for (int which = 0; which < 5; ++which) {  /* deck 4: deck 0 with quadratic interpolation */
+    /* deck 4: deck 0 with quadratic interpolation; deck 5: deck 1 with semi-active damping (the
+     * general path) */
+    for (int which = 0; which < 6; ++which) {
         StC_InputFile in;
-        deck(which == 3 ? 1 : which == 4 ? 0 : which, &in);
+        deck(which == 3 || which == 5 ? 1 : which == 4 ? 0 : which, &in);
+        if (which == 5) {
+            in.StC_CMODE = STC_CMODE_SEMI;
+            in.StC_SA_MODE = 1;
+            in.StC_X_C_HIGH = in.StC_Y_C_HIGH = 80e3;
+            in.StC_X_C_LOW = in.StC_Y_C_LOW = 10e3;
+        }
         if (which == 3) {  /* the blade TMDI (Sec. 3): z only */
             in.StC_X_DOF = in.StC_Y_DOF = 0;
             in.StC_Z_DOF = 1;
@@ -82,17 +92,22 @@ int main(void)
         for (int i = 0; i < 3; ++i) init.InitRefOrient[0][i][i] = 1.0;
         StC_ParameterType p;
         StC_ContinuousStateType x[1], x_out[N / EVERY + 1], x_last[1];
+        static StC_OutputType y_out[N / EVERY + 1];
         StC_OtherStateType other[1];
         StC_InitOutputType io;
         StC_MiscVarType m[1];
         char msg[STC_MSG_LEN];
         if (StC_Init(&in, &init, &p, x, other, &io, msg) >= STC_SEVERE) return printf("init: %s\n", msg), 1;
         memset(other, 0, sizeof other);
-        if (StC_Simulate(&p, which == 3 ? &us : &u, NULL, STC_METHOD_RK4, which == 4 ? 2 : 1, 1, EVERY, NULL, x_out, NULL, x_last, other, m, msg)
+        if (StC_Simulate(&p, which == 3 ? &us : &u, NULL, STC_METHOD_RK4, which == 4 ? 2 : 1, 1, EVERY, NULL, x_out, y_out, x_last, other, m, msg)
             >= STC_SEVERE)
             return printf("simulate: %s\n", msg), 1;
-        for (int r = 0; r <= (N - 1) / EVERY; ++r)
+        for (int r = 0; r <= (N - 1) / EVERY; ++r) {
             for (int e = 0; e < 6; ++e) printf("deck %d record %d state %d %.17g\n", which, r, e, x_out[r].StC_x[e]);
+            const double *y = (const double *)&y_out[r];
+            for (int e = 0; e < STC_OUTPUTTYPE_N_DOUBLES; ++e)
+                printf("deck %d record %d output %d %.17g\n", which, r, e, y[e]);
+        }
         for (int e = 0; e < 6; ++e) printf("deck %d history %d %.17g\n", which, e, other[0].xdot_hist[0][e]);
     }
     return 0;
