@@ -142,7 +142,7 @@ int stc_tmd_deriv(const StC_ParameterType *p, const StC_InputType *u, const doub
 
 /* point_terms of a passive deck (stc_tmd_passive), straight-line: the deck's K and C, and no brake,
  * actuator, spring table or friction, so the forces on a mass are its stops alone; qdd (zeroed by
- * the caller) only on the axes with an inerter. */
+ * the caller) only with an inerter. */
 static inline void passive_terms(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
                                  const double *restrict x, StC_MiscVarType *restrict m, double *restrict qdd)
 {
@@ -159,7 +159,7 @@ static inline void passive_terms(const StC_ParameterType *restrict p, const StC_
     if (p->NumNodes != 2) return;  /* the loads read qdd only for the inerter (Eq. 24) */
     stc_coef c;
     for (int j = 0; j < 3; ++j) {  /* Eqs. 7, 12, 17 */
-        if (!(p->DOF[j] && p->B[j] > 0.0)) continue;
+        if (!p->DOF[j]) continue;
         stc_tmd_coef_axis(p, j, p->K, p->C, m->omega_P, m->rddot_P, m->rddot_T, m->a_G, &c);
         qdd[j] = (c.A[j] * x[2 * j] + c.D[j] * x[2 * j + 1] + c.B[j] + m->F_stop[j]) * p->InvMeff[j];
     }
