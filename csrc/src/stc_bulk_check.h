@@ -22,11 +22,17 @@ _Static_assert(STC_PARAM_RUN1 + STC_PARAM_RUN2 == 0 STC_PARAMETERTYPE_REALS(STC_
                "the parameters' reals are the two runs");
 #undef STC_SIZE
 
-static inline void stc_params_acc(stc_bits4 *acc, const StC_ParameterType *p)
+/* table: p->Use_F_TBL, or 0 where the caller knows it is off (a constant then). */
+static inline void stc_params_acc_of(stc_bits4 *acc, const StC_ParameterType *p, int table)
 {
     stc_nonfinite_acc(acc, p->M, STC_PARAM_RUN1);
     stc_nonfinite_acc(acc, p->X0, STC_PARAM_RUN2);
-    if (p->Use_F_TBL && p->F_TBL) stc_nonfinite_acc(acc, p->F_TBL, 6 * p->NKInpSt);
+    if (table && p->F_TBL) stc_nonfinite_acc(acc, p->F_TBL, 6 * p->NKInpSt);
+}
+
+static inline void stc_params_acc(stc_bits4 *acc, const StC_ParameterType *p)
+{
+    stc_params_acc_of(acc, p, p->Use_F_TBL);
 }
 
 /* The commands enter only under active control (stc_gains) and in DOF mode 7 (stc_force.c). */
@@ -49,16 +55,33 @@ enum { STC_T_ACC = offsetof(StC_InputType, T.TranslationAcc) / sizeof(double),
 
 /* Node P alone, P and T, and the commands, each a run of constant length (a loop the compiler
  * unrolls and vectorises: this runs at every entry point and every StC_Simulate sample). */
-static inline void stc_inputs_acc(stc_bits4 *acc, const StC_ParameterType *p, const StC_InputType *u,
-                                  int n)
+static inline void stc_inputs_acc_of(stc_bits4 *acc, const StC_ParameterType *p, const StC_InputType *u,
+                                     int n, int commands)
 {
-    const int commands = stc_reads_commands(p);
     for (int i = 0; i < n; ++i) {
         const double *v = (const double *)&u[i];
         stc_nonfinite_acc(acc, v, STC_NODE_DOUBLES);
         if (p->NumNodes == 2) stc_nonfinite_acc_last3(acc, v + STC_T_ACC - 1);  /* after T RotationVel */
         if (commands) stc_nonfinite_acc(acc, v + 2 * STC_NODE_DOUBLES, STC_COMMAND_DOUBLES);
     }
+}
+
+static inline void stc_inputs_acc(stc_bits4 *acc, const StC_ParameterType *p, const StC_InputType *u,
+                                  int n)
+{
+    stc_inputs_acc_of(acc, p, u, n, stc_reads_commands(p));
+}
+
+/* The bulk test of one input level and one mesh point of a passive deck (no commands, no table:
+ * stc_tmd_passive), its branches known. */
+static inline int stc_passive_point_finite(const StC_ParameterType *p, const StC_InputType *u,
+                                           const StC_ContinuousStateType *x)
+{
+    stc_bits4 acc = {0, 0, 0, 0};
+    stc_params_acc_of(&acc, p, 0);
+    stc_inputs_acc_of(&acc, p, u, 1, 0);
+    stc_nonfinite_acc(&acc, (const double *)x, STC_CONTINUOUSSTATETYPE_N_DOUBLES);
+    return !stc_bits_any(&acc);
 }
 
 /* 1 when the parameters, n_levels levels of inputs (of the mesh points each) and the states are

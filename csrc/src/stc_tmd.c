@@ -201,7 +201,8 @@ STC_SIMD_CLONES __attribute__((flatten)) static int tmd_calc_output(const StC_Pa
                                                                    const StC_ContinuousStateType *x,
                                                                    StC_MiscVarType *m, StC_OutputType *y)
 {
-    if (!stc_all_finite_inline(p, u, 1, x)) return STC_NOT_FINITE;
+    if (stc_tmd_passive(p) ? !stc_passive_point_finite(p, u, x) : !stc_all_finite_inline(p, u, 1, x))
+        return STC_NOT_FINITE;
     return tmd_output(p, u, x->StC_x, m, y);
 }
 
