@@ -28,7 +28,7 @@ def run(tmp_path, *flags):
 @pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
 def test_the_vector_and_scalar_kernels_give_the_same_states_and_loads(tmp_path):
     vector, scalar = run(tmp_path), run(tmp_path, "-DSTC_NO_SIMD_CLONES")
-    assert len(vector) == len(scalar) == 6 * (81 * (6 + 33) + 6)
+    assert len(vector) == len(scalar) == 6 * (81 * (6 + 33) + 6 + 9 * 33)
     assert [name for name, _ in vector] == [name for name, _ in scalar]
     moved = [float(v) for name, v in vector if "state 4" in name and name.startswith("deck 0")]
     assert max(abs(v) for v in moved) > 0.5  # the z mass went past its stop: the stop terms ran
@@ -38,3 +38,10 @@ def test_the_vector_and_scalar_kernels_give_the_same_states_and_loads(tmp_path):
     assert max(abs(v) for v in force_t) > 1.0  # the semi-active TMDI's inerter pulls on node T
     for (name, a), (_, b) in zip(vector, scalar):
         assert float(a) == float(b), name  # the same operations: the same numbers (but the sign of 0)
+    # StC_CalcOutput (the bulk test and the loads in one function) gives StC_Simulate's records
+    kept = dict(vector)
+    calc = [(name, v) for name, v in vector if " calc output " in name]
+    assert len(calc) == 6 * 9 * 33
+    for name, v in calc:
+        deck, r, e = name.split()[1], name.split()[4], name.split()[5]
+        assert float(v) == float(kept[f"deck {deck} record {r} output {e}"]), name

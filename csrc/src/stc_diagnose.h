@@ -16,9 +16,9 @@
 int stc_check_params(const StC_ParameterType *p, const char *who, char *msg);
 
 /* The inputs of p->NumMeshPts points that p's mode reads: node P always (every mode but 0 reads
- * it, and one rule for all is simpler than an exception for a mode that computes nothing); node T
- * with an inerter (p->NumNodes 2); the commands under active control or in DOF mode 7.
- * "P Orientation". */
+ * it, and one rule for all is simpler than an exception for a mode that computes nothing); node T's
+ * acceleration with an inerter (p->NumNodes 2: the inerter's terminal, the only field of T an
+ * equation reads); the commands under active control or in DOF mode 7.  "P Orientation". */
 int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const char *who,
                      const char *label, int index, double t, char *msg);
 

@@ -1,8 +1,8 @@
 /* The passive mode-1 RK4 has two kernels, the three axes as AVX2 vector lanes where the processor
  * has AVX2 and the scalar one elsewhere (stc_tmd_coef.h), and mode 1's loads are built for AVX2
  * and for any x86-64 (stc_tmd.c).  This program runs a few decks through StC_Simulate and prints
- * every kept state and load; tests/test_kernel_paths.py builds it as is and with
- * -DSTC_NO_SIMD_CLONES (the scalar builds only) and compares. */
+ * every kept state and load, and StC_CalcOutput's loads at some of them; tests/test_kernel_paths.py
+ * builds it as is and with -DSTC_NO_SIMD_CLONES (the scalar builds only) and compares. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -109,6 +109,17 @@ int main(void)
                 printf("deck %d record %d output %d %.17g\n", which, r, e, y[e]);
         }
         for (int e = 0; e < 6; ++e) printf("deck %d history %d %.17g\n", which, e, other[0].xdot_hist[0][e]);
+        /* StC_CalcOutput's own path (the bulk test and the loads in one function) at every 10th record */
+        const StC_InputSeriesType *run = which == 3 ? &us : &u;
+        for (int r = 0; r <= (N - 1) / EVERY; r += 10) {
+            StC_InputType level[1];
+            StC_OutputType y[1];
+            if (StC_SeriesSample(run, 1, r * EVERY, level, msg) != STC_OK ||
+                StC_CalcOutput(r * EVERY * run->dt, level, &p, &x_out[r], m, y, msg) != STC_OK)
+                return printf("output: %s\n", msg), 1;
+            for (int e = 0; e < STC_OUTPUTTYPE_N_DOUBLES; ++e)
+                printf("deck %d calc output %d %d %.17g\n", which, r, e, ((const double *)y)[e]);
+        }
     }
     return 0;
 }
