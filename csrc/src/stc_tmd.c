@@ -96,7 +96,7 @@ static inline int output_point(const StC_ParameterType *restrict p, const StC_In
         F[j] = m->K[j] * q + (m->C_ctrl[j] + m->C_Brake[j]) * v - m->F_stop[j] - m->F_ext[j]
                - react[j] + m->F_table[j];
         if (p->StC_CMODE == STC_CMODE_SEMI) F[j] -= m->F_fr[j];  /* OpenFAST StC_CalcOutput: - F_fr */
-        if (p->DOF[j] && p->B[j] > 0.0) {
+        if (p->B[j] > 0.0) {  /* an inertance only on an enabled axis (StC_Init) */
             rel[j] = qdd[j] + rdd[j] - m->rddot_T[j];
             FT[j] = p->B[j] * rel[j];  /* Eq. 24 */
         }
