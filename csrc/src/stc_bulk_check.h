@@ -23,20 +23,20 @@ _Static_assert(STC_PARAM_RUN1 + STC_PARAM_RUN2 == 0 STC_PARAMETERTYPE_REALS(STC_
 #undef STC_SIZE
 
 /* table: p->Use_F_TBL, or 0 where the caller knows it is off (a constant then). */
-static inline void stc_params_acc_of(stc_bits4 *acc, const StC_ParameterType *p, int table)
+STC_BULK void stc_params_acc_of(stc_bits4 *acc, const StC_ParameterType *p, int table)
 {
     stc_nonfinite_acc(acc, p->M, STC_PARAM_RUN1);
     stc_nonfinite_acc(acc, p->X0, STC_PARAM_RUN2);
     if (table && p->F_TBL) stc_nonfinite_acc(acc, p->F_TBL, 6 * p->NKInpSt);
 }
 
-static inline void stc_params_acc(stc_bits4 *acc, const StC_ParameterType *p)
+STC_BULK void stc_params_acc(stc_bits4 *acc, const StC_ParameterType *p)
 {
     stc_params_acc_of(acc, p, p->Use_F_TBL);
 }
 
 /* The commands enter only under active control (stc_gains) and in DOF mode 7 (stc_force.c). */
-static inline int stc_reads_commands(const StC_ParameterType *p)
+STC_BULK int stc_reads_commands(const StC_ParameterType *p)
 {
     return p->StC_CMODE == STC_CMODE_ACTIVE_EXTERN || p->StC_CMODE == STC_CMODE_ACTIVE_DLL ||
            p->StC_DOF_MODE == STC_DOF_MODE_FORCE_DLL;
@@ -55,7 +55,7 @@ enum { STC_T_ACC = offsetof(StC_InputType, T.TranslationAcc) / sizeof(double),
 
 /* Node P alone, P and T, and the commands, each a run of constant length (a loop the compiler
  * unrolls and vectorises: this runs at every entry point and every StC_Simulate sample). */
-static inline void stc_inputs_acc_of(stc_bits4 *acc, const StC_ParameterType *p, const StC_InputType *u,
+STC_BULK void stc_inputs_acc_of(stc_bits4 *acc, const StC_ParameterType *p, const StC_InputType *u,
                                      int n, int commands)
 {
     for (int i = 0; i < n; ++i) {
@@ -66,7 +66,7 @@ static inline void stc_inputs_acc_of(stc_bits4 *acc, const StC_ParameterType *p,
     }
 }
 
-static inline void stc_inputs_acc(stc_bits4 *acc, const StC_ParameterType *p, const StC_InputType *u,
+STC_BULK void stc_inputs_acc(stc_bits4 *acc, const StC_ParameterType *p, const StC_InputType *u,
                                   int n)
 {
     stc_inputs_acc_of(acc, p, u, n, stc_reads_commands(p));
@@ -74,7 +74,7 @@ static inline void stc_inputs_acc(stc_bits4 *acc, const StC_ParameterType *p, co
 
 /* The bulk test of one input level and one mesh point of a passive deck (no commands, no table:
  * stc_tmd_passive), its branches known. */
-static inline int stc_passive_point_finite(const StC_ParameterType *p, const StC_InputType *u,
+STC_BULK int stc_passive_point_finite(const StC_ParameterType *p, const StC_InputType *u,
                                            const StC_ContinuousStateType *x)
 {
     stc_bits4 acc = {0, 0, 0, 0};
@@ -86,7 +86,7 @@ static inline int stc_passive_point_finite(const StC_ParameterType *p, const StC
 
 /* 1 when the parameters, n_levels levels of inputs (of the mesh points each) and the states are
  * all finite (stc_all_finite_call). */
-static inline int stc_all_finite_inline(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
+STC_BULK int stc_all_finite_inline(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
                                         const StC_ContinuousStateType *x)
 {
     const int np = p->NumMeshPts;

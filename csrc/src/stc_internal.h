@@ -65,6 +65,10 @@ static inline int stc_finite_sum(const double *v, int n)
     return isfinite(s);
 }
 
+/* The bulk tests are inlined at every call: each caller's constant lengths unroll their loops (a
+ * compiler's own choice left some as calls with loops). */
+#define STC_BULK static inline __attribute__((always_inline))
+
 /* Four lanes of bits (two SSE2 or one AVX2 register). */
 typedef uint64_t stc_bits4 __attribute__((vector_size(32)));
 
@@ -75,7 +79,7 @@ typedef uint64_t stc_bits4 __attribute__((vector_size(32)));
  * (stc_bits_any; the checks of stc_diagnose.c run at every public entry point and every
  * StC_Simulate sample).  Four numbers at a time, the last four overlapping the ones before when n
  * is not a multiple of 4; with n a constant at the call, the loop unrolls completely. */
-static inline void stc_nonfinite_acc(stc_bits4 *restrict acc_, const double *restrict v, int n)
+STC_BULK void stc_nonfinite_acc(stc_bits4 *restrict acc_, const double *restrict v, int n)
 {
     stc_bits4 acc = *acc_;
     const stc_bits4 mag = {UINT64_C(0x7fffffffffffffff), UINT64_C(0x7fffffffffffffff),
@@ -107,7 +111,7 @@ static inline void stc_nonfinite_acc(stc_bits4 *restrict acc_, const double *res
 /* stc_nonfinite_acc of the last three of four numbers v[0..4) (v[0] is read, not tested): one
  * vector operation instead of three scalar ones, where the number before the three is in the
  * same object. */
-static inline void stc_nonfinite_acc_last3(stc_bits4 *restrict acc, const double *restrict v)
+STC_BULK void stc_nonfinite_acc_last3(stc_bits4 *restrict acc, const double *restrict v)
 {
     const stc_bits4 mag = {0, UINT64_C(0x7fffffffffffffff), UINT64_C(0x7fffffffffffffff),
                            UINT64_C(0x7fffffffffffffff)};
@@ -119,13 +123,13 @@ static inline void stc_nonfinite_acc_last3(stc_bits4 *restrict acc, const double
 }
 
 /* 1 when some number tested into acc was not finite (bit 63 of the OR of the lanes). */
-static inline int stc_bits_any(const stc_bits4 *acc)
+STC_BULK int stc_bits_any(const stc_bits4 *acc)
 {
     return (int)(((*acc)[0] | (*acc)[1] | (*acc)[2] | (*acc)[3]) >> 63);
 }
 
 /* Bit 63 set when one of n numbers is NaN or Inf (stc_nonfinite_acc). */
-static inline uint64_t stc_nonfinite_bits(const double *v, int n)
+STC_BULK uint64_t stc_nonfinite_bits(const double *v, int n)
 {
     stc_bits4 acc = {0, 0, 0, 0};
     stc_nonfinite_acc(&acc, v, n);
@@ -133,7 +137,7 @@ static inline uint64_t stc_nonfinite_bits(const double *v, int n)
 }
 
 /* 1 when every one of n numbers is finite. */
-static inline int stc_all_finite(const double *v, int n)
+STC_BULK int stc_all_finite(const double *v, int n)
 {
     return !(stc_nonfinite_bits(v, n) >> 63);
 }

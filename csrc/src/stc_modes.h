@@ -25,6 +25,13 @@ enum { STC_NOT_FINITE = -1 };
 int stc_tmd_calc_output(const StC_ParameterType *p, const StC_InputType *u, const StC_ContinuousStateType *x,
                         StC_MiscVarType *m, StC_OutputType *y);
 
+/* stc_tmd_output and stc_tmd_calc_output of a passive deck (stc_tmd_passive) on AVX2 lanes
+ * (stc_tmd_avx2.c), for a processor with AVX2 only. */
+int stc_tmd_passive_output_avx2(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                                StC_MiscVarType *m, StC_OutputType *y);
+int stc_tmd_passive_calc_output_avx2(const StC_ParameterType *p, const StC_InputType *u,
+                                     const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y);
+
 /* DOF modes 2 and 3, omni-directional XY and XYZ (stc_omni.c). */
 int stc_omni_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                    StC_MiscVarType *m, double dxdt[6]);

@@ -188,9 +188,23 @@ STC_SIMD_CLONES __attribute__((flatten)) static int tmd_output_built(const StC_P
     return tmd_output(p, u, x, m, y);
 }
 
+/* A passive deck on AVX2 lanes where the processor has them (stc_tmd_avx2.c). */
+static inline int lanes(const StC_ParameterType *p)
+{
+#if STC_X86_DISPATCH
+    return stc_tmd_passive(p) && __builtin_cpu_supports("avx2");
+#else
+    (void)p;
+    return 0;
+#endif
+}
+
 int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                    StC_MiscVarType *m, StC_OutputType *y)
 {
+#if STC_X86_DISPATCH
+    if (lanes(p)) return stc_tmd_passive_output_avx2(p, u, x, m, y);
+#endif
     return tmd_output_built(p, u, x, m, y);
 }
 
@@ -209,5 +223,8 @@ STC_SIMD_CLONES __attribute__((flatten)) static int tmd_calc_output(const StC_Pa
 int stc_tmd_calc_output(const StC_ParameterType *p, const StC_InputType *u, const StC_ContinuousStateType *x,
                         StC_MiscVarType *m, StC_OutputType *y)
 {
+#if STC_X86_DISPATCH
+    if (lanes(p)) return stc_tmd_passive_calc_output_avx2(p, u, x, m, y);
+#endif
     return tmd_calc_output(p, u, x, m, y);
 }
