@@ -152,20 +152,39 @@ def test_a_device_or_fifo_output_is_written_as_named(tmp_path):
     assert output_path("/dev/null", TOWER, None) == ("/dev/null", None, "outb")
     fifo = tmp_path / "pipe"
     os.mkfifo(fifo)
-    got = []
-    reader = threading.Thread(target=lambda: got.extend(open(fifo, "rb").read() for _ in range(2)))
-    reader.daemon = True
+    chunks, done = [], threading.Event()
+
+    def read():
+        """One open for the whole run, so the run's two opens (the output, then the summary) find
+        a reader and their bytes arrive in order (reopening after the first end raced with the
+        second open: both then went to the first read, and the second waited for ever)."""
+        with open(fifo, "rb", buffering=0) as f:
+            while True:
+                block = f.read(1 << 16)
+                if block:
+                    chunks.append(block)
+                elif done.is_set():
+                    return
+                else:  # no writer at the moment: the run is between its two opens, or finished
+                    time.sleep(0.01)
+
+    reader = threading.Thread(target=read, daemon=True)
     reader.start()
-    r = run_deck(BLADE, "harmonic:f=0.5,ax=0.1", tmax=1.0, dt=0.01, out=str(fifo), quiet=True,
-                component="blade")
-    reader.join(10)
+    try:
+        r = run_deck(BLADE, "harmonic:f=0.5,ax=0.1", tmax=1.0, dt=0.01, out=str(fifo), quiet=True,
+                     component="blade")
+    finally:
+        done.set()
+    reader.join(30)
     assert not reader.is_alive() and r.out_path == str(fifo)
     assert not os.path.exists(str(fifo) + ".outb") and not os.path.exists(str(fifo) + ".sum")
+    data = b"".join(chunks)                  # the output file, then the summary's text
+    at = data.rindex(b"stc-tmdi", 0, data.index(b" summary file, written on "))
     packed = tmp_path / "copy.outb"          # the bytes that went through the pipe: a FileID 4 file
-    packed.write_bytes(got[0])
+    packed.write_bytes(data[:at])
     names, d = _ofio(packed)
     assert names[1].startswith("BStC1_B1_") and d.shape[0] == 101
-    assert b"summary" in got[1]
+    assert data[at:].startswith(b"stc-tmdi ") and b"Per axis" in data[at:]
 
 
 _SLOW_CHILD = """
