@@ -56,7 +56,7 @@ enum { STC_T_ACC = offsetof(StC_InputType, T.TranslationAcc) / sizeof(double),
 /* Node P alone, P and T, and the commands, each a run of constant length (a loop the compiler
  * unrolls and vectorises: this runs at every entry point and every StC_Simulate sample). */
 STC_BULK void stc_inputs_acc_of(stc_bits4 *acc, const StC_ParameterType *p, const StC_InputType *u,
-                                     int n, int commands)
+                                int n, int commands)
 {
     for (int i = 0; i < n; ++i) {
         const double *v = (const double *)&u[i];
@@ -67,36 +67,40 @@ STC_BULK void stc_inputs_acc_of(stc_bits4 *acc, const StC_ParameterType *p, cons
 }
 
 STC_BULK void stc_inputs_acc(stc_bits4 *acc, const StC_ParameterType *p, const StC_InputType *u,
-                                  int n)
+                             int n)
 {
     stc_inputs_acc_of(acc, p, u, n, stc_reads_commands(p));
 }
 
-/* The bulk test of one input level and one mesh point of a passive deck (no commands, no table:
- * stc_tmd_passive), its branches known. */
-STC_BULK int stc_passive_point_finite(const StC_ParameterType *p, const StC_InputType *u,
-                                           const StC_ContinuousStateType *x)
+/* The bulk test of one input level and one mesh point, whether the spring table and the
+ * commands are read given (constants at a call that knows them). */
+STC_BULK int stc_point_finite_of(const StC_ParameterType *p, const StC_InputType *u,
+                                 const StC_ContinuousStateType *x, int table, int commands)
 {
     stc_bits4 acc = {0, 0, 0, 0};
-    stc_params_acc_of(&acc, p, 0);
-    stc_inputs_acc_of(&acc, p, u, 1, 0);
+    stc_params_acc_of(&acc, p, table);
+    stc_inputs_acc_of(&acc, p, u, 1, commands);
     stc_nonfinite_acc(&acc, (const double *)x, STC_CONTINUOUSSTATETYPE_N_DOUBLES);
     return !stc_bits_any(&acc);
+}
+
+/* That of a passive deck (no commands, no table: stc_tmd_passive). */
+STC_BULK int stc_passive_point_finite(const StC_ParameterType *p, const StC_InputType *u,
+                                      const StC_ContinuousStateType *x)
+{
+    return stc_point_finite_of(p, u, x, 0, 0);
 }
 
 /* 1 when the parameters, n_levels levels of inputs (of the mesh points each) and the states are
  * all finite (stc_all_finite_call). */
 STC_BULK int stc_all_finite_inline(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
-                                        const StC_ContinuousStateType *x)
+                                   const StC_ContinuousStateType *x)
 {
     const int np = p->NumMeshPts;
+    if (np == 1 && n_levels == 1)  /* StC_CalcOutput's common case: constant lengths throughout */
+        return stc_point_finite_of(p, u, x, p->Use_F_TBL, stc_reads_commands(p));
     stc_bits4 acc = {0, 0, 0, 0};
     stc_params_acc(&acc, p);
-    if (np == 1 && n_levels == 1) {  /* StC_CalcOutput's common case: constant lengths throughout */
-        stc_inputs_acc(&acc, p, u, 1);
-        stc_nonfinite_acc(&acc, (const double *)x, STC_CONTINUOUSSTATETYPE_N_DOUBLES);
-        return !stc_bits_any(&acc);
-    }
     stc_inputs_acc(&acc, p, u, n_levels * np);
     if (np == 1) stc_nonfinite_acc(&acc, (const double *)x, STC_CONTINUOUSSTATETYPE_N_DOUBLES);
     else stc_nonfinite_acc(&acc, (const double *)x, np * STC_CONTINUOUSSTATETYPE_N_DOUBLES);

@@ -147,15 +147,7 @@ static inline void passive_terms(const StC_ParameterType *restrict p, const StC_
                                  const double *restrict x, StC_MiscVarType *restrict m, double *restrict qdd)
 {
     stc_local_frame(p, u, m, 1);
-    /* whole fields, so that neighbouring ones go out in wide stores */
-    memcpy(m->K, p->K, sizeof m->K);
-    memcpy(m->C_ctrl, p->C, sizeof m->C_ctrl);
-    memset(m->F_table, 0, sizeof m->F_table);
-    memset(m->F_ext, 0, sizeof m->F_ext);
-    memset(m->C_Brake, 0, sizeof m->C_Brake);
-    memset(m->F_fr, 0, sizeof m->F_fr);
-    memset(m->F_k, 0, sizeof m->F_k);
-    for (int j = 0; j < 3; ++j) m->F_stop[j] = p->DOF[j] ? stc_stop_force(p, j, x[2 * j], x[2 * j + 1]) : 0.0;
+    stc_passive_misc(p, x, m);
     if (p->NumNodes != 2) return;  /* the loads read qdd only for the inerter (Eq. 24) */
     stc_coef c;
     for (int j = 0; j < 3; ++j) {  /* Eqs. 7, 12, 17 */
@@ -188,16 +180,13 @@ STC_SIMD_CLONES __attribute__((flatten)) static int tmd_output_built(const StC_P
     return tmd_output(p, u, x, m, y);
 }
 
+#if STC_X86_DISPATCH
 /* A passive deck on AVX2 lanes where the processor has them (stc_tmd_avx2.c). */
 static inline int lanes(const StC_ParameterType *p)
 {
-#if STC_X86_DISPATCH
     return stc_tmd_passive(p) && __builtin_cpu_supports("avx2");
-#else
-    (void)p;
-    return 0;
-#endif
 }
+#endif
 
 int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                    StC_MiscVarType *m, StC_OutputType *y)

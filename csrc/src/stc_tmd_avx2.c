@@ -57,19 +57,9 @@ STC_AVX2 int passive_output(const StC_ParameterType *restrict p, const StC_Input
     store3(rddT, m->rddot_T);
     store3(w, m->omega_P);
     store3(al, m->alpha_P);
-    /* the misc terms of a passive deck (passive_terms): the deck's K and C, the stops alone */
-    double fs[3];
-    for (int j = 0; j < 3; ++j) fs[j] = p->DOF[j] ? stc_stop_force(p, j, x[2 * j], x[2 * j + 1]) : 0.0;
-    memcpy(m->F_stop, fs, sizeof fs);
-    memcpy(m->K, p->K, sizeof m->K);
-    memcpy(m->C_ctrl, p->C, sizeof m->C_ctrl);
-    memset(m->F_table, 0, sizeof m->F_table);
-    memset(m->F_ext, 0, sizeof m->F_ext);
-    memset(m->C_Brake, 0, sizeof m->C_Brake);
-    memset(m->F_fr, 0, sizeof m->F_fr);
-    memset(m->F_k, 0, sizeof m->F_k);
+    stc_passive_misc(p, x, m);  /* the deck's K and C, the stops alone */
 
-    const stc_v4 q = lanes3(&x[0], &x[2], &x[4]), v = lanes3(&x[1], &x[3], &x[5]), Fs = load3(fs);
+    const stc_v4 q = lanes3(&x[0], &x[2], &x[4]), v = lanes3(&x[1], &x[3], &x[5]), Fs = load3(m->F_stop);
     const stc_v4 Mv = load3(p->M), Kv = load3(p->K), Cv = load3(p->C), Bv = load3(p->B);
     const double none = 0.0, nzero = -0.0;
     const stc_v4 Z = lanes3(&none, &none, &p->Z_PreLd), Zn = lanes3(&nzero, &nzero, &p->Z_PreLd);
