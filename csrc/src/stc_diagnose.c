@@ -123,10 +123,11 @@ int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const c
     static const char *const node_names[] = {STC_INPUTTYPE_STRUCTS(NODE_NAME)};
     for (int i = 0; i < p->NumMeshPts; ++i) {
         const StC_NodeMotionType *nodes[] = {STC_INPUTTYPE_STRUCTS(NODE)};
-        /* nodes in registry order, P then T (of which only the acceleration is read) */
+        /* nodes in registry order, P then T; the fields the mode reads (stc_reads_input) */
         for (int nd = 0; nd < p->NumNodes; ++nd)
             for (int f = 0; f < COUNT(node_fields); ++f)
-                if ((nd == 0 || node_fields[f].offset == offsetof(StC_NodeMotionType, TranslationAcc)) &&
+                if (stc_reads_input(p, (size_t)((const char *)nodes[nd] - (const char *)&u[i]) +
+                                           node_fields[f].offset) &&
                     first_bad(nodes[nd], &node_fields[f], node_fields[f].rows) >= 0)
                     return bad_point(msg, who, label, index, t, i, node_names[nd], node_fields[f].name);
         if (stc_reads_commands(p))
