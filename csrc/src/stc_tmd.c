@@ -147,7 +147,8 @@ static inline void passive_terms(const StC_ParameterType *restrict p, const StC_
                                  const double *restrict x, StC_MiscVarType *restrict m, double *restrict qdd)
 {
     stc_local_frame(p, u, m, 1);
-    stc_passive_misc(p, x, m);
+    stc_passive_gains(p, m);
+    for (int j = 0; j < 3; ++j) m->F_stop[j] = p->DOF[j] ? stc_stop_force(p, j, x[2 * j], x[2 * j + 1]) : 0.0;
     if (p->NumNodes != 2) return;  /* the loads read qdd only for the inerter (Eq. 24) */
     stc_coef c;
     for (int j = 0; j < 3; ++j) {  /* Eqs. 7, 12, 17 */

@@ -57,9 +57,13 @@ STC_AVX2 int passive_output(const StC_ParameterType *restrict p, const StC_Input
     store3(rddT, m->rddot_T);
     store3(w, m->omega_P);
     store3(al, m->alpha_P);
-    stc_passive_misc(p, x, m);  /* the deck's K and C, the stops alone */
+    /* the misc terms of a passive deck: the deck's K and C, the stops alone (kept in registers) */
+    double fs[3];
+    for (int j = 0; j < 3; ++j) fs[j] = p->DOF[j] ? stc_stop_force(p, j, x[2 * j], x[2 * j + 1]) : 0.0;
+    memcpy(m->F_stop, fs, sizeof fs);
+    stc_passive_gains(p, m);
 
-    const stc_v4 q = lanes3(&x[0], &x[2], &x[4]), v = lanes3(&x[1], &x[3], &x[5]), Fs = load3(m->F_stop);
+    const stc_v4 q = lanes3(&x[0], &x[2], &x[4]), v = lanes3(&x[1], &x[3], &x[5]), Fs = load3(fs);
     const stc_v4 Mv = load3(p->M), Kv = load3(p->K), Cv = load3(p->C), Bv = load3(p->B);
     const double none = 0.0, nzero = -0.0;
     const stc_v4 Z = lanes3(&none, &none, &p->Z_PreLd), Zn = lanes3(&nzero, &nzero, &p->Z_PreLd);

@@ -145,11 +145,11 @@ static inline int stc_tmd_passive(const StC_ParameterType *p)
     return p->StC_DOF_MODE == STC_DOF_MODE_INDEPT && p->StC_CMODE == STC_CMODE_NONE && !p->Use_F_TBL;
 }
 
-/* The gains and forces of a passive deck's misc terms at the states x (the loads' passive_terms,
- * scalar and on AVX2 lanes): the deck's K and C, the stop forces, and no brake, actuator, spring
- * table or friction.  Whole fields, so that neighbouring ones go out in wide stores. */
-static inline void stc_passive_misc(const StC_ParameterType *restrict p, const double *restrict x,
-                                    StC_MiscVarType *restrict m)
+/* The gains and forces of a passive deck's misc terms but the stops (the loads' passive_terms,
+ * scalar and on AVX2 lanes, each with its stop forces): the deck's K and C, and no brake,
+ * actuator, spring table or friction.  Whole fields, so that neighbouring ones go out in wide
+ * stores. */
+static inline void stc_passive_gains(const StC_ParameterType *restrict p, StC_MiscVarType *restrict m)
 {
     memcpy(m->K, p->K, sizeof m->K);
     memcpy(m->C_ctrl, p->C, sizeof m->C_ctrl);
@@ -158,7 +158,6 @@ static inline void stc_passive_misc(const StC_ParameterType *restrict p, const d
     memset(m->C_Brake, 0, sizeof m->C_Brake);
     memset(m->F_fr, 0, sizeof m->F_fr);
     memset(m->F_k, 0, sizeof m->F_k);
-    for (int j = 0; j < 3; ++j) m->F_stop[j] = p->DOF[j] ? stc_stop_force(p, j, x[2 * j], x[2 * j + 1]) : 0.0;
 }
 
 /* The blocks of Eqs. 7, 12, 17 for the general derivative (stc_tmd.c), with any stiffness K and
