@@ -12,7 +12,7 @@ INC := -Icsrc/include -Icsrc/src
 LIB := $(BUILD)/libstc_tmdi.so
 
 .PHONY: all lib python regen check-regen test test-c test-asan test-valgrind fortran coupled bench clean setup fuzz
-.PHONY: openfast openfast-vendor openfast-servodyn test-openfast-openloop test-openfast
+.PHONY: openfast openfast-vendor openfast-servodyn test-openfast-openloop test-openfast iea15
 
 all: lib python
 
@@ -133,3 +133,13 @@ test-openfast-openloop: openfast-servodyn
 test-openfast: openfast-servodyn
 	openfast/build_openfast.sh $(OPENFAST_VENDOR) $(OPENFAST_WORK)/stc openfast servodynlib
 	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/test_openfast*.py
+
+# ---- The IEA 15 MW campaign in OpenFAST (stc_tmdi/openfast_study, README "The OpenFAST campaign") -----------
+# make iea15: our openfast and TurbSim from the vendored tarball, then `stc-tmdi openfast-study setup`: the
+# executables pinned and ROSCO's IEA-15-240-RWT monopile model (rosco 2.10.6 wheel) brought to this OpenFAST's
+# formats in IEA15_WORK/model.  Keep IEA15_WORK outside the checkout: the campaign writes gigabytes there.
+IEA15_WORK ?= $(HOME)/stc-tmdi-iea15
+iea15: openfast-vendor
+	openfast/build_openfast.sh $(OPENFAST_SRC) $(OPENFAST_BUILD) openfast turbsim
+	$(PYTHON) -m stc_tmdi.cli openfast-study setup --work $(IEA15_WORK) \
+	    --openfast $(OPENFAST_BUILD)/glue-codes/openfast/openfast --turbsim $(OPENFAST_BUILD)/modules/turbsim/turbsim

@@ -10,14 +10,15 @@ import warnings
 
 from ..errors import StcError
 
-SUBCOMMANDS = ["validate", "run", "verify", "tune", "convert", "plot", "study", "sweep", "examples", "config"]
+SUBCOMMANDS = ["validate", "run", "verify", "tune", "convert", "plot", "study", "sweep", "openfast-study", "examples",
+               "config"]
 
 
 def _load(name):
     try:
-        return importlib.import_module(f"stc_tmdi.cli.{name}")
+        return importlib.import_module(f"stc_tmdi.cli.{name.replace('-', '_')}")
     except ModuleNotFoundError as exc:
-        if exc.name == f"stc_tmdi.cli.{name}":
+        if exc.name == f"stc_tmdi.cli.{name.replace('-', '_')}":
             return None
         raise
 

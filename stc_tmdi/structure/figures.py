@@ -15,23 +15,32 @@ def _plt():
 
 def psd(series, path, f1=None):
     """series: {(dlc, device): {"t": (n,), "disp": (n, 2)}} -> one panel per DLC and direction."""
+    spectra = {}
+    for key, s in series.items():
+        fs = 1.0 / (s["t"][1] - s["t"][0])
+        f, p_fa = scipy.signal.welch(s["disp"][:, 0] - s["disp"][:, 0].mean(), fs=fs, nperseg=4096)
+        _, p_ss = scipy.signal.welch(s["disp"][:, 1] - s["disp"][:, 1].mean(), fs=fs, nperseg=4096)
+        spectra[key] = (f, p_fa, p_ss)
+    return psd_spectra(spectra, path, f1)
+
+
+def psd_spectra(spectra, path, f1=None, title=""):
+    """spectra: {(dlc, device): (f, psd_fa, psd_ss)} -> one panel per DLC and direction."""
     plt = _plt()
-    dlcs = sorted({k[0] for k in series})
+    dlcs = sorted({k[0] for k in spectra})
     fig, axes = plt.subplots(len(dlcs), 2, figsize=(10, 3.5 * len(dlcs)), squeeze=False)
     for i, dl in enumerate(dlcs):
         for j, axis in enumerate(("FA", "SS")):
             ax = axes[i, j]
-            for (d, name), s in series.items():
-                if d != dl:
-                    continue
-                fs = 1.0 / (s["t"][1] - s["t"][0])
-                f, p = scipy.signal.welch(s["disp"][:, j] - s["disp"][:, j].mean(), fs=fs, nperseg=4096)
-                ax.semilogy(f, p, label=name, lw=1)
+            for (d, name), (f, *p) in spectra.items():
+                if d == dl:
+                    ax.semilogy(f, p[j], label=name, lw=1)
             if f1 is not None:
                 ax.axvline(f1, ls="--", color="k", lw=0.8)
             top = max(line.get_ydata().max() for line in ax.get_lines() if len(line.get_ydata()) > 2)
             ax.set_ylim(top * 1e-7, top * 3)     # seven decades: the loads stop at f_max
-            ax.set(xlim=(0, 1.5), xlabel="frequency (Hz)", ylabel="PSD (m$^2$/Hz)", title=f"DLC {dl} {axis}")
+            ax.set(xlim=(0, 1.5), xlabel="frequency (Hz)", ylabel="PSD (m$^2$/Hz)",
+                   title=f"{title}DLC {dl} {axis}")
     axes[0, 0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)

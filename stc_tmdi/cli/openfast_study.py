@@ -1,0 +1,147 @@
+"""The paper's Section 4.3 campaign in OpenFAST itself: the IEA 15 MW monopile, fully coupled
+(ElastoDyn, AeroDyn, InflowWind with TurbSim fields, ServoDyn with ROSCO and our StrucCtrl,
+SeaState, HydroDyn, SubDyn), DLC 1.2 and 6.1, no device / the TMD / five TMDIs of Table 2.
+
+  setup   pin the openfast and turbsim executables and build the model (README of
+          stc_tmdi/openfast_study: every line changed in ROSCO's model and why)
+  run     the wind fields and cases not yet finished, on local processes or a Dask cluster;
+          resumable: a finished case is never rerun, an interrupted one is rerun from scratch
+  report  the summary table, --json rows (the keys of `stc-tmdi study --json`), CSV, Markdown, PNGs
+
+Example (`make iea15` builds the executables and runs setup):
+  stc-tmdi openfast-study run --work ~/iea15-campaign --workers 2 --rows docs/openfast-study.json
+  stc-tmdi openfast-study report --rows docs/openfast-study.json --plot figs
+Each case folder (work/cases/DLC<d>/<device>/seed<s>) reruns with plain `openfast IEA15.fst`.
+"""
+import json
+import os
+import sys
+
+from ..errors import StcError
+
+HELP = "the Section 4.3 campaign in OpenFAST: IEA 15 MW monopile, DLC 1.2 / 6.1, Table 2 devices"
+
+
+def _work(p):
+    p.add_argument("--work", metavar="DIR", default=os.environ.get("STC_OPENFAST_STUDY_WORK"),
+                   help="the campaign's work folder, outside the checkout (default $STC_OPENFAST_STUDY_WORK)")
+
+
+def _plan_args(p):
+    p.add_argument("--dlc", default="1.2,6.1", help="DLCs, comma-separated (default 1.2,6.1)")
+    p.add_argument("--seeds", type=int, default=3, metavar="N",
+                   help="seeds of none, tmd, tmdi:0.1, tmdi:0.4 (default 3)")
+    p.add_argument("--seeds-others", type=int, default=1, metavar="N",
+                   help="seeds of tmdi:0.05, 0.2, 0.3 (default 1)")
+    p.add_argument("--devices", default=None, help="comma-separated subset of none,tmd,tmdi:0.05..0.4")
+
+
+def add_arguments(p):
+    sub = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    s = sub.add_parser("setup", help="pin the executables, build the model")
+    _work(s)
+    s.add_argument("--openfast", required=True, metavar="EXE", help="openfast built by `make openfast`")
+    s.add_argument("--turbsim", required=True, metavar="EXE", help="turbsim from the same build")
+    s.add_argument("--rosco-wheel", metavar="WHL", help="the rosco 2.10.6 wheel (default: pip download)")
+    r = sub.add_parser("run", help="run what is not finished")
+    _work(r)
+    _plan_args(r)
+    r.add_argument("--workers", type=int, default=2, metavar="N", help="local processes (default 2)")
+    r.add_argument("--scheduler", metavar="ADDRESS", help="dask.distributed scheduler instead of local processes")
+    r.add_argument("--rows", metavar="FILE", help="write every finished run's row to FILE (JSON) as it finishes")
+    r.add_argument("--no-progress", action="store_true", help="no progress line")
+    q = sub.add_parser("report", help="summary of the finished runs")
+    _work(q)
+    _plan_args(q)
+    q.add_argument("--rows", metavar="FILE", help="read the runs' rows from FILE instead of the work folder")
+    q.add_argument("--json", action="store_true", help="print the summary rows as JSON")
+    q.add_argument("--csv", metavar="FILE", help="write the summary as CSV")
+    q.add_argument("--markdown", metavar="FILE", help="write the summary as a Markdown table")
+    q.add_argument("--plot", metavar="DIR", help="write the PSD and bar-chart PNGs into DIR")
+
+
+def _plan(args):
+    from ..openfast_study.dlcs import DEVICE_DECKS, DLCS, plan
+    dlcs = [d.strip() for d in args.dlc.split(",") if d.strip()]
+    for d in dlcs:
+        if d not in DLCS:
+            raise StcError(f"--dlc {d}: the campaign has {', '.join(DLCS)}", field="dlc")
+    devices = tuple(DEVICE_DECKS) if not args.devices else tuple(d.strip() for d in args.devices.split(","))
+    for d in devices:
+        if d not in DEVICE_DECKS:
+            raise StcError(f"--devices {d}: the campaign has {', '.join(DEVICE_DECKS)}", field="devices")
+    if args.seeds < 1 or args.seeds_others < 0:
+        raise StcError("--seeds must be >= 1 and --seeds-others >= 0", field="seeds")
+    return plan(dlcs, args.seeds, args.seeds_others, devices)
+
+
+def _need_work(args):
+    if not args.work:
+        raise StcError("--work DIR is needed (or STC_OPENFAST_STUDY_WORK)", field="work")
+    return os.path.abspath(os.path.expanduser(args.work))
+
+
+def write_rows(path, rows):
+    """Every finished run's row (PSDs included), sorted, written atomically."""
+    rows = sorted((r for r in rows if "failed" not in r), key=lambda r: (r["dlc"], r["device"], r["seed"]))
+    tmp = path + ".tmp"
+    with open(tmp, "w") as fh:
+        json.dump({"runs": rows}, fh, indent=0)
+        fh.write("\n")
+    os.replace(tmp, path)
+
+
+def read_rows(path):
+    try:
+        with open(path) as fh:
+            return json.load(fh)["runs"]
+    except (OSError, ValueError, KeyError) as exc:
+        raise StcError(f"{path}: not a rows file of `openfast-study run --rows` ({exc})", field="rows") from None
+
+
+def run(args):
+    from ..openfast_study import campaign, report
+    if args.action == "setup":
+        work = _need_work(args)
+        versions = campaign.setup(work, openfast=args.openfast, turbsim_exe=args.turbsim, wheel=args.rosco_wheel)
+        print(f"{work}: model built; executables pinned " +
+              ", ".join(f"{k} {v['sha256'][:12]}" for k, v in versions.items()))
+        return 0
+    plan = _plan(args)
+    if args.action == "run":
+        work = _need_work(args)
+        known = {}
+        if args.rows and os.path.isfile(args.rows):
+            known = {(r["dlc"], r["device"], r["seed"]): r for r in read_rows(args.rows)}
+
+        def keep(res):
+            if args.rows and "failed" not in res:
+                known[(res["dlc"], res["device"], res["seed"])] = res
+                write_rows(args.rows, list(known.values()))
+
+        results = campaign.run(work, plan, workers=args.workers, scheduler=args.scheduler,
+                               progress=not args.no_progress, on_result=keep)
+        failed = [r for r in results if "failed" in r]
+        for r in failed:
+            sys.stderr.write(f"FAILED DLC {r['dlc']} {r['device']} seed {r['seed']}:\n{r['failed']}\n")
+        print(f"{len(results) - len(failed)} of {len(plan)} cases finished, {len(failed)} failed")
+        return 1 if failed else 0
+    rows = read_rows(args.rows) if args.rows else campaign.collect(_need_work(args), plan)
+    wanted = set(plan)
+    rows = [r for r in rows if (r["dlc"], r["device"], r["seed"]) in wanted]
+    if not rows:
+        raise StcError("no finished runs to report", field="rows")
+    summ = report.summary(rows)
+    if args.csv:
+        report.write_csv(summ, args.csv)
+    if args.markdown:
+        with open(args.markdown, "w") as fh:
+            fh.write(report.markdown(summ))
+    if args.plot:
+        report.plots(rows, summ, args.plot)
+    if args.json:
+        json.dump(report.json_rows(summ), sys.stdout, indent=1)
+        sys.stdout.write("\n")
+    else:
+        sys.stdout.write(report.text_table(summ))
+    return 0

@@ -1,0 +1,198 @@
+"""Running the OpenFAST campaign: the model, the wind fields, the cases; resumable, in parallel.
+
+The work folder (outside any checkout; ``--work``) holds
+
+    bin/openfast, bin/turbsim, bin/versions.json   the executables the campaign runs, pinned by
+                                                   copy at setup (their sha256 recorded)
+    model/                                         iea15_model.build_model
+    wind/DLC<d>_seed<s>.inp|.bts|.done             TurbSim's input, field, and its completion mark
+    cases/DLC<d>/<device>/seed<s>/                 cases.build_case, plus the run's openfast.log,
+                                                   IEA15.outb and metrics.json (or failed.json)
+
+A wind field or case is finished only when its mark (``.done``, ``metrics.json``) exists; the
+marks are written last and atomically (rename), so an interrupted run leaves none and is redone
+from scratch, never read half-written.  A failed case records OpenFAST's last message in
+``failed.json`` and the others go on.
+"""
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+from ..errors import StcError
+from . import cases as cs
+from . import iea15_model, results, turbsim
+from .dlcs import DLCS, seeds
+
+LOG_TAIL = 1500          # characters of OpenFAST's log kept in failed.json
+
+
+def _atomic_json(path, obj):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as fh:
+        json.dump(obj, fh, indent=1)
+    os.replace(tmp, path)
+
+
+def _sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def setup(work, *, openfast, turbsim_exe, wheel=None):
+    """Pin the executables into work/bin and build work/model; returns work/bin/versions.json's dict."""
+    for exe, what in ((openfast, "openfast"), (turbsim_exe, "turbsim")):
+        if not exe or not os.path.isfile(exe) or not os.access(exe, os.X_OK):
+            raise StcError(f"{what} executable {exe!r} not found: build it with `make iea15` "
+                           f"(or pass --{what})", field=what)
+    os.makedirs(os.path.join(work, "bin"), exist_ok=True)
+    versions = {}
+    for exe, name in ((openfast, "openfast"), (turbsim_exe, "turbsim")):
+        dest = os.path.join(work, "bin", name)
+        if os.path.abspath(exe) != os.path.abspath(dest):
+            shutil.copy2(exe, dest + ".tmp")
+            os.replace(dest + ".tmp", dest)
+        versions[name] = {"from": os.path.abspath(exe), "sha256": _sha256(dest)}
+    _atomic_json(os.path.join(work, "bin", "versions.json"), versions)
+    iea15_model.build_model(work, wheel=wheel)
+    return versions
+
+
+def _exe(work, name):
+    path = os.path.join(work, "bin", name)
+    if not os.path.isfile(path):
+        raise StcError(f"{path} does not exist: run `stc-tmdi openfast-study setup --work {work}` first",
+                       field="work")
+    return path
+
+
+def wind_task(work, dlc, seed):
+    """TurbSim's field of (dlc, seed), unless already done; returns its wall time (s, 0 if done)."""
+    root = cs.wind_path(work, dlc, seed)
+    if os.path.isfile(root + ".done"):
+        return 0.0
+    os.makedirs(os.path.dirname(root), exist_ok=True)
+    for ext in (".bts", ".sum", ".done"):
+        if os.path.exists(root + ext):
+            os.remove(root + ext)
+    with open(root + ".inp", "w") as fh:
+        fh.write(turbsim.input_file(DLCS[dlc], seeds(dlc, seed)[0]))
+    t0 = time.perf_counter()
+    res = subprocess.run([_exe(work, "turbsim"), os.path.basename(root) + ".inp"], cwd=os.path.dirname(root),
+                         capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if res.returncode != 0 or not os.path.isfile(root + ".bts"):
+        raise StcError(f"TurbSim failed on {root}.inp: {(res.stdout + res.stderr).strip()[-LOG_TAIL:]}")
+    _atomic_json(root + ".done", {"wall_s": wall, "seed": seeds(dlc, seed)[0]})
+    return wall
+
+
+def case_task(work, dlc, device, seed):
+    """Build and run one case unless its metrics.json exists; returns its result dict
+    (``results.metrics`` plus wall time) or {"failed": message}."""
+    folder = os.path.join(work, "cases", cs.case_name(dlc, device, seed))
+    done = os.path.join(folder, "metrics.json")
+    if os.path.isfile(done):
+        with open(done) as fh:
+            return json.load(fh)
+    folder = cs.build_case(work, dlc, device, seed)
+    t0 = time.perf_counter()
+    with open(os.path.join(folder, "openfast.log"), "w") as log:
+        rc = subprocess.run([_exe(work, "openfast"), "IEA15.fst"], cwd=folder, stdout=log,
+                            stderr=subprocess.STDOUT).returncode
+    wall = time.perf_counter() - t0
+    with open(os.path.join(folder, "openfast.log"), errors="replace") as fh:
+        tail = fh.read()[-LOG_TAIL:]
+    outb = os.path.join(folder, "IEA15.outb")
+    if rc != 0 or not os.path.isfile(outb):
+        fail = {"dlc": dlc, "device": device, "seed": seed, "returncode": rc, "failed": tail.strip()}
+        _atomic_json(os.path.join(folder, "failed.json"), fail)
+        return fail
+    row = results.metrics(outb, dlc=dlc, device=device, seed=seed)
+    row["wall_s"] = wall
+    _atomic_json(done, row)
+    return row
+
+
+def _eta(done, total, start, stream, label):
+    elapsed = time.perf_counter() - start
+    left = (total - done) * elapsed / done if done else float("nan")
+    eta = "?" if left != left else f"{int(left // 3600)}h{int(left % 3600 // 60):02d}m"
+    stream.write(f"\r{label} {done}/{total}, {elapsed / 60:.0f} min so far, ETA {eta}   ")
+    if done == total:
+        stream.write("\n")
+    stream.flush()
+
+
+def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None):
+    """Run the wind fields and cases of ``plan`` ((dlc, device, seed) triples) that are not done;
+    returns the result of every case of the plan.  workers: local processes; scheduler: a
+    dask.distributed address or Client instead (the work folder must be on a file system every
+    worker sees).  on_result(result) is called as each case finishes (e.g. to commit rows)."""
+    if scheduler is not None:
+        try:
+            from distributed import Client
+        except ImportError:
+            raise StcError("a Dask scheduler needs dask.distributed: pip install 'stc_tmdi[dask]'",
+                           field="scheduler") from None
+        client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
+        pool = client.get_executor(pure=False)
+    else:
+        from concurrent.futures import ThreadPoolExecutor   # each task waits on its own subprocess
+        client, pool = None, ThreadPoolExecutor(max_workers=max(1, int(workers)))
+    from concurrent.futures import FIRST_COMPLETED, wait
+    winds = sorted({(d, s) for d, _, s in plan})
+    out, start, n_done = {}, time.perf_counter(), 0
+    try:
+        pending = {pool.submit(wind_task, work, d, s): ("wind", d, s) for d, s in winds}
+        while pending:
+            finished, _ = wait(list(pending), return_when=FIRST_COMPLETED)
+            for fut in finished:
+                kind, *key = pending.pop(fut)
+                if kind == "wind":
+                    d, s = key
+                    try:
+                        fut.result()
+                    except StcError as exc:
+                        for dd, dev, ss in plan:
+                            if (dd, ss) == (d, s):
+                                out[(dd, dev, ss)] = {"dlc": dd, "device": dev, "seed": ss, "failed": str(exc)}
+                                n_done += 1
+                        continue
+                    for dd, dev, ss in plan:
+                        if (dd, ss) == (d, s):
+                            pending[pool.submit(case_task, work, dd, dev, ss)] = ("case", dd, dev, ss)
+                else:
+                    try:
+                        res = fut.result()
+                    except Exception as exc:         # a bug or a full disk: report it, go on
+                        d, dev, s = key
+                        res = {"dlc": d, "device": dev, "seed": s, "failed": f"{type(exc).__name__}: {exc}"}
+                    out[tuple(key)] = res
+                    n_done += 1
+                    if on_result:
+                        on_result(res)
+                if progress:
+                    _eta(n_done, len(plan), start, sys.stderr, "cases")
+    finally:
+        pool.shutdown(wait=True)
+        if client is not None and client is not scheduler:
+            client.close()
+    return [out[k] for k in plan if k in out]
+
+
+def collect(work, plan):
+    """The results of the plan's cases that have finished (metrics.json), without running any."""
+    rows = []
+    for d, dev, s in plan:
+        path = os.path.join(work, "cases", cs.case_name(d, dev, s), "metrics.json")
+        if os.path.isfile(path):
+            with open(path) as fh:
+                rows.append(json.load(fh))
+    return rows

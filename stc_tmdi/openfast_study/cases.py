@@ -1,0 +1,150 @@
+"""Case folders of the OpenFAST campaign: one self-contained folder per (DLC, device, seed).
+
+A case folder holds every file its run reads (``openfast IEA15.fst`` in it reruns it): the model's
+files that no case changes are hard links to ``work/model`` (copies where the file system has no
+hard links), so that thirty cases cost little disk; the files a case changes are written new.
+The changes a case makes, on top of the model (``iea15_model.EDITS``):
+
+  IEA15.fst         TMax 700, DT 0.005, DT_Out 0.025, binary output
+  InflowWind.dat    WindType 3 (TurbSim), FileName_BTS wind.bts (a hard link to work/wind/)
+  SeaState.dat      WaveMod 2, WaveHs, WaveTp, WavePkShp, WaveSeed(1), WaveDir 0 (aligned)
+  ElastoDyn.dat     OutList: the channels of ``results.py``; no blade-node outputs.  DLC 6.1:
+                    BlPitch 90 deg, RotSpeed 0 (feathered, idling)
+  AeroDyn.dat       no blade-node outputs (not needed, and they are most of the output file)
+  ServoDyn.dat      NumTStC 1 and TStCfiles TStC.dat with a device; OutList with the StC's
+                    channels.  DLC 6.1: PCMode 0, VSContrl 0, generator never on (idling, no
+                    torque), so the controller is not called
+  TStC.dat          the device's deck of inputs/ (Table 2)
+"""
+import json
+import os
+import shutil
+
+from .._paths import data_file
+from ..errors import StcError
+from . import deck_lines as dl
+from .dlcs import DEVICE_DECKS, DLCS, DT, DT_OUT, TMAX, seeds
+
+ED_CHANNELS = ("TwrTpTDxi", "TwrTpTDyi", "YawBrTDxp", "YawBrTDyp", "YawBrTAxp", "YawBrTAyp",
+               "PtfmSurge", "PtfmSway", "PtfmPitch", "PtfmRoll", "RotSpeed", "BldPitch1", "NacYaw")
+SRVD_CHANNELS = ("GenPwr", "GenTq")
+STC_CHANNELS = ("TStC1_XQ", "TStC1_YQ", "TStC1_XQD", "TStC1_YQD", "TStC1_XFIn", "TStC1_YFIn",
+                "TStC1_Fxi", "TStC1_Fyi")
+CHANGED = ("IEA15.fst", "InflowWind.dat", "SeaState.dat", "ElastoDyn.dat", "AeroDyn.dat", "ServoDyn.dat")
+
+
+def case_name(dlc, device, seed):
+    """Folder of a case under work/cases: DLC1.2/tmdi-0.1/seed0."""
+    return os.path.join(f"DLC{dlc}", device.replace(":", "-"), f"seed{seed}")
+
+
+def wind_path(work, dlc, seed):
+    """The TurbSim root of the wind field of (dlc, seed): work/wind/DLC<dlc>_seed<seed>."""
+    return os.path.join(work, "wind", f"DLC{dlc}_seed{seed}")
+
+
+def _link(src, dst):
+    try:
+        os.link(src, dst)
+    except OSError:
+        shutil.copy2(src, dst)
+
+
+def _outlist(lines, channels, path, after=0):
+    """Replace the OutList that follows line ``after`` with ``channels``."""
+    i = next((k for k in range(after, len(lines)) if lines[k].split()[:1] == ["OutList"]), None)
+    if i is None:
+        raise StcError(f"{path}: no OutList line")
+    j = next((k for k in range(i + 1, len(lines)) if lines[k].lstrip().upper().startswith("END")), None)
+    if j is None:
+        raise StcError(f"{path}: the OutList at line {i + 1} has no END line")
+    lines[i + 1:j] = [f'"{c}"' for c in channels]
+
+
+def _edit(model, case, name, change):
+    lines = dl.read(os.path.join(model, name))
+    change(lines, os.path.join(case, name))
+    dl.write(os.path.join(case, name), lines)
+
+
+def build_case(work, dlc, device, seed):
+    """Write the case folder of (dlc, device, seed) under work/cases (replacing an earlier one) and
+    return its path.  The wind field work/wind/DLC<dlc>_seed<seed>.bts must exist."""
+    if dlc not in DLCS:
+        raise StcError(f"DLC {dlc!r}: the campaign has {', '.join(DLCS)}", field="dlc")
+    if device not in DEVICE_DECKS:
+        raise StcError(f"device {device!r}: the campaign has {', '.join(DEVICE_DECKS)}", field="devices")
+    d = DLCS[dlc]
+    model = os.path.join(work, "model")
+    bts = wind_path(work, dlc, seed) + ".bts"
+    for need in (os.path.join(model, "IEA15.fst"), bts):
+        if not os.path.isfile(need):
+            raise StcError(f"{need} does not exist: run `stc-tmdi openfast-study setup` (the model) and the "
+                           "campaign's wind step first")
+    case = os.path.join(work, "cases", case_name(dlc, device, seed))
+    shutil.rmtree(case, ignore_errors=True)
+    os.makedirs(case)
+    for root, _, files in os.walk(model):
+        rel = os.path.relpath(root, model)
+        os.makedirs(os.path.join(case, rel), exist_ok=True)
+        for f in files:
+            if rel == "." and f in CHANGED:
+                continue
+            _link(os.path.join(root, f), os.path.join(case, rel, f))
+    _link(bts, os.path.join(case, "wind.bts"))
+    wind_seed, wave_seed = seeds(dlc, seed)
+    deck = DEVICE_DECKS[device]
+
+    def fst(lines, path):
+        dl.set_value(lines, "TMax", TMAX, path)
+        dl.set_value(lines, "DT", DT, path)
+        dl.set_value(lines, "DT_Out", DT_OUT, path)
+        dl.set_value(lines, "OutFileFmt", 2, path)
+        dl.set_value(lines, "SttsTime", 60.0, path)
+
+    def inflow(lines, path):
+        dl.set_value(lines, "WindType", 3, path)
+        dl.set_value(lines, "PropagationDir", 0.0, path)
+        dl.set_value(lines, "FileName_BTS", "wind.bts", path)
+
+    def sea(lines, path):
+        dl.set_value(lines, "WaveMod", 2, path)
+        dl.set_value(lines, "WaveHs", d.hs, path)
+        dl.set_value(lines, "WaveTp", d.tp, path)
+        dl.set_value(lines, "WavePkShp", d.gamma, path)
+        dl.set_value(lines, "WaveDir", 0.0, path)
+        dl.set_value(lines, "WaveSeed(1)", wave_seed, path)
+
+    def elastodyn(lines, path):
+        if d.parked:
+            for k in (1, 2, 3):
+                dl.set_value(lines, f"BlPitch({k})", 90.0, path)
+            dl.set_value(lines, "RotSpeed", 0.0, path)
+        _outlist(lines, ED_CHANNELS, path)
+        dl.set_value(lines, "BldNd_BladesOut", 0, path)
+
+    def aerodyn(lines, path):
+        dl.set_value(lines, "BldNd_BladesOut", 0, path)
+
+    def servodyn(lines, path):
+        if d.parked:
+            dl.set_value(lines, "PCMode", 0, path)
+            dl.set_value(lines, "VSContrl", 0, path)
+            dl.set_value(lines, "GenTiStr", True, path)
+            dl.set_value(lines, "TimGenOn", 9999.9, path)
+        if deck:
+            dl.set_value(lines, "NumTStC", 1, path)
+            dl.set_value(lines, "TStCfiles", "TStC.dat", path)
+        _outlist(lines, SRVD_CHANNELS + (STC_CHANNELS if deck else ()), path)
+
+    for name, change in zip(CHANGED, (fst, inflow, sea, elastodyn, aerodyn, servodyn)):
+        _edit(model, case, name, change)
+    if deck:
+        shutil.copy(data_file(deck), os.path.join(case, "TStC.dat"))
+    meta = {"dlc": dlc, "device": device, "seed": seed, "wind_seed": wind_seed, "wave_seed": wave_seed,
+            "deck": deck, "tmax": TMAX, "dt": DT, "dt_out": DT_OUT,
+            "wind_speed": d.wind_speed, "sigma_u": d.sigma_u, "shear": d.shear, "hs": d.hs, "tp": d.tp,
+            "gamma": d.gamma, "parked": d.parked}
+    with open(os.path.join(case, "case.json"), "w") as fh:
+        json.dump(meta, fh, indent=1)
+    return case
