@@ -75,3 +75,21 @@ def pytest_collection_modifyitems(config, items):
     if len(keep) != len(items):
         config.hook.pytest_deselected(items=[item for item in items if item not in keep])
         items[:] = keep
+
+
+@pytest.fixture(scope="session")
+def rosco_wheel():
+    """The rosco 2.10.6 wheel: $STC_ROSCO_WHEEL, else downloaded once into ~/.cache/stc_tmdi."""
+    path = os.environ.get("STC_ROSCO_WHEEL")
+    if path:
+        return path
+    cache = os.path.join(os.path.expanduser("~"), ".cache", "stc_tmdi", "rosco")
+    try:
+        return _iea15_model()._wheel(cache.rsplit(os.sep, 1)[0])
+    except Exception as exc:      # no registry: a skip, which CI (STC_TMDI_NO_SKIP) turns into a failure
+        pytest.skip(f"the rosco {_iea15_model().ROSCO_VERSION} wheel could not be had: {exc}")
+
+
+def _iea15_model():
+    from stc_tmdi.openfast_study import iea15_model
+    return iea15_model

@@ -23,22 +23,9 @@ openfast_io = pytest.importorskip("openfast_io.FAST_reader")
 
 
 @pytest.fixture(scope="session")
-def wheel():
-    """The rosco 2.10.6 wheel: $STC_ROSCO_WHEEL, else downloaded once into ~/.cache/stc_tmdi."""
-    path = os.environ.get("STC_ROSCO_WHEEL")
-    if path:
-        return path
-    cache = os.path.join(os.path.expanduser("~"), ".cache", "stc_tmdi", "rosco")
-    try:
-        return iea15_model._wheel(cache.rsplit(os.sep, 1)[0])
-    except Exception as exc:      # no registry: a skip, which CI (STC_TMDI_NO_SKIP) turns into a failure
-        pytest.skip(f"the rosco {iea15_model.ROSCO_VERSION} wheel could not be had: {exc}")
-
-
-@pytest.fixture(scope="session")
-def work(tmp_path_factory, wheel):
+def work(tmp_path_factory, rosco_wheel):
     w = str(tmp_path_factory.mktemp("campaign"))
-    iea15_model.build_model(w, wheel=wheel)
+    iea15_model.build_model(w, wheel=rosco_wheel)
     os.makedirs(os.path.join(w, "wind"))
     for d in dlcs.DLCS:
         for s in range(2):
@@ -150,7 +137,8 @@ def test_turbsim_input_has_the_dlc_wind(dlc):
     assert float(get("IECturbc")) / 100 * d.wind_speed == pytest.approx(d.sigma_u, rel=1e-6)
     assert get("TurbModel") == "IECKAI" and get("IEC_WindType") == "NTM" and int(get("RandSeed1")) == 12345
     assert float(get("AnalysisTime")) >= dlcs.TMAX and float(get("GridWidth")) >= 240.0
-    assert float(get("HubHt")) - float(get("GridHeight")) / 2 > 0       # the grid stays above the sea
+    bottom = float(get("HubHt")) - float(get("GridHeight")) / 2
+    assert 0 < bottom < 15.0      # above the sea, below the tower base (15 m: ElastoDyn's TowerBsHt)
 
 
 def _write_outb(path, t, disp, acc, stroke=None, inerter_kn=None):
@@ -232,12 +220,12 @@ def _exe(path, text):
     return path
 
 
-def test_runner_resumes_and_reports_a_failed_case_without_stopping(tmp_path, wheel):
+def test_runner_resumes_and_reports_a_failed_case_without_stopping(tmp_path, rosco_wheel):
     root = os.path.dirname(os.path.dirname(os.path.abspath(campaign.__file__)))
     w = str(tmp_path / "w")
     ts = _exe(str(tmp_path / "turbsim"), FAKE_TURBSIM)
     of = _exe(str(tmp_path / "openfast"), FAKE_OPENFAST.format(root=os.path.dirname(root)))
-    versions = campaign.setup(w, openfast=of, turbsim_exe=ts, wheel=wheel)
+    versions = campaign.setup(w, openfast=of, turbsim_exe=ts, wheel=rosco_wheel)
     assert set(versions) == {"openfast", "turbsim"}
     plan = [("6.1", "none", 0), ("6.1", "tmd", 0), ("6.1", "tmdi:0.2", 0), ("6.1", "none", 1), ("6.1", "tmd", 1)]
     seen = []

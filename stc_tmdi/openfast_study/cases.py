@@ -67,9 +67,10 @@ def _edit(model, case, name, change):
     dl.write(os.path.join(case, name), lines)
 
 
-def build_case(work, dlc, device, seed):
+def build_case(work, dlc, device, seed, *, tmax=TMAX):
     """Write the case folder of (dlc, device, seed) under work/cases (replacing an earlier one) and
-    return its path.  The wind field work/wind/DLC<dlc>_seed<seed>.bts must exist."""
+    return its path.  The wind field work/wind/DLC<dlc>_seed<seed>.bts must exist.  ``tmax`` (s):
+    shorter runs for smoke tests."""
     if dlc not in DLCS:
         raise StcError(f"DLC {dlc!r}: the campaign has {', '.join(DLCS)}", field="dlc")
     if device not in DEVICE_DECKS:
@@ -96,7 +97,7 @@ def build_case(work, dlc, device, seed):
     deck = DEVICE_DECKS[device]
 
     def fst(lines, path):
-        dl.set_value(lines, "TMax", TMAX, path)
+        dl.set_value(lines, "TMax", float(tmax), path)
         dl.set_value(lines, "DT", DT, path)
         dl.set_value(lines, "DT_Out", DT_OUT, path)
         dl.set_value(lines, "OutFileFmt", 2, path)
@@ -142,7 +143,7 @@ def build_case(work, dlc, device, seed):
     if deck:
         shutil.copy(data_file(deck), os.path.join(case, "TStC.dat"))
     meta = {"dlc": dlc, "device": device, "seed": seed, "wind_seed": wind_seed, "wave_seed": wave_seed,
-            "deck": deck, "tmax": TMAX, "dt": DT, "dt_out": DT_OUT,
+            "deck": deck, "tmax": float(tmax), "dt": DT, "dt_out": DT_OUT,
             "wind_speed": d.wind_speed, "sigma_u": d.sigma_u, "shear": d.shear, "hs": d.hs, "tp": d.tp,
             "gamma": d.gamma, "parked": d.parked}
     with open(os.path.join(case, "case.json"), "w") as fh:

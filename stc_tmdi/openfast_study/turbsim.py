@@ -4,14 +4,16 @@ IECKAI with the IEC 61400-1 ed. 3 length scales gives exactly Eq. B.1's spectra 
 (Lambda = 42 m: 8.1 Lambda = 340.2 m, 2.7 Lambda = 113.4 m, 0.66 Lambda = 27.72 m) and the
 sigma_v = 0.8 sigma_u, sigma_w = 0.5 sigma_u ratios; the normal turbulence model ("NTM") with
 the turbulence intensity given in percent sets sigma_u itself, so both DLCs use it with their own
-sigma_u.  The grid (21 x 21 points over 252 m, 0.1 s) covers the 240 m rotor; the series are
+sigma_u.  The grid (21 x 21 points, 252 m wide, 280 m high, 0.1 s) covers the 240 m rotor and reaches
+down to 10 m above the sea, below the tower base (15 m) whose aerodynamics AeroDyn computes; the series are
 periodic (UsableTime "ALL") and 720 s long, more than the 700 s run.
 """
-GRID_POINTS, GRID_SIZE, TIME_STEP, ANALYSIS_TIME = 21, 252.0, 0.1, 720.0
+GRID_POINTS, GRID_WIDTH, GRID_HEIGHT, TIME_STEP, ANALYSIS_TIME = 21, 252.0, 280.0, 0.1, 720.0
 
 
-def input_file(dlc, rand_seed, *, hub_height=150.0):
-    """The text of a TurbSim input file for ``dlc`` (a dlcs.Dlc) with RandSeed1 ``rand_seed``."""
+def input_file(dlc, rand_seed, *, hub_height=150.0, analysis_time=ANALYSIS_TIME):
+    """The text of a TurbSim input file for ``dlc`` (a dlcs.Dlc) with RandSeed1 ``rand_seed``
+    (``analysis_time`` in s: shorter fields for smoke tests)."""
     rows = [
         ("False", "Echo", "echo the input to <RootName>.ech"),
         (str(int(rand_seed)), "RandSeed1", "first random seed"),
@@ -25,11 +27,11 @@ def input_file(dlc, rand_seed, *, hub_height=150.0):
         (str(GRID_POINTS), "NumGrid_Z", "vertical grid points"),
         (str(GRID_POINTS), "NumGrid_Y", "horizontal grid points"),
         (repr(TIME_STEP), "TimeStep", "s"),
-        (repr(ANALYSIS_TIME), "AnalysisTime", "s"),
+        (repr(float(analysis_time)), "AnalysisTime", "s"),
         ('"ALL"', "UsableTime", "periodic series"),
         (repr(hub_height), "HubHt", "m"),
-        (repr(GRID_SIZE), "GridHeight", "m"),
-        (repr(GRID_SIZE), "GridWidth", "m"),
+        (repr(GRID_HEIGHT), "GridHeight", "m"),
+        (repr(GRID_WIDTH), "GridWidth", "m"),
         ("0.0", "VFlowAng", "deg"), ("0.0", "HFlowAng", "deg"),
         None,
         ('"IECKAI"', "TurbModel", "IEC Kaimal (Eq. B.1)"),
