@@ -131,7 +131,7 @@ test-openfast-openloop: openfast-servodyn
 	    tests/test_openfast_servodyn.py tests/test_openfast_data.py
 
 test-openfast: openfast-servodyn
-	openfast/build_openfast.sh $(OPENFAST_VENDOR) $(OPENFAST_WORK)/stc openfast servodynlib
+	openfast/build_openfast.sh $(OPENFAST_VENDOR) $(OPENFAST_WORK)/stc openfast turbsim servodynlib
 	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/test_openfast*.py
 
 # ---- The IEA 15 MW campaign in OpenFAST (stc_tmdi/openfast_study, README "The OpenFAST campaign") -----------

@@ -265,3 +265,23 @@ def test_runner_resumes_and_reports_a_failed_case_without_stopping(tmp_path, ros
     assert list(tmd)[:12] == ["device", "dlc", "mu", "beta", "std_fa", "std_ss", "peak_fa", "peak_ss",
                               "stroke_fa", "stroke_ss", "inerter_force_fa", "inerter_force_ss"]
     assert tmd["n_seeds"] == 2 and tmd["red_std_fa"] == pytest.approx(50.0, abs=1e-4)
+
+
+def test_runner_on_a_dask_cluster_gives_the_local_rows(tmp_path, rosco_wheel):
+    distributed = pytest.importorskip("distributed")
+    root = os.path.dirname(os.path.dirname(os.path.abspath(campaign.__file__)))
+    ts = _exe(str(tmp_path / "turbsim"), FAKE_TURBSIM)
+    of = _exe(str(tmp_path / "openfast"), FAKE_OPENFAST.format(root=os.path.dirname(root)))
+    plan = [("1.2", "none", 0), ("1.2", "tmdi:0.4", 0)]
+    rows = {}
+    for how in ("local", "dask"):
+        w = str(tmp_path / how)
+        campaign.setup(w, openfast=of, turbsim_exe=ts, wheel=rosco_wheel)
+        if how == "local":
+            rows[how] = campaign.run(w, plan, workers=1, progress=False)
+        else:
+            with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                          dashboard_address=None) as cluster:
+                rows[how] = campaign.run(w, plan, scheduler=cluster.scheduler_address, progress=False)
+    strip = lambda rs: [{k: v for k, v in r.items() if k != "wall_s"} for r in rs]   # noqa: E731
+    assert len(rows["dask"]) == 2 and strip(rows["dask"]) == strip(rows["local"])
