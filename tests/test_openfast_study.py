@@ -265,6 +265,16 @@ def test_runner_resumes_and_reports_a_failed_case_without_stopping(tmp_path, ros
     assert list(tmd)[:12] == ["device", "dlc", "mu", "beta", "std_fa", "std_ss", "peak_fa", "peak_ss",
                               "stroke_fa", "stroke_ss", "inerter_force_fa", "inerter_force_ss"]
     assert tmd["n_seeds"] == 2 and tmd["red_std_fa"] == pytest.approx(50.0, abs=1e-4)
+    # beside the reduced-order study on the same model files and the paper's stated values
+    out = subprocess.run([sys.executable, "-m", "stc_tmdi.cli", "openfast-study", "compare", "--rows", rows_file,
+                          "--work", w, "--dlc", "6.1", "--json"], capture_output=True, text=True, check=True).stdout
+    comp = {(r["device"], r["metric"]): r for r in json.loads(out)}
+    std_fa = comp[("tmd", "red_std_fa")]
+    assert std_fa["openfast"] == pytest.approx(50.0, abs=1e-4) and std_fa["paper"] == 52.8
+    assert std_fa["paper_minus_openfast"] == pytest.approx(2.8, abs=1e-4)
+    assert 0 < std_fa["reduced"] < 100      # the reduced-order TMD does reduce the idling FA response
+    assert std_fa["reduced_minus_openfast"] == pytest.approx(std_fa["reduced"] - 50.0, abs=1e-4)
+    assert ("tmd", "inerter_force_fa") not in comp and comp[("tmd", "stroke_ss")]["paper"] == 3.54
 
 
 def test_runner_on_a_dask_cluster_gives_the_local_rows(tmp_path, rosco_wheel):

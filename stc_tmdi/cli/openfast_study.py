@@ -7,6 +7,8 @@ SeaState, HydroDyn, SubDyn), DLC 1.2 and 6.1, no device / the TMD / five TMDIs o
   run     the wind fields and cases not yet finished, on local processes or a Dask cluster;
           resumable: a finished case is never rerun, an interrupted one is rerun from scratch
   report  the summary table, --json rows (the keys of `stc-tmdi study --json`), CSV, Markdown, PNGs
+  compare OpenFAST's summary beside the reduced-order `stc-tmdi study` (on the same model files, DLCs,
+          devices and seed count) and the values the paper states, per metric
 
 Example (`make iea15` builds the executables and runs setup):
   stc-tmdi openfast-study run --work ~/iea15-campaign --workers 2 --rows docs/openfast-study.json
@@ -58,6 +60,12 @@ def add_arguments(p):
     q.add_argument("--csv", metavar="FILE", help="write the summary as CSV")
     q.add_argument("--markdown", metavar="FILE", help="write the summary as a Markdown table")
     q.add_argument("--plot", metavar="DIR", help="write the PSD and bar-chart PNGs into DIR")
+    c = sub.add_parser("compare", help="OpenFAST beside the reduced-order study and the paper")
+    _work(c)
+    _plan_args(c)
+    c.add_argument("--rows", metavar="FILE", help="read the runs' rows from FILE instead of the work folder")
+    c.add_argument("--markdown", metavar="FILE", help="write the table as Markdown")
+    c.add_argument("--json", action="store_true", help="print the rows as JSON")
 
 
 def _plan(args):
@@ -99,6 +107,24 @@ def read_rows(path):
         raise StcError(f"{path}: not a rows file of `openfast-study run --rows` ({exc})", field="rows") from None
 
 
+def _compare(args, summ):
+    from ..openfast_study import compare
+    model = os.path.join(_need_work(args), "model")
+    dlcs = sorted({r["dlc"] for r in summ})
+    devices = sorted({r["device"] for r in summ})
+    reduced = compare.surrogate(model, dlcs, devices, max(r["n_seeds"] for r in summ))
+    rows = compare.side_by_side(summ, reduced)
+    if args.markdown:
+        with open(args.markdown, "w") as fh:
+            fh.write(compare.markdown(rows))
+    if args.json:
+        json.dump(rows, sys.stdout, indent=1)
+        sys.stdout.write("\n")
+    else:
+        sys.stdout.write(compare.markdown(rows))
+    return 0
+
+
 def run(args):
     from ..openfast_study import campaign, report
     if args.action == "setup":
@@ -132,6 +158,8 @@ def run(args):
     if not rows:
         raise StcError("no finished runs to report", field="rows")
     summ = report.summary(rows)
+    if args.action == "compare":
+        return _compare(args, summ)
     if args.csv:
         report.write_csv(summ, args.csv)
     if args.markdown:
