@@ -40,11 +40,23 @@ def test_tip_mass_and_gravity():
     stick = beam.Stick(np.linspace(0, L, 11), np.full(10, EI), np.full(10, mu), [(L, m, 0.0, 0.0)])
     f0 = beam.modes(stick, 1, gravity=0.0).freq[0]
     lam = _tip_mass_lambda(m / (mu * L))
-    assert f0 == pytest.approx(lam ** 2 * np.sqrt(EI / (mu * L ** 4)) / (2 * np.pi), rel=1e-7)
+    # 1e-9 on any BLAS kernel: beam.modes solves the flexibility form, whose rounding is eps
+    # relative to the first mode (8.7e-14 off seen with the Haswell, Sandybridge, Nehalem and
+    # Prescott kernels; K v = w^2 M v was up to 3.6e-7 off, eps times the eigenvalue spread 1.6e10)
+    assert f0 == pytest.approx(lam ** 2 * np.sqrt(EI / (mu * L ** 4)) / (2 * np.pi), rel=1e-9)
     fg = beam.modes(stick, 1, gravity=9.81).freq[0]
     s = np.sqrt(m * 9.81 / EI)     # the beam weighs 50 kg: 5e-4 of P, 5e-5 of the ratio below
     k = EI * s ** 3 * np.cos(s * L) / (np.sin(s * L) - s * L * np.cos(s * L))
     assert (fg / f0) ** 2 == pytest.approx(k / (3 * EI / L ** 3), rel=1e-4)
+
+
+def test_buckling_stick_is_an_error():
+    """Above Euler's load pi^2 EI / (4 L^2) (9.9e6 N here) the stiffness is not positive definite."""
+    L, EI = 50.0, 1e10
+    stick = beam.Stick(np.linspace(0, L, 11), np.full(10, EI), np.full(10, 1.0), [(L, 2e6, 0.0, 0.0)])
+    assert beam.modes(stick, 1, gravity=0.0).freq[0] > 0
+    with pytest.raises(st.StcError, match="buckles under its own weight"):
+        beam.modes(stick, 1, gravity=9.81)
 
 
 def test_subdyn_reader_values():

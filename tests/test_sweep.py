@@ -7,7 +7,7 @@ import pytest
 
 import stc_tmdi as st
 from stc_tmdi.cli import main
-from stc_tmdi.structure import sweep
+from stc_tmdi.structure import study, sweep
 
 DATA = os.path.join(os.path.dirname(__file__), "data", "rosco-iea15")
 ED = os.path.join(DATA, "IEA-15-240-RWT-Monopile_ElastoDyn.dat")
@@ -17,12 +17,11 @@ KW = dict(elastodyn=ED, subdyn=SD, dlcs=["6.1"], seeds=[0], duration=150.0, prog
 
 
 def _same(a, b):
-    """The same runs with the same results (to 1e-8: workers may sum in another BLAS order)."""
-    ka = sorted((r["device"], r["dlc"], r["seed"]) for r in a)
-    assert ka == sorted((r["device"], r["dlc"], r["seed"]) for r in b)
-    va = [r["std_fa"] for r in sorted(a, key=lambda r: (r["device"], r["seed"]))]
-    vb = [r["std_fa"] for r in sorted(b, key=lambda r: (r["device"], r["seed"]))]
-    assert va == pytest.approx(vb, rel=1e-8)
+    """The same runs with the same results, bit for bit: every run computes with one BLAS thread
+    (stc_tmdi._blas), in this process and in the workers alike."""
+    def by_run(rows):
+        return {(r["device"], r["dlc"], r["seed"]): [r[m] for m in study.METRICS] for r in rows}
+    assert len(a) == len(b) and by_run(a) == by_run(b)
 
 
 @pytest.fixture(scope="module")

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.linalg
 
+from .._blas import one_thread
 from ..constants import G
 from ..errors import StcError
 
@@ -104,13 +105,24 @@ class BeamModes:
         return np.array([np.interp(z, self.z, d) for d in self.disp])
 
 
+@one_thread
 def modes(stick, n_modes=2, gravity=G):
     """The first n_modes bending modes of the stick clamped at its lowest node."""
     K, M = matrices(stick, gravity)
     K, M = K[2:, 2:], M[2:, 2:]
-    w2, vec = scipy.linalg.eigh(K, M, subset_by_index=[0, n_modes - 1])
-    if np.any(w2 <= 0):
+    # The flexibility form M v = (1 / w^2) K v, its largest eigenvalues: the reduction to a standard
+    # problem leaves an absolute error of about eps times the largest eigenvalue, which for
+    # K v = w^2 M v is the mesh's highest mode (1e10 times the first for a stiff stick with a heavy
+    # top, so 1e-7 off in the first frequency, and a different 1e-7 with each BLAS kernel), and
+    # here is the first mode itself.  A K that is not positive definite (Cholesky fails) buckles.
+    n = len(K)
+    try:
+        inv_w2, vec = scipy.linalg.eigh(M, K, subset_by_index=[n - n_modes, n - 1])
+    except np.linalg.LinAlgError:
+        inv_w2 = np.zeros(1)
+    if np.any(inv_w2 <= 0):
         raise StcError("the stick buckles under its own weight (a non-positive eigenvalue)")
+    w2, vec = 1.0 / inv_w2[::-1], vec[:, ::-1]
     full = np.vstack([np.zeros((2, n_modes)), vec]).T
     full = full / full[:, -2:-1]                      # unit displacement at the top node
     gen = np.einsum("mi,ij,mj->m", full[:, 2:], M, full[:, 2:])

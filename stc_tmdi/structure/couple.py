@@ -31,6 +31,7 @@ import warnings
 import numpy as np
 import scipy.signal
 
+from .._blas import one_thread
 from ..core.inputs import Inputs
 from ..core.model import Model
 from ..errors import StcError, StcWarning, shown
@@ -110,6 +111,7 @@ def _check(structure, model, at, terminal):
     return sp, st_
 
 
+@one_thread
 def couple(structure, model, t, *, loads=None, at="top", terminal=None, method="jacobian", q0=None, x0=None):
     """Integrate ``structure`` (a ModalStructure) and ``model`` (a one-point st.Model) together.
 
@@ -200,6 +202,7 @@ def _stepping(structure, model, t, dt, f, sp, st_, lin, z0, method):
     return CoupledResult(structure, t, Q, V, A, X, out, method)
 
 
+@one_thread
 def linear_system(structure, model, *, at="top", terminal=None, t=0.0):
     """The coupled linear system z' = A z + B f + c of z = (q, q', x_kept): a dict of A, B, c, keep
     (the StC states of the enabled axes; the others never move) and R, Rf, r with

@@ -9,6 +9,7 @@ percentage reductions against no device, per seed, averaged.
 """
 import numpy as np
 
+from .._blas import one_thread
 from ..core.model import Model
 from ..errors import StcError
 from . import devices as dev
@@ -38,12 +39,14 @@ def _free(structure, t, f):
     return q, qd, (f - qd @ C.T - q @ K.T) @ Mi.T
 
 
+@one_thread
 def case_loads(structure, dlc, seed, *, duration=DURATION, dt=DT, **load_kw):
     """(t, modal forces, extra damping ratios) of one DLC and seed, for ``run_case``."""
     t = np.arange(0.0, duration + 0.5 * dt, dt)
     return (t,) + dlc_loads(structure, dlc, t, seed=seed, **load_kw)
 
 
+@one_thread
 def run_case(structure, device, dlc, seed, *, loads=None, transient=TRANSIENT, keep_series=False, **kw):
     """One run: a dict of METRICS (m, m/s^2, N) plus device, dlc, seed, mu, beta.  ``loads``:
     the ``case_loads`` of (dlc, seed) when already computed; ``kw`` go to ``case_loads``."""
@@ -76,6 +79,7 @@ def run_case(structure, device, dlc, seed, *, loads=None, transient=TRANSIENT, k
     return row
 
 
+@one_thread
 def run(structure, devices, dlcs=("1.2", "6.1"), seeds=range(6), *, series_seed=None, **kw):
     """Every (device, DLC, seed) run, "none" included once per (DLC, seed): a list of rows (the
     runs of ``series_seed`` keep their tower-top series under "series", for the PSD figure)."""

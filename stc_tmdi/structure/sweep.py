@@ -14,6 +14,7 @@ import sys
 import time
 from collections.abc import Iterable, Mapping
 
+from .._blas import one_thread
 from ..errors import StcError, shown
 from . import devices as dev
 from . import study
@@ -45,6 +46,7 @@ def _loads(elastodyn, subdyn, dlc, seed, duration):
     return study.case_loads(_structure(elastodyn, subdyn), dlc, seed, duration=duration)
 
 
+@one_thread
 def _task(task):
     """Rows of one (DLC, seed) for a chunk of device dicts (None: no device).  Top level: pickled
     to worker processes and Dask workers."""

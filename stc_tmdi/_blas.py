@@ -1,0 +1,47 @@
+"""One BLAS thread inside the structure's computations, so their numbers do not depend on the
+BLAS thread count, the scheduler or the worker count.
+
+A threaded BLAS splits a matrix product among its threads and sums the pieces in another order
+than one thread does, so the result's last bits change with the thread count (a study's std by
+1e-8 relative through foh's eigenvector solve).  The products here are small (a few tens of
+rows by the number of samples), so one thread costs no time; a process pool's workers run with
+one anyway.  The limit is process-wide (BLAS has one thread count per process): it is set when
+the first decorated call starts and restored when the last one, of any Python thread, ends.
+"""
+import functools
+import threading
+
+from threadpoolctl import threadpool_limits
+
+_lock = threading.Lock()
+_depth = 0
+_limit = None
+
+
+def _enter():
+    global _depth, _limit
+    with _lock:
+        if _depth == 0:
+            _limit = threadpool_limits(limits=1, user_api="blas")
+        _depth += 1
+
+
+def _exit():
+    global _depth, _limit
+    with _lock:
+        _depth -= 1
+        if _depth == 0:
+            _limit.restore_original_limits()
+            _limit = None
+
+
+def one_thread(func):
+    """``func`` run with one BLAS thread (nested and concurrent calls share one limit)."""
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        _enter()
+        try:
+            return func(*args, **kwargs)
+        finally:
+            _exit()
+    return wrapper
