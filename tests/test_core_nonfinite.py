@@ -51,9 +51,13 @@ def field_text(name):
     return f"{node} {cname}" if node else cname
 
 
+JACOBIAN_MODES = (1, 2, 3)                        # the DOF modes with analytic Jacobians
+
+
 def calls(model, x, u):
-    """The entry points that read one input level and the states, each as a thunk."""
-    return {
+    """The entry points that read one input level and the states, each as a thunk: the Jacobians
+    (both tables, StC_JacobianPInput first) where the model's mode has them."""
+    out = {
         "deriv": lambda: model.deriv(x, u),
         "output": lambda: model.output(x, u),
         "update_states rk4": lambda: model.update_states(0.0, 0.01, x.copy(), [st.Inputs(1), u],
@@ -61,6 +65,14 @@ def calls(model, x, u):
         "update_states abm4": lambda: model.update_states(0.0, 0.01, x.copy(), [u, st.Inputs(1)],
                                                           [0.0, 0.01], method="abm4"),
     }
+    if int(model.p[0]["StC_DOF_MODE"]) in JACOBIAN_MODES:
+        out["jacobian"] = lambda: model.jacobian(x, u)
+    return out
+
+
+def test_the_jacobians_are_among_the_entry_points_checked():
+    jacobian_decks = [d for d in DECKS if "jacobian" in calls(st.Model(DECKS[d]), np.zeros((1, 6)), st.Inputs(1))]
+    assert jacobian_decks == ["tmd", "tmdi", "semi", "active", "omni-xy", "omni-xyz"]
 
 
 @pytest.mark.parametrize("deck, name", [(d, n) for d in DECKS for n in read_inputs(d)])

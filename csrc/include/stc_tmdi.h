@@ -176,7 +176,9 @@ STC_API int StC_CheckABI(int version_major, int version_minor, int n_types, cons
  * semi-active ground-hook and brake switches, omni table force at q = 0) they are not
  * differentiable; the tables are those of the branch in use: exact away from the switching
  * surfaces, one-sided on them.  Semi-active gains are piecewise constant, so P's displacement and
- * velocity columns are zero.  Active control (StC_CMODE 3, 5): the commands are the inputs. */
+ * velocity columns are zero.  Active control (StC_CMODE 3, 5): the commands are the inputs.
+ * A time, parameter, input the mode reads or state that is not finite is STC_SEVERE naming it
+ * before anything is computed, as in StC_CalcContStateDeriv and StC_CalcOutput. */
 STC_API int StC_JacobianPInput(double t, const StC_InputType *u, const StC_ParameterType *p,
                                const StC_ContinuousStateType *x, StC_MiscVarType *m,
                                double *dYdu, double *dXdu, char *msg);

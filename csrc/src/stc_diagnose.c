@@ -105,6 +105,21 @@ int stc_all_finite_call(const StC_ParameterType *p, const StC_InputType *u, int 
     return all_finite_call(p, u, n_levels, x);
 }
 
+int stc_check_time(double t, const char *who, char *msg)
+{
+    return isfinite(t) ? STC_OK : stc_fail(msg, STC_SEVERE, "%s: time t = %g s is not finite", who, t);
+}
+
+int stc_check_call(const StC_ParameterType *p, const StC_InputType *u, const StC_ContinuousStateType *x,
+                   const char *who, double t, char *msg)
+{
+    if (all_finite_call(p, u, 1, x)) return STC_OK;
+    int status = stc_check_params(p, who, msg);
+    if (status == STC_OK) status = stc_check_inputs(p, u, who, NULL, -1, t, msg);
+    if (status == STC_OK) status = stc_check_states(p, x, who, NULL, -1, t, msg);
+    return status;
+}
+
 int stc_reads_input(const StC_ParameterType *p, size_t offset)
 {
     if (offset < offsetof(StC_InputType, T)) return 1;

@@ -41,4 +41,13 @@ int stc_check_history(const StC_ParameterType *p, const StC_OtherStateType *othe
 int stc_all_finite_call(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
                         const StC_ContinuousStateType *x);
 
+/* The time of a call: STC_SEVERE with "<who>: time t = ... s is not finite" unless finite. */
+int stc_check_time(double t, const char *who, char *msg);
+
+/* A call on one level of inputs (StC_CalcContStateDeriv, StC_CalcOutput, the Jacobians): the bulk
+ * test, then, when it fails, the parameters, the inputs and the states, to name the first field
+ * that is not finite. */
+int stc_check_call(const StC_ParameterType *p, const StC_InputType *u, const StC_ContinuousStateType *x,
+                   const char *who, double t, char *msg);
+
 #endif

@@ -60,8 +60,7 @@ static int check_args(double t, const StC_ParameterType *p, const void *u, const
     if (p->NumMeshPts < 1 || p->NumMeshPts > STC_MAX_POINTS)
         return stc_fail(msg, STC_FATAL, "%s: parameters not initialised (NumMeshPts = %d)", who,
                         p->NumMeshPts);
-    if (!isfinite(t)) return stc_fail(msg, STC_SEVERE, "%s: time t = %g s is not finite", who, t);
-    return STC_OK;
+    return stc_check_time(t, who, msg);
 }
 
 /* Everything the equations read is checked first (stc_diagnose.h), so a result that is still not
@@ -78,13 +77,8 @@ int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_Parameter
 {
     static const char who[] = "StC_CalcContStateDeriv";
     int status = check_args(t, p, u, x, m, dxdt, who, msg);
+    if (status == STC_OK) status = stc_check_call(p, u, x, who, t, msg);
     if (status != STC_OK) return status;
-    if (!stc_all_finite_call(p, u, 1, x)) {  /* name the field */
-        status = stc_check_params(p, who, msg);
-        if (status == STC_OK) status = stc_check_inputs(p, u, who, NULL, -1, t, msg);
-        if (status == STC_OK) status = stc_check_states(p, x, who, NULL, -1, t, msg);
-        if (status != STC_OK) return status;
-    }
     for (int i = 0; i < p->NumMeshPts; ++i)
         if (stc_deriv_point(p, &u[i], x[i].StC_x, &m[i], dxdt[i].StC_x) != STC_OK)
             return overflow(who, t, i, msg);
@@ -134,11 +128,7 @@ int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
             return STC_OK;
         }
     }
-    if (!stc_all_finite_call(p, u, 1, x)) {  /* name the field */
-        status = stc_check_params(p, who, msg);
-        if (status == STC_OK) status = stc_check_inputs(p, u, who, NULL, -1, t, msg);
-        if (status == STC_OK) status = stc_check_states(p, x, who, NULL, -1, t, msg);
-        if (status != STC_OK) return status;
-    }
+    status = stc_check_call(p, u, x, who, t, msg);
+    if (status != STC_OK) return status;
     return stc_outputs(t, p, u, x, m, y, who, msg);
 }

@@ -1,6 +1,7 @@
 /* The public Jacobians StC_JacobianPInput and StC_JacobianPContState and their names: argument
  * checks, the loop over mesh points, and the chain from a mode's local gradients (stc_jacobian.h)
  * to the global input columns and load rows of stc_tmdi.h. */
+#include "stc_diagnose.h"
 #include "stc_jacobian.h"
 
 #include "stc_jac_names.h"  /* after the constants it sizes its tables with */
@@ -117,11 +118,12 @@ static int point_tables(const StC_ParameterType *p, const StC_InputType *u, cons
     return isfinite(sum) ? STC_OK : STC_SEVERE;
 }
 
-/* Checks, then the tables of every mesh point into the caller's arrays (either pair may be
- * NULL): input = 1 for the input columns, 0 for the state columns. */
-static int jacobian(const char *who, int input, const StC_InputType *u, const StC_ParameterType *p,
-                    const StC_ContinuousStateType *x, StC_MiscVarType *m, double *dY, double *dX,
-                    char *msg)
+/* Checks (the arguments, then every number the equations read, as StC_CalcContStateDeriv and
+ * StC_CalcOutput check them), then the tables of every mesh point into the caller's arrays
+ * (either pair may be NULL): input = 1 for the input columns, 0 for the state columns. */
+static int jacobian(const char *who, int input, double t, const StC_InputType *u,
+                    const StC_ParameterType *p, const StC_ContinuousStateType *x, StC_MiscVarType *m,
+                    double *dY, double *dX, char *msg)
 {
     if (!p || !u || !x || !m)
         return stc_fail(msg, STC_FATAL, "%s: parameters, inputs, states and misc are required", who);
@@ -133,11 +135,15 @@ static int jacobian(const char *who, int input, const StC_InputType *u, const St
         return stc_fail(msg, STC_SEVERE,
                         "%s: no analytic Jacobian for StC_DOF_MODE %d (%s); DOF modes 1, 2 and 3 have one",
                         who, mode, mode_name(mode));
+    int status = stc_check_time(t, who, msg);
+    if (status == STC_OK) status = stc_check_call(p, u, x, who, t, msg);
+    if (status != STC_OK) return status;
     const int nc = input ? STC_JAC_NU : STC_JAC_NX;
     for (int i = 0; i < p->NumMeshPts; ++i) {
         tables T;
         if (point_tables(p, &u[i], x[i].StC_x, &m[i], &T) != STC_OK)
-            return stc_fail(msg, STC_SEVERE, "%s: mesh point %d: the Jacobian is not finite", who, i + 1);
+            return stc_fail(msg, STC_SEVERE, "%s: mesh point %d: the Jacobian is not finite (an "
+                            "intermediate result overflowed)", who, i + 1);
         for (int r = 0; r < ROWS; ++r) {
             const double *src = input ? T.du[r] : T.dx[r];
             double *dst = r < 6 ? (dX ? dX + ((size_t)i * 6 + r) * nc : NULL)
@@ -153,16 +159,14 @@ int StC_JacobianPInput(double t, const StC_InputType *u, const StC_ParameterType
                        const StC_ContinuousStateType *x, StC_MiscVarType *m, double *dYdu,
                        double *dXdu, char *msg)
 {
-    (void)t;  /* modes 1-3 do not depend on time */
-    return jacobian("StC_JacobianPInput", 1, u, p, x, m, dYdu, dXdu, msg);
+    return jacobian("StC_JacobianPInput", 1, t, u, p, x, m, dYdu, dXdu, msg);  /* t: checked only */
 }
 
 int StC_JacobianPContState(double t, const StC_InputType *u, const StC_ParameterType *p,
                            const StC_ContinuousStateType *x, StC_MiscVarType *m, double *dYdx,
                            double *dXdx, char *msg)
 {
-    (void)t;
-    return jacobian("StC_JacobianPContState", 0, u, p, x, m, dYdx, dXdx, msg);
+    return jacobian("StC_JacobianPContState", 0, t, u, p, x, m, dYdx, dXdx, msg);
 }
 
 int StC_JacobianName(int table, int k, const char **name, char *msg)

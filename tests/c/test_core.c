@@ -157,6 +157,18 @@ int main(void)
     u[0].T.TranslationAcc[1] = NAN;
     CHECK(StC_CalcContStateDeriv(1.5, u, &p, x, m, dx, msg) == STC_SEVERE &&
           strstr(msg, "T TranslationAcc"), "NaN acceleration of T");
+    /* the Jacobians check the same numbers first: the field, not "the Jacobian is not finite" */
+    static double jac_u[STC_JAC_NY * STC_JAC_NU], jac_x[STC_JAC_NY * 6];
+    CHECK(StC_JacobianPInput(1.5, u, &p, x, m, jac_u, NULL, msg) == STC_SEVERE &&
+          strstr(msg, "StC_JacobianPInput: t = 1.5 s, mesh point 1: T TranslationAcc is not finite"), msg);
+    identity_inputs(u, 1);
+    x[0].StC_x[2] = INFINITY;
+    CHECK(StC_JacobianPContState(1.5, u, &p, x, m, jac_x, NULL, msg) == STC_SEVERE &&
+          strstr(msg, "StC_JacobianPContState: t = 1.5 s, mesh point 1: state StC_x 3 is not finite"), msg);
+    x[0].StC_x[2] = 0.0;
+    CHECK(StC_JacobianPContState(NAN, u, &p, x, m, jac_x, NULL, msg) == STC_SEVERE &&
+          strstr(msg, "StC_JacobianPContState: time t = nan s is not finite"), msg);
+    CHECK(StC_JacobianPContState(1.5, u, &p, x, m, jac_x, NULL, msg) == STC_OK, msg);
 
     /* three mesh points: RK4 steps through UpdateStates */
     init_input(&init, 3);
