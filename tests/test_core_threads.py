@@ -30,20 +30,39 @@ def _motion(n, dt, f, phase):
 
 
 def _in_threads(fn, args):
-    """fn(*a) for every a in args, all threads released together; results in args' order."""
-    out = [None] * len(args)
+    """fn(*a) for every a in args, all threads released together; results in args' order.  An
+    exception in a thread is raised here once all have ended (the first in args' order): a
+    thread's own exception would only be printed, and the test pass."""
+    out, errors = [None] * len(args), [None] * len(args)
     go = threading.Barrier(len(args))
 
     def work(k):
-        go.wait()
-        out[k] = fn(*args[k])
+        try:
+            go.wait()
+            out[k] = fn(*args[k])
+        except BaseException as exc:  # noqa: BLE001 (re-raised in the calling thread)
+            errors[k] = exc
 
     threads = [threading.Thread(target=work, args=(k,)) for k in range(len(args))]
     for th in threads:
         th.start()
     for th in threads:
         th.join()
+    for exc in errors:
+        if exc is not None:
+            raise exc
     return out
+
+
+def test_a_failing_thread_fails_the_caller():
+    def work(k):
+        if k == 2:
+            raise ValueError(f"thread {k} failed")
+        return k
+
+    assert _in_threads(work, [(0,), (1,), (3,)]) == [0, 1, 3]
+    with pytest.raises(ValueError, match="thread 2 failed"):
+        _in_threads(work, [(0,), (1,), (2,), (3,)])
 
 
 @pytest.mark.parametrize("params, method", [(TMDI, "rk4"), (SEMI, "rk4"), (SEMI, "abm4")],

@@ -109,6 +109,7 @@ __attribute__((target("avx2"))) static int fast_rk4_avx2(const StC_ParameterType
                                                         stc_kin *k1, double (*x)[6], double (*f0)[6])
 {
     stc_kin km[STC_MAX_POINTS];
+    STC_TRACE_AVX2(STC_TRACE_RK4);
     if (need_k0) kin_avx2(p, lev, times, nl, t, l0, k0);
     kin_avx2(p, lev, times, nl, t + dt, l1, k1);
     kin_avx2(p, lev, times, nl, t + 0.5 * dt, stc_level_index(times, nl, t + 0.5 * dt), km);

@@ -28,6 +28,17 @@
 #define STC_X86_DISPATCH 0
 #endif
 
+/* A build with -DSTC_TRACE_KERNELS (tests/c/kernel_paths.c, which defines the counters) counts
+ * the calls of the AVX2 kernels chosen at run time, so a test can tell that the vector path ran;
+ * every other build compiles the counting away. */
+enum { STC_TRACE_RK4, STC_TRACE_OUTPUT, STC_TRACE_CALC_OUTPUT, STC_TRACE_N };
+#ifdef STC_TRACE_KERNELS
+extern long stc_avx2_calls[STC_TRACE_N];
+#define STC_TRACE_AVX2(kernel) __atomic_fetch_add(&stc_avx2_calls[kernel], 1, __ATOMIC_RELAXED)
+#else
+#define STC_TRACE_AVX2(kernel) ((void)0)
+#endif
+
 /* Writes a formatted message into msg (STC_MSG_LEN bytes) unless msg is NULL; returns status. */
 static inline int stc_fail(char *msg, int status, const char *fmt, ...)
 {

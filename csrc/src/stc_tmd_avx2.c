@@ -122,6 +122,7 @@ __attribute__((target("avx2"))) int stc_tmd_passive_output_avx2(const StC_Parame
                                                                  const StC_InputType *u, const double x[6],
                                                                  StC_MiscVarType *m, StC_OutputType *y)
 {
+    STC_TRACE_AVX2(STC_TRACE_OUTPUT);
     return passive_output(p, u, x, m, y);
 }
 
@@ -130,6 +131,7 @@ __attribute__((target("avx2"))) int stc_tmd_passive_calc_output_avx2(const StC_P
                                                                       const StC_ContinuousStateType *x,
                                                                       StC_MiscVarType *m, StC_OutputType *y)
 {
+    STC_TRACE_AVX2(STC_TRACE_CALC_OUTPUT);
     if (!stc_passive_point_finite(p, u, x)) return STC_NOT_FINITE;
     return passive_output(p, u, x->StC_x, m, y);
 }

@@ -2,13 +2,32 @@
  * has AVX2 and the scalar one elsewhere (stc_tmd_coef.h), and mode 1's loads are built for AVX2
  * and for any x86-64 (stc_tmd.c).  This program runs a few decks through StC_Simulate and prints
  * every kept state and load, and StC_CalcOutput's loads at some of them; tests/test_kernel_paths.py
- * builds it as is and with -DSTC_NO_SIMD_CLONES (the scalar builds only) and compares. */
+ * builds it as is and with -DSTC_NO_SIMD_CLONES (the scalar builds only) and compares.  Built with
+ * -DSTC_TRACE_KERNELS, it ends with "kernel ..." lines: whether the processor has AVX2 and how many
+ * times each AVX2 kernel ran (stc_internal.h's counters, defined here). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "stc_fields.h"
+#include "stc_internal.h"
 #include "stc_tmdi.h"
+
+#ifdef STC_TRACE_KERNELS
+long stc_avx2_calls[STC_TRACE_N];
+
+static void print_kernels(void)
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+    printf("kernel cpu_avx2 %d\n", __builtin_cpu_supports("avx2") ? 1 : 0);
+#else
+    printf("kernel cpu_avx2 0\n");
+#endif
+    printf("kernel avx2_rk4 %ld\nkernel avx2_output %ld\nkernel avx2_calc_output %ld\n",
+           stc_avx2_calls[STC_TRACE_RK4], stc_avx2_calls[STC_TRACE_OUTPUT],
+           stc_avx2_calls[STC_TRACE_CALC_OUTPUT]);
+}
+#endif
 
 #define N 4001
 #define EVERY 50
@@ -121,5 +140,8 @@ int main(void)
                 printf("deck %d calc output %d %d %.17g\n", which, r, e, ((const double *)y)[e]);
         }
     }
+#ifdef STC_TRACE_KERNELS
+    print_kernels();
+#endif
     return 0;
 }
