@@ -8,7 +8,7 @@ StC_GroundHookDamp, StC_CalcStopForce, SpringForceExtrapInterp) and of the NWTC 
 InterpStp; none calls the core.  The core departs from OpenFAST in two places on purpose, and the
 transcriptions carry the same change where it applies, marked "core's fix":
 - with the spring table, the loads use the table force instead of k q plus the table (OpenFAST adds
-  both: the double count of stc-notes.md);
+  both: the double count of docs/stc-notes.md);
 - the Z brake of semi-active mode 3 tests the Z displacement (OpenFAST's reads x(3), the Y one).
 Indices: OpenFAST's 1, 2, 3 are 0, 1, 2 here; states x = (x, xd, y, yd, z, zd).
 """

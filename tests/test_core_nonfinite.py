@@ -37,7 +37,7 @@ COMMANDS = [n for n, f in FIELDS.items() if f[0] is None]
 
 def read_inputs(deck):
     """The inputs a deck's model reads: P always, T's acceleration with an inerter (the terminal's
-    acceleration is all the inerter reads of T: stc-notes.md), commands when controlled."""
+    acceleration is all the inerter reads of T: docs/stc-notes.md), commands when controlled."""
     names = list(NODE_P)
     if deck == "tmdi":
         names += ["acc_t"]

@@ -1,8 +1,10 @@
-"""The real decks in tests/data are unchanged copies of the project's shared originals.
+"""The real decks in tests/data and the design documents in docs/ are unchanged copies of the
+project's shared originals.
 
 The only test that reads ../shared: the others read the copies, so a fresh clone needs nothing beside
-it.  The originals' SHA-256 digests, recorded in data/README.md when the copies were made, stand in
-for the originals where ../shared is absent (a fresh clone, CI), so the check runs everywhere.
+it.  The originals' SHA-256 digests, recorded in data/README.md and docs/README.md when the copies
+were made, stand in for the originals where ../shared is absent (a fresh clone, CI), so the check
+runs everywhere.
 """
 import hashlib
 import re
@@ -10,8 +12,11 @@ from pathlib import Path
 
 from helpers import DATA
 
-ORIGINALS = Path(__file__).resolve().parents[2] / "shared" / "decks"
+SHARED = Path(__file__).resolve().parents[2] / "shared"
+ORIGINALS = SHARED / "decks"
 README = (DATA / "README.md").read_text()
+DOCS = Path(__file__).resolve().parents[1] / "docs"
+DOC_ORIGINALS = {"DESIGN.md": SHARED / "DESIGN.md", "stc-notes.md": SHARED / "reference" / "stc-notes.md"}
 
 
 def _files(root):
@@ -22,9 +27,9 @@ def _sha256(path):
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def _recorded_digests():
-    """name -> digest of the original, from the sha256sum block of data/README.md."""
-    block = re.search(r"```\n(.*?)```", README, re.S).group(1)
+def _recorded_digests(readme=README):
+    """name -> digest of the original, from the sha256sum block of a README."""
+    block = re.search(r"```\n(.*?)```", readme, re.S).group(1)
     return {name: digest for digest, name in (line.split() for line in block.splitlines())}
 
 
@@ -47,3 +52,33 @@ def test_every_copy_is_listed_with_its_provenance():
         listed.append(copy.strip("`"))
         assert source and users.startswith("test_"), row
     assert sorted(listed) == sorted(_files(DATA))
+
+
+def test_design_documents_equal_the_originals():
+    """docs/DESIGN.md and docs/stc-notes.md, which the code cites, are the shared documents."""
+    recorded = _recorded_digests((DOCS / "README.md").read_text())
+    assert set(recorded) == set(DOC_ORIGINALS)
+    for name, original in DOC_ORIGINALS.items():
+        assert _sha256(DOCS / name) == recorded[name], f"docs/{name} was edited"
+        if original.is_file():
+            assert (DOCS / name).read_bytes() == original.read_bytes(), name
+
+
+def test_the_code_cites_the_documents_in_docs():
+    """Every citation of a design document in the code, tests and README is of its docs/ copy (a
+    fresh clone has no ../shared), and every docs/ file cited exists."""
+    root = DOCS.parent
+    files = [root / "README.md"] + [p for d in ("csrc", "openfast", "stc_tmdi", "tests", "tools")
+                                    for p in (root / d).rglob("*")
+                                    if p.suffix in (".py", ".c", ".h", ".f90", ".md", ".m") and "data" not in p.parts]
+    cited, bare = set(), []
+    for path in files:
+        if path.name == Path(__file__).name:
+            continue
+        text = path.read_text(encoding="utf-8", errors="replace")
+        cited |= set(re.findall(r"docs/([\w.-]+\.(?:md|py|png))", text))
+        bare += [f"{path.relative_to(root)}: {m}" for m in
+                 re.findall(r"(?<![\w/.-])(?:stc-notes\.md|DESIGN\.md|tmdi-paper\.md)|/work/shared", text)]
+    assert {"DESIGN.md", "stc-notes.md", "README.md"} <= cited
+    assert all((DOCS / name).is_file() for name in cited), cited
+    assert not bare, bare

@@ -2,7 +2,7 @@
 reads the decks we read and the decks write_deck writes, TMDI decks included (trailing layout),
 and returns the same values for every field it knows.
 
-Known openfast-io behaviour accounted for (stc-notes.md): it reads StC_X_C_LOW from the
+Known openfast-io behaviour accounted for (docs/stc-notes.md): it reads StC_X_C_LOW from the
 StC_X_C_HIGH line and vice versa, keeps the quotes of StC_Z_PreLd, reads one StC_CChan and one
 prescribed-force file (joined to its FAST directory), and gives the mode codes as written.
 """

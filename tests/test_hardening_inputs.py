@@ -231,4 +231,4 @@ def test_dict_preload_is_never_cut(tmp_path, text):
 
 def test_dict_preload_of_63_characters_is_read_whole():
     assert _preload(" " * 59 + "2.25") == 2.25          # 63 characters: fits CHARACTER(64)
-    assert _preload("gravity") == pytest.approx(20.0)   # -g_z m (stc-notes.md) = 10 * 2
+    assert _preload("gravity") == pytest.approx(20.0)   # -g_z m (docs/stc-notes.md) = 10 * 2

@@ -1,20 +1,20 @@
 """An independent numpy transcription of the paper's TMDI equations, Eqs. 19-24 (mode 1, b >= 0).
 
-Written from /work/shared/reference/tmdi-paper.md (Sections 2.3-2.6) and the errata and choices
-of stc-notes.md, not from the C core, so that the core can be checked against it
+Written from the paper (Sections 2.3-2.6; cited in docs/README.md) and the errata and choices
+of docs/stc-notes.md, not from the C core, so that the core can be checked against it
 (tests/test_tmdi_transcription.py).  One mesh point; states are Eq. 19's
 R = (x, x_dot, y, y_dot, z, z_dot) of the three masses relative to P, local frame.
 
 Frames.  The mesh gives every input in the global frame with P's direction cosine matrix R_L/G
 (v_L = R v_G).  Everything is brought into P's local frame with it: P's translational acceleration
 (x_ddot_P, ...), its angular velocity (theta_dot, phi_dot, psi_dot) and angular acceleration
-(theta_ddot, ...), gravity (a_G), and -- the choice of stc-notes.md -- node T's acceleration too
+(theta_ddot, ...), gravity (a_G), and -- the choice of docs/stc-notes.md -- node T's acceleration too
 (x_ddot_T, ...), with P's matrix, not T's own orientation: the inerter acts along the damper's
 axis, which is fixed in P's frame.  Loads go back to global with R^T (Eqs. 23 and 24).
 
 Gravity.  It enters each mass as m a_G (Eqs. 4, 9, 14), i.e. the mass m_i only: the inerter is
 massless, so gravity is divided by m_i + b_i in Eq. 22 but multiplied by m_i alone.  The z pre-load
-F_Z,PreLoad (Eq. 14), which the paper names but does not define, is stc-notes.md's: "gravity" is
+F_Z,PreLoad (Eq. 14), which the paper names but does not define, is docs/stc-notes.md's: "gravity" is
 -g_z m_z with g_z the GLOBAL gravity z-component (not the local one), "none" is 0, a number is
 that force (N).
 
@@ -23,12 +23,12 @@ independent absorbers).  In the equation of motion of the x mass only the x-proj
 rotational terms survives: the centripetal m (phi_dot^2 + psi_dot^2) x of Eq. 7 (Eq. 21's A);
 the tangential and Coriolis terms have no x-component (Eq. 6).  Their y and z components are the
 constraint reactions (Eqs. 8, 13, 18), which load P (Eq. 23) and give it a moment about P through
-the mass's offset (Eq. 23).  Errata applied (stc-notes.md): Eq. 13 prints +2 psi_dot y_dot in
+the mass's offset (Eq. 23).  Errata applied (docs/stc-notes.md): Eq. 13 prints +2 psi_dot y_dot in
 F_X,TMDI_Y, which is -2 psi_dot y_dot; Eq. 6 prints +phi_ddot x for the z-component of alpha x r,
 which is -phi_ddot x (Eq. 8, used here, is right).
 
 Stop springs.  F_StopFrc (Eqs. 4, 9, 14) is named but not defined by the paper; this is
-stc-notes.md's (OpenFAST's) rule: K_S (P_SP - q) beyond the positive stop, K_S (N_SP - q) beyond the
+docs/stc-notes.md's (OpenFAST's) rule: K_S (P_SP - q) beyond the positive stop, K_S (N_SP - q) beyond the
 negative one, plus -C_S v while beyond a stop and moving further out.
 
 What the paper leaves open (and what this transcription therefore assumes):
@@ -46,14 +46,14 @@ import numpy as np
 
 
 def stop_force(q, v, k_s, c_s, p_sp, n_sp):
-    """F_StopFrc of Eqs. 4, 9, 14 for one axis (stc-notes.md, 'Stop springs')."""
+    """F_StopFrc of Eqs. 4, 9, 14 for one axis (docs/stc-notes.md, 'Stop springs')."""
     spring = k_s * (p_sp - q) if q > p_sp else k_s * (n_sp - q) if q < n_sp else 0.0
     damping = -c_s * v if (q > p_sp and v > 0) or (q < n_sp and v < 0) else 0.0
     return spring + damping
 
 
 def preload(value, m_z, g_global):
-    """F_Z,PreLoad of Eq. 14 (stc-notes.md, 'Pre-load')."""
+    """F_Z,PreLoad of Eq. 14 (docs/stc-notes.md, 'Pre-load')."""
     if value == "gravity":
         return -g_global[2] * m_z
     if value == "none":
@@ -74,7 +74,7 @@ def tmdi(p, x, acc_p, omega_p, alpha_p, acc_t, orient_p, gravity):
     ddx_P, ddy_P, ddz_P = R @ acc_p                  # r_ddot_P/O_L
     th_d, ph_d, ps_d = R @ omega_p                   # omega_L/O_L = [theta_dot phi_dot psi_dot] (Eq. 2)
     th_dd, ph_dd, ps_dd = R @ alpha_p                # alpha_L/O_L
-    ddx_T, ddy_T, ddz_T = R @ acc_t                  # a_T in P's frame (stc-notes.md)
+    ddx_T, ddy_T, ddz_T = R @ acc_t                  # a_T in P's frame (docs/stc-notes.md)
     aGx, aGy, aGz = R @ gravity                      # a_G/O_L
     xq, xd, yq, yd, zq, zd = x                       # Eq. 19
     mx, my, mz = p["StC_X_M"], p["StC_Y_M"], p["StC_Z_M"]

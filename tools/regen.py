@@ -275,7 +275,7 @@ def f_header(params, types, order):
 
 # Deck spellings the registry's description column cannot carry (registry field -> deck name first,
 # then older spellings).  StC_Z_PreLdC is the registry's CHARACTER twin of the deck's StC_Z_PreLd;
-# PrescribedForcesCoord is OpenFAST 3.5-4.2's name (stc-notes.md).  "(NAME in older decks)" in a
+# PrescribedForcesCoord is OpenFAST 3.5-4.2's name (docs/stc-notes.md).  "(NAME in older decks)" in a
 # field's description adds NAME.
 PY_DECK_NAMES = {"StC_Z_PreLdC": ("StC_Z_PreLd",),
                  "PrescribedForcesCoordSys": ("PrescribedForcesCoordSys", "PrescribedForcesCoord")}

@@ -45,7 +45,7 @@ STC_BULK int stc_reads_commands(const StC_ParameterType *p)
 /* The input struct is node P, node T, then the commands, all doubles (stc_interp.c asserts the
  * size), so each part is one run of doubles for the bulk test.  Of node T the equations read only
  * the terminal's acceleration (the inerter's a_T, taken into the local frame with P's DCM:
- * stc-notes.md errata), so that is all of T that is tested. */
+ * docs/stc-notes.md errata), so that is all of T that is tested. */
 _Static_assert(offsetof(StC_InputType, T) == sizeof(StC_NodeMotionType) &&
                offsetof(StC_InputType, CmdStiff) == 2 * sizeof(StC_NodeMotionType),
                "StC_InputType is P, T, then the commands");

@@ -8,7 +8,7 @@
 
 /* Gravity, acceleration, rotational velocity and (with_alpha) rotational acceleration of P in the
  * local frame, v_L = R v_G, and node T's acceleration with P's direction cosine matrix
- * (stc-notes.md errata; zero without node T, which is then never read). */
+ * (docs/stc-notes.md errata; zero without node T, which is then never read). */
 static inline void stc_local_frame(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
                                    StC_MiscVarType *restrict m, int with_alpha)
 {
@@ -18,7 +18,7 @@ static inline void stc_local_frame(const StC_ParameterType *restrict p, const St
     stc_matvec(R, u->P.RotationVel, m->omega_P);
     if (with_alpha) stc_matvec(R, u->P.RotationAcc, m->alpha_P);
     if (p->NumNodes == 2)
-        stc_matvec(R, u->T.TranslationAcc, m->rddot_T);  /* P's DCM: stc-notes.md errata */
+        stc_matvec(R, u->T.TranslationAcc, m->rddot_T);  /* P's DCM: docs/stc-notes.md errata */
     else
         memset(m->rddot_T, 0, sizeof m->rddot_T);
 }
@@ -48,7 +48,7 @@ static inline void stc_gains(const StC_ParameterType *restrict p, const StC_Inpu
     m->C_Brake[j] = active ? u->CmdBrake[j] : 0.0;
 }
 
-/* Stop spring and damper (stc-notes.md): on beyond a stop, damping only while moving further out. */
+/* Stop spring and damper (docs/stc-notes.md): on beyond a stop, damping only while moving further out. */
 static inline double stc_stop_force(const StC_ParameterType *p, int j, double q, double v)
 {
     double f = 0.0;

@@ -80,7 +80,7 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
     p->DOF[1] = indept ? inp->StC_Y_DOF != 0 : (omni || dm == STC_DOF_MODE_TLCD);
     p->DOF[2] = indept ? inp->StC_Z_DOF != 0 : dm == STC_DOF_MODE_OMNI_XYZ;
     /* The deck's masses act on every axis in the constraint reactions (Eqs. 8, 13, 18), as in
-     * OpenFAST; inertance only on enabled axes (a disabled axis has no inerter, stc-notes.md).
+     * OpenFAST; inertance only on enabled axes (a disabled axis has no inerter, docs/stc-notes.md).
      * The omni modes have one mass, StC_Omni_M, on every axis (StC_SetParameters: M_Omni). */
     const double mass[3] = {omni ? inp->StC_Omni_M : inp->StC_X_M, omni ? inp->StC_Omni_M : inp->StC_Y_M,
                             omni ? inp->StC_Omni_M : inp->StC_Z_M};
@@ -117,7 +117,7 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
     double preload = 0.0;
     stc_parse_preload(inp->StC_Z_PreLdC, &preload_mode, &preload);  /* validated above */
     if (preload_mode == STC_PRELD_GRAVITY)
-        p->Z_PreLd = p->DOF[2] ? -p->Gravity[2] * p->M[2] : 0.0;  /* stc-notes.md: -g_z m */
+        p->Z_PreLd = p->DOF[2] ? -p->Gravity[2] * p->M[2] : 0.0;  /* docs/stc-notes.md: -g_z m */
     else
         p->Z_PreLd = preload_mode == STC_PRELD_VALUE && p->DOF[2] ? preload : 0.0;
 
@@ -144,7 +144,7 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
         if (other) memset(&other[i], 0, sizeof other[i]);
         if (initout) {
             /* Node P: the reference origin plus R0^T times the deck's local position; node T:
-             * P plus R0^T times the local offset, orientation that of P (DESIGN.md). */
+             * P plus R0^T times the local offset, orientation that of P (docs/DESIGN.md). */
             double off[3], toff[3];
             stc_matTvec(init->InitRefOrient[i], pos, off);
             stc_matTvec(init->InitRefOrient[i], p->T_offset, toff);

@@ -12,7 +12,7 @@
  *
  * Where this core departs from OpenFAST, on purpose, the comment says so:
  * - the spring table force replaces k q in the loads (OpenFAST adds both, the double count of
- *   stc-notes.md; DOF mode 1 does the same in stc_tmd.c);
+ *   docs/stc-notes.md; DOF mode 1 does the same in stc_tmd.c);
  * - the measured displacement and velocity are the states in mode 3 as in modes 1 and 2 (OpenFAST
  *   leaves them zero for mode 3, which it added later). */
 #include <float.h>

@@ -50,7 +50,7 @@ void stc_ground_hook(const StC_ParameterType *restrict p, const StC_InputType *r
         }
         m->C_ctrl[j] = c;
         m->F_fr[j] = f;
-        /* Every SA mode: the brake within 0.2 m of a stop while moving towards it (stc-notes.md).
+        /* Every SA mode: the brake within 0.2 m of a stop while moving towards it (docs/stc-notes.md).
          * OpenFAST's mode 3 tests y for the Z negative stop; z is meant and used here. */
         m->C_Brake[j] = ((q > p->P_SP[j] - 0.2 && v > 0) || (q < p->N_SP[j] + 0.2 && v < 0))
                             ? p->C_Brake[j] : 0.0;

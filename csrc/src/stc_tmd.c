@@ -1,5 +1,5 @@
 /* DOF mode 1, the TMD(I) of the paper: the continuous-state derivative (Eqs. 19-22) and the loads
- * at P (Eq. 23) and T (Eq. 24), per mesh point, with the errata of stc-notes.md (Eq. 13's Coriolis
+ * at P (Eq. 23) and T (Eq. 24), per mesh point, with the errata of docs/stc-notes.md (Eq. 13's Coriolis
  * sign; node T's acceleration taken into the local frame with P's direction cosine matrix).
  * With b = 0 these are OpenFAST's TMD equations of StrucCtrl.f90 term by term. */
 #include "stc_bulk_check.h"
@@ -92,7 +92,7 @@ static inline int output_point(const StC_ParameterType *restrict p, const StC_In
     for (int j = 0; j < 3; ++j) {
         const double q = x[2 * j], v = x[2 * j + 1];
         /* Eq. 23, force: spring, damper, stop, actuator and the other masses' reactions; the table
-         * force replaces k q (OpenFAST adds both: the double count of stc-notes.md, not copied). */
+         * force replaces k q (OpenFAST adds both: the double count of docs/stc-notes.md, not copied). */
         F[j] = m->K[j] * q + (m->C_ctrl[j] + m->C_Brake[j]) * v - m->F_stop[j] - m->F_ext[j]
                - react[j] + m->F_table[j];
         if (p->StC_CMODE == STC_CMODE_SEMI) F[j] -= m->F_fr[j];  /* OpenFAST StC_CalcOutput: - F_fr */

@@ -4,7 +4,7 @@
  * the deck's constants over Meff_j = m_j + b_j (mI = m / Meff, kI = K / Meff, ...: stc_axis) and
  * three scalars of the motion at one time (stc_kin): cent_j the centripetal factor, ga = R (g -
  * a_P) = a_G - rddot_P and d = R (a_P - a_T) = rddot_P - rddot_T (T's acceleration with P's DCM,
- * stc-notes.md errata).  Input-only terms are then computed once per input time, not once per
+ * docs/stc-notes.md errata).  Input-only terms are then computed once per input time, not once per
  * RK4 stage, and the axes are independent.  The RK4 kernel of the single-device step
  * (stc_integrate.c) and of the batch over devices (stc_batch.c); its stages (STC_RK4_STAGES) are
  * also those of the AVX2 kernel (stc_fast_avx2.h), which runs the three axes as vector lanes.  The

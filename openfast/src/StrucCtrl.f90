@@ -5,7 +5,7 @@
 ! deck's StC_T_X/Y/Z offset in P's reference frame; ServoDyn copies the meshes whole, so the glue code maps node T
 ! to the structure like node P, and the load at T (Eq. 24 of the paper) reaches it.
 !
-! Where the core departs from OpenFAST on purpose (stc-notes.md: with the spring-force table, OpenFAST's loads add
+! Where the core departs from OpenFAST on purpose (docs/stc-notes.md: with the spring-force table, OpenFAST's loads add
 ! k q on top of the table force), this module follows OpenFAST so that results match; the environment variable
 ! STC_TMDI_TABLE=corrected, read at StC_Init, selects the core's correction instead (p%TableAddsK false).
 module StrucCtrl
@@ -180,7 +180,7 @@ subroutine StC_CalcOutput(Time, u, p, x, xd, z, OtherState, y, m, ErrStat, ErrMs
       y%Mesh(i)%Force(:, 1) = cy(i)%ForceP
       y%Mesh(i)%Moment(:, 1) = cy(i)%MomentP
       if (p%TableAddsK .and. cp%Use_F_TBL /= 0) then
-         ! OpenFAST's StC_CalcOutput adds the linear spring k q to the table force (stc-notes.md): follow it
+         ! OpenFAST's StC_CalcOutput adds the linear spring k q to the table force (docs/stc-notes.md): follow it
          do j = 1, 3
             if (table_axis(cp, j)) m%F_P(j, i) = m%F_P(j, i) + cp%K(j) * x%StC_x(2 * j - 1, i)
          end do

@@ -1,6 +1,6 @@
 ! The StC deck, read the way OpenFAST's StrucCtrl reads it (NWTC ParseVar on a FileInfoType, so a deck from a
 ! file and one a driver passes in go through the same lines), into the C core's StC_InputFile.  Three layouts
-! (DESIGN.md, "The TMDI extension of the deck"): mainline OpenFAST (a TMD), the six TMDI lines inline (after
+! (docs/DESIGN.md, "The TMDI extension of the deck"): mainline OpenFAST (a TMD), the six TMDI lines inline (after
 ! StC_P_Z and after StC_Z_C, the layout of OpenFAST pull request 3101) or as a trailing "StC INERTER (TMDI)"
 ! section after PrescribedForcesFile.  Older spellings (StC_XY_M, PrescribedForcesCoord) are accepted.
 ! Every value line read is recorded (field name, file line) so that a rule the C core's validation finds

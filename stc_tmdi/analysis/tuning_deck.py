@@ -1,7 +1,7 @@
 """A tuned device written into an StC deck: StC_DOF_MODE 1 (independent DOFs), the tuned mass,
 stiffness, damping and inertance on the chosen axes, the inerter terminal T at the span below P.
 
-The deck fields are the TMDI extension of DESIGN.md (StC_X_b..., StC_T_X/Y/Z); the tuning's m, b,
+The deck fields are the TMDI extension of docs/DESIGN.md (StC_X_b..., StC_T_X/Y/Z); the tuning's m, b,
 k, c come from Eq. 28 (stc_tmdi.analysis.tuning.dimensional).
 """
 from ..errors import StcError

@@ -14,7 +14,7 @@ from .iea15 import (BLADE_MODAL_LOAD, BLADE_MODAL_MASS, BLADE_MODE_COEFFS, IEA15
                     IEA15_TIP_RAD, IEA15_TOWER_HT)
 from .kinematics import Kinematics
 
-# Sources: "Sec." of /work/shared/reference/tmdi-paper.md; "ED" decks/rosco-iea15/IEA-15-240-RWT-
+# Sources: "Sec." of the paper (docs/README.md); "ED" tests/data/rosco-iea15/IEA-15-240-RWT-
 # Monopile_ElastoDyn.dat (line); Gaertner et al. 2020 (NREL/TP-5000-75698) Tables 1.1 and 2.1.
 BLADE_DEFAULTS = {
     "rotor_rpm": 7.56,                  # rated rotor speed: Gaertner et al. 2020 Table 1.1 (ED:33 RotSpeed 7.55)

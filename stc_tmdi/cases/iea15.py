@@ -1,6 +1,6 @@
 """IEA 15 MW reference turbine data of the verification cases, read from stc_tmdi/data/iea15mw.json.
 
-The file names its sources (the ElastoDyn decks of decks/rosco-iea15 and the IEA Wind Task 37
+The file names its sources (the ElastoDyn decks of tests/data/rosco-iea15 and the IEA Wind Task 37
 blade file, Gaertner et al. 2020); the names below keep the ElastoDyn keywords in comments.
 """
 import json

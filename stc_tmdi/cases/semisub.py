@@ -10,7 +10,7 @@ from ..signals.spectra import jonswap, wavenumber
 from ._build import bins, components, count, merge_params, phasors, positive, sdof, zeros
 from .kinematics import Kinematics
 
-# Sources: "Sec. 3" of /work/shared/reference/tmdi-paper.md; OC4 DeepCwind (Robertson et al. 2014,
+# Sources: "Sec. 3" of the paper (docs/README.md); OC4 DeepCwind (Robertson et al. 2014,
 # NREL/TP-5000-60601: not in this repository) for the platform.
 SEMISUB_DEFAULTS = {
     "hs": 1.79, "tp": 10.0, "gamma": 1.0,   # m, s, -: paper Sec. 3 (JONSWAP of the semi-submersible case)

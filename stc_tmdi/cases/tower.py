@@ -15,8 +15,8 @@ from .iea15 import (IEA15_RNA_MASS, IEA15_TIP_RAD, IEA15_TOWER_BS_HT, IEA15_TOWE
 from .kinematics import Kinematics
 
 
-# Sources: "Table 1" / "Table B.1" / "Sec." of /work/shared/reference/tmdi-paper.md; "ED" the ElastoDyn
-# decks of decks/rosco-iea15 (file:line); Gaertner et al. 2020 (NREL/TP-5000-75698) Table 1.1.
+# Sources: "Table 1" / "Table B.1" / "Sec." of the paper (docs/README.md); "ED" the ElastoDyn
+# decks of tests/data/rosco-iea15 (file:line); Gaertner et al. 2020 (NREL/TP-5000-75698) Table 1.1.
 TOWER_DEFAULTS = {
     "tower_height": IEA15_TOWER_HT,     # ED IEA-15-240-RWT-Monopile_ElastoDyn.dat:64 TowerHt (m)
     "tower_base": IEA15_TOWER_BS_HT,    # ED ..._ElastoDyn.dat:65 TowerBsHt (m)

@@ -7,13 +7,13 @@ spellings of the renamed fields accepted (``StC_XY_M`` = ``StC_Omni_M``, ``Presc
 = ``PrescribedForcesCoordSys``).  Mode codes are always the current OpenFAST codes in the API,
 whatever code list the file uses (see :func:`read_deck`).
 
-Three layouts hold the six TMDI fields (DESIGN.md): ``"mainline"`` (none: a TMD), ``"inline"``
+Three layouts hold the six TMDI fields (docs/DESIGN.md): ``"mainline"`` (none: a TMD), ``"inline"``
 (``StC_T_X/Y/Z`` after ``StC_P_Z``, ``StC_X_b/Y_b/Z_b`` after ``StC_Z_C``, as in the paper
 authors' OpenFAST branch) and ``"trailing"`` (a ``StC INERTER (TMDI)`` section after
 ``PrescribedForcesFile``).
 
 The reader checks what it parses (names, line counts, numbers, booleans, table length,
-prescribed-force files, mode codes); the rules of stc-notes.md are checked once, by the C core
+prescribed-force files, mode codes); the rules of docs/stc-notes.md are checked once, by the C core
 (``stc_tmdi.core.validate_fields``), and reported here at the line of the field they blame.
 
 The pieces: deck_layout (the layout table), deck_text (tokens, value reading and formatting),
@@ -40,14 +40,14 @@ _core_missing_warned = False
 
 
 def _validate(deck):
-    """The rules of stc-notes.md, checked by the C core; errors at the line of their field."""
+    """The rules of docs/stc-notes.md, checked by the C core; errors at the line of their field."""
     global _core_missing_warned
     try:
         core = importlib.import_module("stc_tmdi.core.binding")
     except ImportError:
         if not _core_missing_warned:
             _core_missing_warned = True
-            warnings.warn("stc_tmdi.core is not built: the deck rules of stc-notes.md were not checked",
+            warnings.warn("stc_tmdi.core is not built: the deck rules of docs/stc-notes.md were not checked",
                           StcWarning, stacklevel=3)
         return
     n = deck.n_points
@@ -130,7 +130,7 @@ def new_deck(template=None, layout=None, title=None, **values):
     template None starts from a built-in mainline deck of the current OpenFAST format with
     OpenFAST's usual descriptions (StC_DOF_MODE 1 with every axis off); a path starts from that
     deck's lines.  ``values`` are fields by deck name (or registry name), current mode codes.
-    The layout follows DESIGN.md: mainline when every inertance is zero, inline otherwise
+    The layout follows docs/DESIGN.md: mainline when every inertance is zero, inline otherwise
     (``layout`` overrides: "trailing" for tools that need it).  ``title`` replaces header line 2.
     """
     if template is None:

@@ -98,7 +98,7 @@ OLD_LIST = re.compile(r"\b3\s*:\s*tlcd|\b4\s*:\s*prescribed|\b5\s*:\s*force dete
 CURRENT_LIST = re.compile(r"\b5\s*:\s*tlcd|\b6\s*:\s*prescribed|\b3\s*:\s*stc_xyz|\b7\s*:", re.I)
 
 # ---------------------------------------------------------------------------------------------
-# Lines added by the writer, with the descriptions of DESIGN.md.
+# Lines added by the writer, with the descriptions of docs/DESIGN.md.
 # ---------------------------------------------------------------------------------------------
 LAYOUTS = ("mainline", "inline", "trailing")
 TMDI_DESC = {

@@ -354,7 +354,7 @@ def _build_inputs(path, names_lno, names, keys, data, rows_lno, n_points, fill_z
                 getattr(u, f"orient_{node.lower()}")[:, k - 1] = r
             elif node == "P" and required:
                 missing.append(o_name)
-    # T's orientation and rotation rates default to P's (T's orientation is P's: DESIGN.md)
+    # T's orientation and rotation rates default to P's (T's orientation is P's: docs/DESIGN.md)
     if "T" in nodes or any(key[0] in ("node", "dcm") and key[1] == "T" for key in keys):
         for k in range(1, n_points + 1):
             if not any(key[0] == "dcm" and key[1] == "T" and key[2] == k for key in keys) and \
