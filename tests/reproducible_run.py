@@ -40,15 +40,16 @@ def study_rows():
     return {key(r): {m: r[m] for m in study.METRICS} for r in rows}
 
 
-def batch(threads=1):
-    """simulate_many of 70 TMDIs (two blocks of the core's vector loop) on one motion: states."""
+def batch(threads=1, devices=slice(None)):
+    """simulate_many of 70 TMDIs (two blocks of the core's vector loop), or of the slice
+    ``devices`` of them, on one motion: states."""
     base = dict(StC_DOF_MODE=1, StC_X_DOF=True, StC_Y_DOF=True, StC_X_M=322.2, StC_Y_M=322.2,
                 StC_X_C=42.225e3, StC_Y_C=42.225e3, StC_X_b=322.2e3, StC_Y_b=322.2e3, StC_T_Z=-28.9)
     decks = [{**base, "StC_X_K": 399.04e3 * f, "StC_Y_K": 399.04e3 * f} for f in np.linspace(0.8, 1.2, 70)]
     u = st.Inputs(1, n_times=len(BATCH_T))
     u.acc_p = np.stack([np.sin(BATCH_T), 0.5 * np.cos(1.3 * BATCH_T), 0 * BATCH_T], -1)[:, None, :]
     u.acc_t = 0.68 * u.acc_p
-    return st.simulate_many(decks, BATCH_T, u, every=10, threads=threads).x
+    return st.simulate_many(decks[devices], BATCH_T, u, every=10, threads=threads).x
 
 
 def _encoded(rows):

@@ -70,7 +70,7 @@ def test_sdist_carries_the_sources_and_the_wheel_the_files_callers_need(venv):
     _, sdist, wheel = venv
     with tarfile.open(sdist) as tf:
         in_sdist = {n.split("/", 1)[1] for n in tf.getnames() if "/" in n}
-    for folder in (("csrc", "include"), ("csrc", "src"), ("csrc", "fortran"), ("inputs",)):
+    for folder in (("csrc", "include"), ("csrc", "src"), ("csrc", "fortran"), ("inputs",), ("docs",)):
         for name in checkout_files(*folder):
             assert "/".join(folder + (name,)) in in_sdist
     with zipfile.ZipFile(wheel) as zf:

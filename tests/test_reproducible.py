@@ -49,11 +49,14 @@ def test_study_rows_equal_the_sweep_rows(here):
     assert len(sweep) == 5 and study == sweep
 
 
-def test_simulate_many_threads_do_not_change_a_bit(here):
+def test_simulate_many_threads_and_neighbours_do_not_change_a_bit(here):
     one = here[2]
     assert np.abs(one).max() > 1e-3                        # the devices moved
     for threads in (2, 3):
         np.testing.assert_array_equal(batch(threads), one)
+    # a device in another place of another block, with other neighbours
+    np.testing.assert_array_equal(batch(1, slice(5, 12)), one[5:12])
+    np.testing.assert_array_equal(batch(2, slice(60, 70)), one[60:70])
 
 
 @pytest.mark.parametrize("threads", ["1", "2"])
