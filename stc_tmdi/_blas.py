@@ -1,11 +1,12 @@
 """One BLAS thread inside the structure's computations, so their numbers do not depend on the
 BLAS thread count, the scheduler or the worker count.
 
-A threaded BLAS splits a matrix product among its threads and sums the pieces in another order
-than one thread does, so the result's last bits change with the thread count (a study's std by
-1e-8 relative through foh's eigenvector solve).  The products here are small (a few tens of
-rows by the number of samples), so one thread costs no time; a process pool's workers run with
-one anyway.  The limit is process-wide (BLAS has one thread count per process): it is set when
+A threaded BLAS splits a product or a factorisation among its threads and sums the pieces in
+another order than one thread does, so the last bits change with the thread count: through the FE
+stick's eigen-solve (beam.modes), a sweep's std moved by 5e-12 relative between one and two
+threads (1.6e-8 when that solve was the ill-conditioned K v = w^2 M v).  The matrices here are
+small (tens of rows, by the number of samples at most), so one thread costs no time; a process
+pool's workers run with one anyway.  The limit is process-wide (BLAS has one thread count per process): it is set when
 the first decorated call starts and restored when the last one, of any Python thread, ends.
 """
 import functools

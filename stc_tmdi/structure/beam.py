@@ -110,17 +110,17 @@ def modes(stick, n_modes=2, gravity=G):
     """The first n_modes bending modes of the stick clamped at its lowest node."""
     K, M = matrices(stick, gravity)
     K, M = K[2:, 2:], M[2:, 2:]
-    # The flexibility form M v = (1 / w^2) K v, its largest eigenvalues: the reduction to a standard
-    # problem leaves an absolute error of about eps times the largest eigenvalue, which for
-    # K v = w^2 M v is the mesh's highest mode (1e10 times the first for a stiff stick with a heavy
-    # top, so 1e-7 off in the first frequency, and a different 1e-7 with each BLAS kernel), and
-    # here is the first mode itself.  A K that is not positive definite (Cholesky fails) buckles.
+    # The flexibility form M v = (1 / w^2) K v, its largest eigenvalues.  Reducing a generalised
+    # problem to a standard one leaves an absolute error of about eps times the largest eigenvalue:
+    # for K v = w^2 M v the mesh's highest mode, 1e10 to 1e11 times the first (the IEA 15 MW's
+    # first frequency came out 1.5e-6 off, and differently with each BLAS kernel and thread count);
+    # here the first mode itself, so the first modes are eps-accurate.
     n = len(K)
     try:
         inv_w2, vec = scipy.linalg.eigh(M, K, subset_by_index=[n - n_modes, n - 1])
-    except np.linalg.LinAlgError:
-        inv_w2 = np.zeros(1)
-    if np.any(inv_w2 <= 0):
+    except np.linalg.LinAlgError:  # K not positive definite: its Cholesky factor fails
+        inv_w2 = None
+    if inv_w2 is None or np.any(inv_w2 <= 0):
         raise StcError("the stick buckles under its own weight (a non-positive eigenvalue)")
     w2, vec = 1.0 / inv_w2[::-1], vec[:, ::-1]
     full = np.vstack([np.zeros((2, n_modes)), vec]).T
