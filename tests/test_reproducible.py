@@ -4,6 +4,7 @@ the rounding the problem's conditioning allows); the study path against the swee
 on 1, 2 and 3 C threads.  The sweep's own schedulers (pool, Dask) are in test_sweep.py."""
 import json
 import os
+import platform
 import subprocess
 import sys
 
@@ -72,9 +73,9 @@ def test_other_blas_kernels_agree_to_the_conditioning(here):
     own = _openblas([(i["internal_api"], i.get("architecture"), i["num_threads"]) for i in threadpool_info()])
     if not own:
         pytest.skip("numpy's BLAS is not OpenBLAS: OPENBLAS_CORETYPE cannot choose its kernels")
-    if own[0][1] not in ("Haswell", "Zen", "SkylakeX", "Sandybridge", "Nehalem", "Cooperlake", "SapphireRapids"):
-        pytest.skip(f"OpenBLAS kernel {own[0][1]}: not an x86-64 family this test knows another of")
-    other = "Nehalem" if own[0][1] == "Sandybridge" else "Sandybridge"
+    if platform.machine() != "x86_64":
+        pytest.skip(f"OpenBLAS on {platform.machine()}: this test knows other kernel families of x86-64 only")
+    other = "Nehalem" if own[0][1] == "Sandybridge" else "Sandybridge"   # as .ci/run chooses
     (sweep, study, x), blas = _child(OPENBLAS_CORETYPE=other)
     assert {b[1] for b in _openblas(blas)} == {other}, blas          # the child used the other kernels
     assert sweep.keys() == here[0].keys() and study.keys() == here[1].keys()
