@@ -84,3 +84,17 @@ def test_other_blas_kernels_agree_to_the_conditioning(here):
             for m, v in metrics.items():
                 assert got[k][m] == pytest.approx(v, rel=KERNEL_RTOL, abs=1e-300), (k, m)
     np.testing.assert_array_equal(x, here[2])              # the C core calls no BLAS
+
+
+def test_one_blas_thread_inside_a_computation_and_the_count_restored_after():
+    from threadpoolctl import threadpool_info
+    from stc_tmdi._blas import one_thread
+
+    def counts():
+        return sorted(i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas")
+
+    before = counts()
+    inner = one_thread(counts)
+    outer = one_thread(lambda: (inner(), counts()))      # nested: the outer limit holds after the inner
+    assert outer() == ([1] * len(before), [1] * len(before))
+    assert counts() == before
