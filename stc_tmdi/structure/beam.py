@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.linalg
 
+from .._blas import one_thread
 from ..constants import G
 from ..errors import StcError
 
@@ -104,13 +105,24 @@ class BeamModes:
         return np.array([np.interp(z, self.z, d) for d in self.disp])
 
 
+@one_thread
 def modes(stick, n_modes=2, gravity=G):
     """The first n_modes bending modes of the stick clamped at its lowest node."""
     K, M = matrices(stick, gravity)
     K, M = K[2:, 2:], M[2:, 2:]
-    w2, vec = scipy.linalg.eigh(K, M, subset_by_index=[0, n_modes - 1])
-    if np.any(w2 <= 0):
+    # The flexibility form M v = (1 / w^2) K v, its largest eigenvalues.  Reducing a generalised
+    # problem to a standard one leaves an absolute error of about eps times the largest eigenvalue:
+    # for K v = w^2 M v the mesh's highest mode, 1e10 to 1e11 times the first (the IEA 15 MW's
+    # first frequency came out 1.5e-6 off, and differently with each BLAS kernel and thread count);
+    # here the first mode itself, so the first modes are eps-accurate.
+    n = len(K)
+    try:
+        inv_w2, vec = scipy.linalg.eigh(M, K, subset_by_index=[n - n_modes, n - 1])
+    except np.linalg.LinAlgError:  # K not positive definite: its Cholesky factor fails
+        inv_w2 = None
+    if inv_w2 is None or np.any(inv_w2 <= 0):
         raise StcError("the stick buckles under its own weight (a non-positive eigenvalue)")
+    w2, vec = 1.0 / inv_w2[::-1], vec[:, ::-1]
     full = np.vstack([np.zeros((2, n_modes)), vec]).T
     full = full / full[:, -2:-1]                      # unit displacement at the top node
     gen = np.einsum("mi,ij,mj->m", full[:, 2:], M, full[:, 2:])
