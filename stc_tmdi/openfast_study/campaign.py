@@ -103,9 +103,11 @@ def case_task(work, dlc, device, seed):
             return json.load(fh)
     folder = cs.build_case(work, dlc, device, seed)
     t0 = time.perf_counter()
+    # gfortran buffers a redirected stdout: unbuffered, openfast.log shows the run's progress as it goes
+    env = dict(os.environ, GFORTRAN_UNBUFFERED_PRECONNECTED="y")
     with open(os.path.join(folder, "openfast.log"), "w") as log:
         rc = subprocess.run([_exe(work, "openfast"), "IEA15.fst"], cwd=folder, stdout=log,
-                            stderr=subprocess.STDOUT).returncode
+                            stderr=subprocess.STDOUT, env=env).returncode
     wall = time.perf_counter() - t0
     with open(os.path.join(folder, "openfast.log"), errors="replace") as fh:
         tail = fh.read()[-LOG_TAIL:]
