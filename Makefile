@@ -12,7 +12,7 @@ INC := -Icsrc/include -Icsrc/src
 LIB := $(BUILD)/libstc_tmdi.so
 
 .PHONY: all lib python regen check-regen test test-c test-asan test-valgrind fortran coupled bench clean setup fuzz
-.PHONY: openfast openfast-vendor openfast-servodyn test-openfast-openloop test-openfast
+.PHONY: openfast openfast-vendor openfast-servodyn orig-configure test-openfast-openloop test-openfast
 
 all: lib python
 
@@ -102,6 +102,8 @@ OPENFAST_VENDOR := $(OPENFAST_WORK)/src-orig/openfast-2895884
 OPENFAST_SRC ?= $(OPENFAST_VENDOR)
 OPENFAST_BUILD ?= $(OPENFAST_WORK)/stc
 OPENFAST_TARGETS ?= openfast servodynlib
+JOBS ?= 2
+export JOBS
 OF_DRIVER_FLAGS := -O2 -ffree-line-length-none -cpp
 OF_LIBS = $(1)/modules/servodyn/libservodynlib.a $(1)/modules/nwtc-library/libnwtclibs.a \
           -L/usr/lib/x86_64-linux-gnu -l:liblapack.so.3 -l:libblas.so.3 -ldl -lm
@@ -115,11 +117,19 @@ $(OPENFAST_VENDOR)/CMakeLists.txt: $(OPENFAST_TARBALL)
 	mkdir -p $(OPENFAST_WORK)/src-orig && tar xzf $(OPENFAST_TARBALL) -C $(OPENFAST_WORK)/src-orig && touch $@
 
 # Both ServoDyn libraries (OpenFAST's and ours) from the vendored tree, and the open-loop driver against each.
-openfast-servodyn: openfast-vendor
-	mkdir -p $(OPENFAST_WORK)/orig
-	cmake -S $(OPENFAST_VENDOR) -B $(OPENFAST_WORK)/orig -DCMAKE_BUILD_TYPE=Release \
+# orig/ is OpenFAST with its own StrucCtrl and only the ServoDyn linearization fix (patch_openfast.sh --fix-only;
+# time-marching runs are unaffected by it), its sources in orig/src; a build directory configured from another
+# source tree (older versions of this target used the vendored tree itself) is reconfigured.
+ORIG_SRC = $(abspath $(OPENFAST_WORK))/orig/src
+orig-configure: openfast-vendor
+	openfast/patch_openfast.sh --fix-only $(OPENFAST_VENDOR) $(ORIG_SRC)
+	grep -qsx 'CMAKE_HOME_DIRECTORY:INTERNAL=$(ORIG_SRC)' $(OPENFAST_WORK)/orig/CMakeCache.txt || \
+	    rm -rf $(OPENFAST_WORK)/orig/CMakeCache.txt $(OPENFAST_WORK)/orig/CMakeFiles
+	cmake -S $(ORIG_SRC) -B $(OPENFAST_WORK)/orig -DCMAKE_BUILD_TYPE=Release \
 	    $$(openfast/lapack_args.sh) > $(OPENFAST_WORK)/orig/cmake.log
-	$(MAKE) -C $(OPENFAST_WORK)/orig -j2 servodynlib
+
+openfast-servodyn: orig-configure
+	$(MAKE) -C $(OPENFAST_WORK)/orig -j$(JOBS) servodynlib
 	openfast/build_openfast.sh $(OPENFAST_VENDOR) $(OPENFAST_WORK)/stc servodynlib
 	for b in orig stc; do \
 	    gfortran $(OF_DRIVER_FLAGS) -I$(OPENFAST_WORK)/$$b/ftnmods -J$(OPENFAST_WORK)/$$b openfast/driver/srvd_openloop.f90 \
@@ -130,6 +140,8 @@ test-openfast-openloop: openfast-servodyn
 	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/test_openfast_openloop.py \
 	    tests/test_openfast_servodyn.py tests/test_openfast_data.py
 
+# The original `openfast` too: the linearization tests compare ours with it (tests/test_openfast_linear.py).
 test-openfast: openfast-servodyn
 	openfast/build_openfast.sh $(OPENFAST_VENDOR) $(OPENFAST_WORK)/stc openfast servodynlib
+	$(MAKE) -C $(OPENFAST_WORK)/orig -j$(JOBS) openfast
 	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/test_openfast*.py

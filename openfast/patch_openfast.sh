@@ -1,16 +1,24 @@
 #!/usr/bin/env bash
 # Copies an OpenFAST source tree and points its ServoDyn at stc_tmdi's StrucCtrl:
-#   openfast/patch_openfast.sh OPENFAST_SRC PATCHED_SRC
+#   openfast/patch_openfast.sh [--fix-only] OPENFAST_SRC PATCHED_SRC
 # OPENFAST_SRC: a user's OpenFAST checkout (left untouched; tested with main at 2895884).
-# PATCHED_SRC:  the copy to create (replaced if it exists).
+# PATCHED_SRC:  the copy to create or bring up to date.  The patched tree is prepared in a staging copy and
+#               synced into PATCHED_SRC by sync_tree.py, which rewrites only the files whose contents changed:
+#               copying the whole tree afresh would give every file a new timestamp (or, with cp -a, the
+#               source's), so make would recompile all of OpenFAST after any change, or miss one.
+# Both variants fix ServoDyn's linearization of the StCs (servodyn-linearization.patch: SrvD_CalcContStateDeriv
+# did not pass its inputs to the StCs, so the linear model's dampers did not feel the structure).
+# --fix-only: that fix alone, OpenFAST's own StrucCtrl kept (the reference build of the tests).
 # In the copy, modules/servodyn builds our Fortran module (openfast/src/*.f90), the Fortran interface of the C
 # core (csrc/fortran/*.f90) and the C core itself (csrc/src/*.c) into servodynlib instead of OpenFAST's
 # StrucCtrl.f90, and OpenFAST's registry tool generates StrucCtrl_Types.f90 from openfast/StrucCtrl_Registry.txt
 # at build time (the tool is built whatever GENERATE_TYPES says).  Nothing of OpenFAST is copied into this
 # project: the edits below are made to the copy only.
 set -euo pipefail
+fix_only=0
+if [ "${1:-}" = --fix-only ]; then fix_only=1; shift; fi
 src=$(cd "$1" && pwd)
-dst=$2
+final=$2
 here=$(cd "$(dirname "$0")/.." && pwd)
 srvd=modules/servodyn
 
@@ -18,10 +26,19 @@ for f in CMakeLists.txt "$srvd/CMakeLists.txt" "$srvd/src/StrucCtrl.f90" modules
     [ -f "$src/$f" ] || { echo "patch_openfast.sh: $src is not an OpenFAST tree ($f missing)" >&2; exit 1; }
 done
 
-rm -rf "$dst"
-mkdir -p "$(dirname "$dst")"
-cp -a "$src" "$dst"
-dst=$(cd "$dst" && pwd)
+mkdir -p "$final"
+final=$(cd "$final" && pwd)
+dst=$(mktemp -d "$(dirname "$final")/.patch_openfast.XXXXXX")
+trap 'rm -rf "$dst"' EXIT
+cp -a "$src/." "$dst/"
+
+patch -s -p1 -d "$dst" < "$here/openfast/servodyn-linearization.patch" || {
+    echo "patch_openfast.sh: openfast/servodyn-linearization.patch does not apply to $src; patch by hand" >&2; exit 1; }
+if [ $fix_only = 1 ]; then
+    python3 "$here/openfast/sync_tree.py" "$dst" "$final"
+    echo "patched copy of $src in $final (ServoDyn's linearization fix only)"
+    exit 0
+fi
 
 # our registry replaces OpenFAST's (so a GENERATE_TYPES build of ServoDyn_Types reads ours too); OpenFAST's
 # StrucCtrl and its generated types leave the copy so nothing can pick them up by mistake
@@ -73,4 +90,6 @@ EOF
 # the TMDI's output channels (load at T, inerter force) in ServoDyn's channel tables
 python3 "$here/openfast/patch_channels.py" "$dst/$srvd/src/ServoDyn_IO.f90"
 
-echo "patched copy of $src in $dst (StrucCtrl from $here)"
+# StrucCtrl_Types.f90 is generated into the source tree at build time: kept, so make need not regenerate it
+python3 "$here/openfast/sync_tree.py" "$dst" "$final" --keep "$srvd/src/StrucCtrl_Types.f90"
+echo "patched copy of $src in $final (StrucCtrl from $here)"
