@@ -27,11 +27,15 @@ module stc_of_deck
 
 contains
 
-   !> Parses FileInfo (the deck, comments removed) for NumMeshPts mesh points.
-   subroutine stc_of_parse_deck(FileInfo, PriPath, NumMeshPts, d, ErrStat, ErrMsg)
+   !> Parses FileInfo (the deck, comments removed) for NumMeshPts mesh points.  With Echo true, the lines read
+   !> go to <RootName>.ech as OpenFAST's StC_ParseInputFileInfo writes them: its title line, the three header
+   !> lines, the section breaks and, through ParseVar's echo, the value lines of the sections up to the spring
+   !> table (OpenFAST echoes neither the control, TLCD nor prescribed-force values); the TMDI's lines too.
+   subroutine stc_of_parse_deck(FileInfo, PriPath, NumMeshPts, d, ErrStat, ErrMsg, RootName, InputFile)
       type(FileInfoType), intent(in) :: FileInfo
       character(*), intent(in) :: PriPath
       integer(IntKi), intent(in) :: NumMeshPts
+      character(*), intent(in) :: RootName, InputFile
       type(stc_deck_type), intent(inout) :: d
       integer(IntKi), intent(out) :: ErrStat
       character(*), intent(out) :: ErrMsg
@@ -44,8 +48,12 @@ contains
       character(20), parameter :: names(6) = [character(20) :: 'StC_T_X', 'StC_T_Y', 'StC_T_Z', &
                                               'StC_X_b', 'StC_Y_b', 'StC_Z_b']
       character(*), parameter :: RoutineName = 'stc_of_parse_deck'
+      integer(IntKi) :: un    ! the echo file's unit, -1 without one
+      logical :: echo_values  ! whether OpenFAST echoes the value lines of the current section
 
       ErrStat = ErrID_None
+      un = -1
+      echo_values = .true.
       ErrMsg = ''
       d%inp = stcc_InputFile_zero()
       if (NumMeshPts < 1 .or. NumMeshPts > STC_MAX_POINTS) then
@@ -55,12 +63,22 @@ contains
       end if
       L = 4   ! three header lines
       if (rd_flag('Echo', d%inp%Echo)) return
-      L = L + 1
+      if (d%inp%Echo /= 0) then
+         call OpenEcho(un, trim(RootName)//'.ech', ErrStat2, ErrMsg2)
+         if (failed()) return
+         write(un, '(A)') 'Echo file for StructCtrl input file: '//trim(InputFile)
+         do i = 1, 3
+            write(un, '(A)') FileInfo%Lines(i)
+         end do
+         L = 4
+         if (rd_flag('Echo', d%inp%Echo)) return
+      end if
+      call section()
       if (rd_int('StC_DOF_MODE', d%inp%StC_DOF_MODE)) return
       if (rd_flag('StC_X_DOF', d%inp%StC_X_DOF)) return
       if (rd_flag('StC_Y_DOF', d%inp%StC_Y_DOF)) return
       if (rd_flag('StC_Z_DOF', d%inp%StC_Z_DOF)) return
-      L = L + 1
+      call section()
       if (rd_real('StC_P_X', d%inp%StC_P_X)) return
       if (rd_real('StC_P_Y', d%inp%StC_P_Y)) return
       if (rd_real('StC_P_Z', d%inp%StC_P_Z)) return
@@ -70,22 +88,22 @@ contains
          if (rd_real('StC_T_Y', d%inp%StC_T_Y)) return
          if (rd_real('StC_T_Z', d%inp%StC_T_Z)) return
       end if
-      L = L + 1
+      call section()
       if (rd_real('StC_X_DSP', d%inp%StC_X_DSP)) return
       if (rd_real('StC_Y_DSP', d%inp%StC_Y_DSP)) return
       if (rd_real('StC_Z_DSP', d%inp%StC_Z_DSP)) return
       call record('StC_Z_PreLd', L)
-      call ParseVar(FileInfo, L, 'StC_Z_PreLd', preld, ErrStat2, ErrMsg2)
+      call ParseVar(FileInfo, L, 'StC_Z_PreLd', preld, ErrStat2, ErrMsg2, un)
       if (failed()) return
       call stcc_set_string(d%inp%StC_Z_PreLdC, preld)
-      L = L + 1
+      call section()
       if (rd_real('StC_X_PSP', d%inp%StC_X_PSP)) return
       if (rd_real('StC_X_NSP', d%inp%StC_X_NSP)) return
       if (rd_real('StC_Y_PSP', d%inp%StC_Y_PSP)) return
       if (rd_real('StC_Y_NSP', d%inp%StC_Y_NSP)) return
       if (rd_real('StC_Z_PSP', d%inp%StC_Z_PSP)) return
       if (rd_real('StC_Z_NSP', d%inp%StC_Z_NSP)) return
-      L = L + 1
+      call section()
       if (rd_real('StC_X_M', d%inp%StC_X_M)) return
       if (rd_real('StC_Y_M', d%inp%StC_Y_M)) return
       if (rd_real('StC_Z_M', d%inp%StC_Z_M)) return
@@ -112,12 +130,17 @@ contains
       if (rd_real('StC_X_CS', d%inp%StC_X_CS)) return
       if (rd_real('StC_Y_CS', d%inp%StC_Y_CS)) return
       if (rd_real('StC_Z_CS', d%inp%StC_Z_CS)) return
-      L = L + 1
+      call section()
       if (rd_flag('Use_F_TBL', d%inp%Use_F_TBL)) return
       if (rd_int('NKInpSt', d%inp%NKInpSt)) return
       if (d%inp%NKInpSt < 0) then
          call bad_line(L - 1, 'NKInpSt', 'must not be negative')
          return
+      end if
+      if (un > 0) then   ! OpenFAST labels the table's three lines
+         write(un, '(A)') '#TABLE: '//FileInfo%Lines(L)
+         write(un, '(A)') ' Table Header: '//FileInfo%Lines(L + 1)
+         write(un, '(A)') ' Table Units: '//FileInfo%Lines(L + 2)
       end if
       L = L + 3   ! separator, column names, units
       if (allocated(d%F_TBL)) deallocate(d%F_TBL)
@@ -125,11 +148,12 @@ contains
       d%F_TBL = 0.0_R8Ki
       call record('F_TBL', L)
       do i = 1, d%inp%NKInpSt
-         call ParseAry(FileInfo, L, 'F_TBL row '//trim(Num2LStr(i)), row, 6, ErrStat2, ErrMsg2)
+         call ParseAry(FileInfo, L, 'F_TBL row '//trim(Num2LStr(i)), row, 6, ErrStat2, ErrMsg2, un)
          if (failed()) return
          d%F_TBL(:, i) = row
       end do
-      L = L + 1
+      call section()
+      echo_values = .false.   ! from here on OpenFAST's reader echoes the section breaks only
       if (rd_int('StC_CMODE', d%inp%StC_CMODE)) return
       ! one channel per mesh point, or one for all (OpenFAST's StC_ParseInputFileInfo)
       call record('StC_CChan', L)
@@ -151,7 +175,7 @@ contains
       if (rd_real('StC_X_C_BRAKE', d%inp%StC_X_C_BRAKE)) return
       if (rd_real('StC_Y_C_BRAKE', d%inp%StC_Y_C_BRAKE)) return
       if (rd_real('StC_Z_C_BRAKE', d%inp%StC_Z_C_BRAKE)) return
-      L = L + 1
+      call section()
       if (rd_real('L_X', d%inp%L_X)) return
       if (rd_real('B_X', d%inp%B_X)) return
       if (rd_real('area_X', d%inp%area_X)) return
@@ -164,7 +188,7 @@ contains
       if (rd_real('area_ratio_Y', d%inp%area_ratio_Y)) return
       if (rd_real('headLossCoeff_Y', d%inp%headLossCoeff_Y)) return
       if (rd_real('rho_Y', d%inp%rho_Y)) return
-      L = L + 1
+      call section()
       if (name_is(L, 'PrescribedForcesCoord')) then   ! the name before OpenFAST 5.0
          if (rd_int('PrescribedForcesCoord', d%inp%PrescribedForcesCoordSys)) return
       else
@@ -184,9 +208,27 @@ contains
          d%PrescribedFile(i) = resolved(fname)
       end do
       call stcc_set_string(d%inp%PrescribedForcesFile, d%PrescribedFile(1))
+      echo_values = .true.    ! the TMDI's own lines
       call read_trailing()
+      call close_echo()
 
    contains
+
+      !> A section break: echoed, skipped.
+      subroutine section()
+         if (un > 0 .and. L <= FileInfo%NumLines) write(un, '(A)') FileInfo%Lines(L)
+         L = L + 1
+      end subroutine
+
+      subroutine close_echo()
+         if (un > 0) close(un)
+         un = -1
+      end subroutine
+
+      !> The echo unit for the value lines of the current section (-1: not echoed).
+      integer function ec()
+         ec = merge(un, -1_IntKi, echo_values)
+      end function
 
       !> The trailing StC INERTER (TMDI) section: separators, then the six lines in any order.
       subroutine read_trailing()
@@ -194,7 +236,7 @@ contains
          logical :: seen(6)
          do while (L <= FileInfo%NumLines)
             if (.not. is_separator(L)) exit
-            L = L + 1
+            call section()
          end do
          if (L > FileInfo%NumLines) return
          if (d%layout == 'inline') then
@@ -249,7 +291,7 @@ contains
          real(c_double), intent(out) :: v
          real(R8Ki) :: tmp
          call record(name, L)
-         call ParseVar(FileInfo, L, name, tmp, ErrStat2, ErrMsg2)
+         call ParseVar(FileInfo, L, name, tmp, ErrStat2, ErrMsg2, ec())
          v = tmp
          rd_real = failed()
       end function
@@ -259,7 +301,7 @@ contains
          integer(c_int), intent(out) :: v
          integer(IntKi) :: tmp
          call record(name, L)
-         call ParseVar(FileInfo, L, name, tmp, ErrStat2, ErrMsg2)
+         call ParseVar(FileInfo, L, name, tmp, ErrStat2, ErrMsg2, ec())
          v = tmp
          rd_int = failed()
       end function
@@ -269,7 +311,7 @@ contains
          integer(c_int), intent(out) :: v
          logical :: tmp
          call record(name, L)
-         call ParseVar(FileInfo, L, name, tmp, ErrStat2, ErrMsg2)
+         call ParseVar(FileInfo, L, name, tmp, ErrStat2, ErrMsg2, ec())
          v = merge(1_c_int, 0_c_int, tmp)
          rd_flag = failed()
       end function
@@ -286,6 +328,7 @@ contains
       logical function failed()
          call SetErrStat(ErrStat2, ErrMsg2, ErrStat, ErrMsg, RoutineName)
          failed = ErrStat >= AbortErrLev
+         if (failed) call close_echo()
       end function
 
       !> A fatal error naming the file, its line and the field.
@@ -294,6 +337,7 @@ contains
          character(*), intent(in) :: field, what
          call SetErrStat(ErrID_Fatal, trim(where_line(FileInfo, line))//': '//trim(field)//' '//trim(what), &
                          ErrStat, ErrMsg, RoutineName)
+         call close_echo()
       end subroutine
 
       !> The second word of line i (the field name of a value line), '' if none.

@@ -50,7 +50,7 @@ subroutine stc_of_init_all(InitInp, u, p, x, OtherState, y, m, Interval, InitOut
       call NWTC_Library_CopyFileInfoType(InitInp%PassedPrimaryInputData, FileInfo, MESH_NEWCOPY, ErrStat2, ErrMsg2)
    end if
    if (failed()) return
-   call stc_of_parse_deck(FileInfo, PriPath, np, d, ErrStat2, ErrMsg2)
+   call stc_of_parse_deck(FileInfo, PriPath, np, d, ErrStat2, ErrMsg2, InitInp%RootName, InitInp%InputFile)
    if (failed()) return
 
    ! the C core's rules (OpenFAST's StC_ValidatePrimaryData plus the TMDI's): any error is fatal here, as

@@ -1,4 +1,5 @@
-"""The `stc-tmdi` command: one subcommand per module stc_tmdi/cli/<name>.py.
+"""The `stc-tmdi` command: one subcommand per module stc_tmdi/cli/<name>.py (a dash in the name is an
+underscore in the module's).
 
 Each subcommand module defines HELP (one line), ``add_arguments(parser)`` and ``run(args) -> int``
 (the exit status).  Errors of stc_tmdi (StcError, DeckError) print as one clear line, exit 2.
@@ -10,14 +11,16 @@ import warnings
 
 from ..errors import StcError
 
-SUBCOMMANDS = ["validate", "run", "verify", "tune", "convert", "plot", "study", "sweep", "examples", "config"]
+SUBCOMMANDS = ["validate", "run", "verify", "tune", "convert", "plot", "study", "sweep", "examples", "config",
+               "openfast-modes"]
 
 
 def _load(name):
+    module = f"stc_tmdi.cli.{name.replace('-', '_')}"   # openfast-modes: stc_tmdi/cli/openfast_modes.py
     try:
-        return importlib.import_module(f"stc_tmdi.cli.{name}")
+        return importlib.import_module(module)
     except ModuleNotFoundError as exc:
-        if exc.name == f"stc_tmdi.cli.{name}":
+        if exc.name == module:
             return None
         raise
 
