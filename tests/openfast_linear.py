@@ -23,11 +23,17 @@ def case(folder, deck=None, *, bare=False, ed=None, tmax=0.02, lin=True, channel
     fst = build_case("tower_tmd", folder, deck=deck, tmax=tmax, gravity=0.0, extra_channels=channels)
     _ed(folder, {"TTDspFA": 0.0, **(ed or {})})
     if lin:
-        set_keys(fst, {"Linearize": "True", "NLinTimes": "1", "LinTimes": "0", "LinInputs": "0",
-                       "LinOutputs": "0"})
+        lin_setup(fst)
     if bare:
         set_keys(Path(folder) / "SrvD.dat", {"NumTStC": "0"})
     return fst
+
+
+def lin_setup(fst):
+    """Linearize at t = 0 (only A: no inputs or outputs); no generator torque control, whose simple
+    variable-speed law is refused at the parked rotor's zero speed when ServoDyn's Jacobian perturbs it."""
+    set_keys(fst, {"Linearize": "True", "NLinTimes": "1", "LinTimes": "0", "LinInputs": "0", "LinOutputs": "0"})
+    set_keys(Path(fst).parent / "SrvD.dat", {"VSContrl": "0"})
 
 
 def linearize(exe, folder, deck=None, **kw):
