@@ -143,49 +143,67 @@ def test_linear_modes_match_the_nonlinear_free_decay(device, tmp_path):
 
 def test_two_dof_model_of_eq27(tmp_path):
     """(c) The paper's 2-DOF model (Eq. 27, Fig. 12: the first mode as a mass M1 on a spring, the device at the
-    top, the inerter's terminal at phi1(chi) of the mode) built from the OpenFAST model: f1 and zeta1 from the
-    linearized bare tower, M1 from the shift of f1 that a small rigid mass at the tower top causes
-    (M1 = dm / ((f1 / f1')^2 - 1), a TMD with a stiff spring), phi1(chi) from ElastoDyn's FA1 mode shape.
-    Its two modes against the two FA1 modes of the linearized OpenFAST model: they differ because the 2-DOF
-    model keeps one tower mode with a fixed shape, while OpenFAST's tower has FA2 too (it takes part in the
-    damper's modes: the device's reaction at the top and, for a TMDI, at T, excite it) and ElastoDyn's
-    assumed modes are coupled through the RNA's mass and inertia.  Measured (see the printed table), the
-    frequencies agree to within 1 %, the damping ratios to within 10 % (the bounds asserted)."""
-    bare, _ = linearize(OURS, tmp_path / "bare", bare=True)
-    fa1 = next(m for m in bare if m["label"] == "FA1")
+    top, the inerter's terminal T at phi1(chi) of the mode) built from the OpenFAST model: f1 and zeta1 of the
+    linearized bare tower's FA1; M1 from the shift of f1 that a small rigid mass dm at the tower top causes,
+    M1 = dm / ((f1 / f1')^2 - 1) (a TMD with a stiff spring); its two modes against the two FA1 modes of the
+    linearized OpenFAST model with the device.
+
+    Two differences between the models are the StC's and ElastoDyn's, not the paper's, and are put into the
+    2-DOF model: (1) OpenFAST's StC carries each axis's mass rigidly along the other axes, so the fore-aft
+    motion also drives the side-to-side mass StC_Y_M, a rigid mass at the top (for the Table 2 TMD 32 t, which
+    moves its upper FA1 mode by 1.1 %); (2) ElastoDyn's FA1 mode is its two assumed fore-aft shapes combined
+    (FA2's amplitude is -3.6 % of FA1's), so phi1(chi) is the linearized mode's shape at T, not the first
+    shape polynomial's (0.585 against 0.604: 4.5 % in the TMDI's damping ratio).  What remains is the second
+    tower mode, which the inerter's reaction at T excites (a one-mode model has none): measured 7e-5 (TMD)
+    and 1.3e-3 (TMDI) in frequency, 2e-4 and 9e-3 in damping ratio; asserted within 0.5 % and 2 %, and the
+    uncorrected model must be the worse of the two."""
+    bare_modes, bare = linearize(OURS, tmp_path / "bare", bare=True)
+    fa1 = next(m for m in bare_modes if m["label"] == "FA1")
     f1, zeta1 = fa1["f"], fa1["zeta"]
-    dm = 3222.0   # kg: 1e-3 of the paper's total mass, so the shift is first order
-    stiff = _deck(tmp_path / "stiff", TABLE2["TMD"], StC_Y_DOF=False, StC_X_M=dm,
+    dm = 3222.0   # kg: 2e-3 of the modal mass, so the shift is of first order
+    stiff = _deck(tmp_path / "stiff", TABLE2["TMD"], StC_Y_DOF=False, StC_Y_M=0.0, StC_X_M=dm,
                   StC_X_K=dm * (2 * math.pi * 20.0) ** 2, StC_X_C=0.0)
     shifted, _ = linearize(OURS, tmp_path / "stiff", stiff)
     f1s = next(m["f"] for m in shifted if m["label"].startswith("FA1") and m["f"] < 1.0)
     mass = dm / ((f1 / f1s) ** 2 - 1)
-    shape = from_elastodyn(str(REF / "ED.dat"), tower_file=str(REF / "ED_tower.dat"), mode="FA1")
-    print(f"\n(c) f1 {f1:.5f} Hz, zeta1 {zeta1:.5f}, M1 {mass / 1e3:.1f} t")
+    # the FA1 mode's shape: its two assumed-mode amplitudes (linearized eigenvector) on ElastoDyn's polynomials
+    lam, vec = np.linalg.eig(bare.A)
+    v = vec[:, int(np.argmin(np.abs(lam - fa1["pole"])))]
+    i1, i2 = (next(i for i, n in enumerate(bare.x_names) if key in n and not _is_rate(n))
+              for key in ("1st tower fore-aft", "2nd tower fore-aft"))
+    q1, q2 = 1.0, (v[i2] / v[i1]).real
+    shapes = [from_elastodyn(str(REF / "ED.dat"), tower_file=str(REF / "ED_tower.dat"), mode=m)
+              for m in ("FA1", "FA2")]
+    print(f"\n(c) f1 {f1:.5f} Hz, zeta1 {zeta1:.5f}, M1 {mass / 1e3:.1f} t, FA2/FA1 amplitude {q2:+.4f}")
     for device, src in TABLE2.items():
         d = st.read_deck(src)
-        chi = shape.base + TOP + d["StC_T_Z"]   # T's height (ElastoDyn's heights: the tower base at TowerBsHt)
-        phi = float(shape(chi)) if d["StC_X_b"] > 0 else 1.0
+        chi = shapes[0].base + TOP + d["StC_T_Z"]   # T's height (ElastoDyn's: the tower base at TowerBsHt)
+        phi_poly = float(shapes[0](chi))
+        phi_mode = float((q1 * shapes[0](chi) + q2 * shapes[1](chi)) / (q1 + q2))
         r = tuning_frf.ratios(m=d["StC_X_M"], b=d["StC_X_b"], k=d["StC_X_K"], c=d["StC_X_C"], mass=mass, f1=f1)
-        mn, cn, kn = _mck(r, phi, zeta1)
-        a = np.block([[np.zeros((2, 2)), np.eye(2)], [-np.linalg.solve(mn, kn), -np.linalg.solve(mn, cn)]])
-        lam = np.linalg.eigvals(a) * 2 * math.pi * f1
-        two = sorted([p for p in lam if p.imag > 0], key=abs)
         lin, _ = linearize(OURS, tmp_path / device, _deck(tmp_path / device, src))
         of = sorted([m["pole"] for m in lin if m["label"].startswith("FA1")], key=abs)
-        assert len(two) == len(of) == 2
-        for p2, po in zip(two, of):
-            f2, fo = abs(p2) / (2 * math.pi), abs(po) / (2 * math.pi)
-            z2, zo = -p2.real / abs(p2), -po.real / abs(po)
-            print(f"  {device}: 2-DOF {f2:.5f} Hz {z2:.5f} | OpenFAST {fo:.5f} Hz {zo:.5f} | "
-                  f"{f2 / fo - 1:+.2e} {z2 / zo - 1:+.2e}  (phi {phi:.4f})")
-            assert abs(f2 / fo - 1) <= 0.01 and abs(z2 / zo - 1) <= 0.10
-
-
-def _mck(r, phi, zeta1):
-    """Mn, Cn, Kn of the normalised 2-DOF model (stc_tmdi.analysis.tuning_frf.matrices)."""
-    mn, kn, cn = tuning_frf.matrices(r["nu"], r["xi_d"], r["mu"], r["beta"], phi, zeta1)
-    return mn, cn, kn
+        assert len(of) == 2
+        worst = {}
+        for model, phi, rigid in (("paper", phi_poly, 0.0), ("corrected", phi_mode, d["StC_Y_M"])):
+            if d["StC_X_b"] == 0:
+                phi = 1.0   # no inerter: phi does not enter
+            mn, kn, cn = tuning_frf.matrices(r["nu"], r["xi_d"], r["mu"], r["beta"], phi, zeta1)
+            mn = mn.copy()
+            mn[0, 0] += rigid / mass
+            a = np.block([[np.zeros((2, 2)), np.eye(2)], [-np.linalg.solve(mn, kn), -np.linalg.solve(mn, cn)]])
+            two = sorted([p for p in np.linalg.eigvals(a) * 2 * math.pi * f1 if p.imag > 0], key=abs)
+            errs = []
+            for p2, po in zip(two, of):
+                ef = abs(p2) / abs(po) - 1
+                ez = (p2.real / abs(p2)) / (po.real / abs(po)) - 1
+                errs.append((abs(ef), abs(ez)))
+                print(f"  {device} {model:<9} (phi {phi:.4f}): 2-DOF {abs(p2) / (2 * math.pi):.5f} Hz "
+                      f"{-p2.real / abs(p2):.5f} | OpenFAST {abs(po) / (2 * math.pi):.5f} Hz "
+                      f"{-po.real / abs(po):.5f} | {ef:+.2e} {ez:+.2e}")
+            worst[model] = np.max(errs, axis=0)
+        assert worst["corrected"][0] <= 0.005 and worst["corrected"][1] <= 0.02, worst
+        assert max(worst["paper"]) > max(worst["corrected"]), worst
 
 
 def test_restart_from_a_checkpoint_equals_the_uninterrupted_run(tmp_path):
