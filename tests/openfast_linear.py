@@ -1,7 +1,7 @@
 """Shared pieces of the OpenFAST linearization tests (tests/test_openfast_linear.py): the closed-loop tower
 case (tests/openfast_cases.py) set up to linearize, and the modes identified from a free decay.
 
-Every linearized case here has gravity off and starts at rest at the undeformed state (TTDspFA = 0), so the
+Every linearized case here has gravity off and starts at rest at the undeformed state (TTDspFA = TTDspSS = 0), so the
 linearization's operating point is the static equilibrium and the model is that of small motions about it.
 """
 from pathlib import Path
@@ -21,7 +21,7 @@ def case(folder, deck=None, *, bare=False, ed=None, tmax=0.02, lin=True, channel
     """The tower case in `folder` with `deck` as its tower StC (the stored TMD without one; none if bare),
     gravity off, ElastoDyn changes `ed`, linearizing at t = 0 when `lin`; the .fst path."""
     fst = build_case("tower_tmd", folder, deck=deck, tmax=tmax, gravity=0.0, extra_channels=channels)
-    _ed(folder, {"TTDspFA": 0.0, **(ed or {})})
+    _ed(folder, {"TTDspFA": 0.0, "TTDspSS": 0.0, **(ed or {})})
     if lin:
         lin_setup(fst)
     if bare:

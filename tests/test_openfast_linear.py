@@ -209,7 +209,7 @@ def test_two_dof_model_of_eq27(tmp_path):
 def test_restart_from_a_checkpoint_equals_the_uninterrupted_run(tmp_path):
     """Checkpoint/restart with a TMDI on the tower (node T on the tower, its state in the checkpoint through
     the registry types): the restarted run's outputs equal the uninterrupted run's bit for bit (the text
-    outputs, every channel, from the checkpoint on)."""
+    outputs, every channel, from the checkpoint at 10 s to the end at 20 s)."""
     deck = _deck(tmp_path, TABLE2["TMDI"])
     fst = build_case("tower_tmd", tmp_path, deck=deck, tmax=20.0)
     set_keys(fst, {"ChkptTime": "10"})
@@ -221,10 +221,12 @@ def test_restart_from_a_checkpoint_equals_the_uninterrupted_run(tmp_path):
     assert chkp, "no checkpoint file written"
     rc, log = run(OURS, ["-restart", chkp[0].name[:-len(".chkp")]], tmp_path)
     assert rc == 0, log[-3000:]
-    names2, rest = read_out(tmp_path / "tower_tmd.out")
-    assert names2 == names
+    # the restart appends to the run's output: rows only, from the first step after the checkpoint
+    rest = np.array([[float(v) for v in ln.split()] for ln in (tmp_path / "tower_tmd.out").read_text().splitlines()
+                     if ln.strip()])
+    assert rest.shape[1] == len(names)
     t0 = rest[0, 0]
-    assert 9.0 <= t0 <= 11.0 and rest[-1, 0] == full[-1, 0]
+    assert 10.0 < t0 <= 10.1 and rest[-1, 0] == full[-1, 0]
     k = int(np.flatnonzero(full[:, 0] == t0)[0])
     assert np.array_equal(rest, full[k:]), np.abs(rest - full[k:]).max()
 

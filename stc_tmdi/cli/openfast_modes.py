@@ -122,7 +122,10 @@ def run(args):
     if args.lin:
         if args.fst or args.decks:
             raise StcError("--lin reads existing files: give no case or decks with it", field="lin")
-        cases = {n: modes(read_lin(p)) for n, p in zip(_unique([Path(p).name for p in args.lin]), args.lin)}
+        names = [Path(p).name for p in args.lin]
+        if len(set(names)) < len(names):   # the same file name in several folders: name them by folder too
+            names = [f"{Path(p).parent.name}/{Path(p).name}" for p in args.lin]
+        cases = {n: modes(read_lin(p)) for n, p in zip(_unique(names), args.lin)}
     else:
         if not args.fst:
             raise StcError("give the case (.fst), or --lin with .lin files", field="fst")
