@@ -18,7 +18,7 @@ import pytest
 import stc_tmdi as st
 from openfast_cases import CASES, build_case
 from openfast_helpers import REF, WORK, read_out, run
-from openfast_linear import ORIG, OURS, era, free_decay, lin_setup, linearize
+from openfast_linear import ORIG, OURS, case, era, free_decay, lin_setup, linearize
 from stc_tmdi.analysis import tuning_frf
 from stc_tmdi.analysis.linear_modes import DEVICE, _is_rate, modes, read_lin
 from stc_tmdi.analysis.modeshape import from_elastodyn
@@ -261,3 +261,22 @@ def test_blade_tmdi_channels(tmp_path):
         fin = np.abs(y[:, [names.index(f"BStC1_B{b}_{s}") for s in ("XFIn", "YFIn")]]).max()
         ft = np.abs(y[:, [names.index(f"BStC1_B{b}_{s}") for s in ("FxiT", "FyiT", "FziT")]]).max()
         assert fin > 0 and ft > 0, (b, fin, ft)
+
+
+def test_openfast_modes_command(tmp_path, capsys):
+    """`stc-tmdi openfast-modes CASE DECK` runs openfast on the case without StC, as it is (the Table 2 TMD) and
+    with the Table 2 TMDI: the three columns, the modes the TMDI splits, and the poles' plot."""
+    from stc_tmdi.cli import main
+    fst = case(tmp_path / "case", lin=False)   # the case folder as a user has it (Linearize false) ...
+    set_keys(tmp_path / "case" / "SrvD.dat", {"VSContrl": "0"})   # ... with no torque control (lin_setup)
+    png = tmp_path / "poles.png"
+    rc = main(["openfast-modes", str(fst), str(TABLE2["TMDI"]), "--openfast", str(OURS), "-o", str(png),
+               "--workdir", str(tmp_path / "runs"), "--fmax", "2"])
+    out, err = capsys.readouterr()
+    assert rc == 0, err
+    head = out.splitlines()[0]
+    assert "no StC" in head and "case" in head and TABLE2["TMDI"].stem in head
+    rows = {ln.split()[0]: ln for ln in out.splitlines()[3:] if ln.strip() and not ln.startswith("poles")}
+    assert {"FA1", "FA1-1", "FA1-2", "FA2", "SS1", "SS2"} <= set(rows)
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    print("\n" + out)
