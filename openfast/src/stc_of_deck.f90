@@ -232,13 +232,19 @@ contains
 
       !> The trailing StC INERTER (TMDI) section: separators, then the six lines in any order.
       subroutine read_trailing()
-         integer :: k
+         integer :: k, first
          logical :: seen(6)
+         first = L
          do while (L <= FileInfo%NumLines)
             if (.not. is_separator(L)) exit
-            call section()
+            L = L + 1
          end do
-         if (L > FileInfo%NumLines) return
+         if (L > FileInfo%NumLines) return   ! no section: nothing echoed after the last line OpenFAST reads
+         if (un > 0) then
+            do k = first, L - 1
+               write(un, '(A)') FileInfo%Lines(k)
+            end do
+         end if
          if (d%layout == 'inline') then
             call bad_line(L, line_name(L), 'a deck with the inline TMDI lines has nothing after PrescribedForcesFile')
             return
