@@ -17,7 +17,7 @@ import pytest
 
 import stc_tmdi as st
 from openfast_cases import CASES, build_case
-from openfast_helpers import REF, WORK, read_out, run
+from openfast_helpers import REF, read_out, rewrite_current, run
 from openfast_linear import ORIG, OURS, case, era, free_decay, lin_setup, linearize
 from stc_tmdi.analysis import tuning_frf
 from stc_tmdi.analysis.linear_modes import DEVICE, _is_rate, modes, read_lin
@@ -80,17 +80,26 @@ def test_tmdi_with_a_fixed_terminal_linearizes_as_the_tmd_of_mass_m_plus_b(tmp_p
         print(f"  TMDI {m1['f']:.6f} Hz {m1['zeta']:.6f} | TMD {m2['f']:.6f} Hz {m2['zeta']:.6f}")
 
 
-@pytest.mark.parametrize("name", ["tower_tmd", "nacelle_tmd", "tower_omni", "sub_zdof", "blade_tmd"])
-def test_b0_linearization_equals_the_original_openfast(name, tmp_path):
+# the omni-directional TMD of tower_omni as DOF mode 3 (XYZ), with a vertical spring and dashpot
+OMNI_XYZ = {"StC_DOF_MODE": 3, "StC_Z_K": 40100.0, "StC_Z_C": 3590.0}
+
+
+@pytest.mark.parametrize("name,changes", [("tower_tmd", None), ("nacelle_tmd", None), ("tower_omni", None),
+                                          ("tower_omni", OMNI_XYZ), ("sub_zdof", None), ("blade_tmd", None)],
+                         ids=["tower", "nacelle", "omni_xy", "omni_xyz", "sub_zdof", "blade"])
+def test_b0_linearization_equals_the_original_openfast(name, changes, tmp_path):
     """(d) Without inertance our StrucCtrl gives OpenFAST's A, state for state, to 1e-9 of its largest entry
     (both builds with the ServoDyn fix), for the StCs of tests/openfast_cases.py: tower, nacelle, omni-
-    directional (DOF mode 2), substructure with a Z DOF, blades (on flexible blades); and in both the StC rows
-    have structural entries and the structure's rows StC entries (coupled both ways)."""
-    location = CASES[name][0]
+    directional (DOF modes 2 and 3), substructure with a Z DOF, blades (on flexible blades); and in both the
+    StC rows have structural entries and the structure's rows StC entries (coupled both ways)."""
+    location, source, base_changes, _ = CASES[name]
+    deck = None
+    if changes:
+        deck = rewrite_current(source, tmp_path / "deck", **{**base_changes, **changes})
     res = {}
     for build, exe in (("ours", OURS), ("orig", ORIG)):
         folder = tmp_path / build
-        fst = build_case(name, folder, tmax=0.02, gravity=0.0)
+        fst = build_case(name, folder, deck=deck, tmax=0.02, gravity=0.0)
         lin_setup(fst)
         rc, log = run(exe, [fst.name], folder)
         assert rc == 0, log[-3000:]
@@ -105,6 +114,32 @@ def test_b0_linearization_equals_the_original_openfast(name, tmp_path):
         to_dev, to_struct = _coupling(model)
         assert to_dev > 1e-6 and to_struct > 1e-6, (to_dev, to_struct)
     print(f"\n(d) {name}: |A_ours - A_orig| / max|A| = {err:.2e}")
+
+
+@pytest.mark.parametrize("name,deck", [("tower_tmd", "TMDI-Twr-Table2-beta10.dat"),
+                                       ("blade_tmd", "TMDI-Bld-Flap-Edge.dat")], ids=["tower", "blade"])
+def test_tmdi_reaches_the_linear_model(name, deck, tmp_path):
+    """A TMDI linearized (node T on the tower, on each blade): the StC and the structure are coupled both ways in
+    A, and the inertance reaches the modes: without it (b = 0) the decks' light mass m on their spring and
+    dashpot is overdamped (c / (2 sqrt(k m)) > 1) and adds no oscillating mode; with it the device is tuned
+    (to m + b) and each of its two axes adds one."""
+    src = ROOT / "inputs" / deck
+    res = {}
+    for key, changes in (("tmdi", {}), ("b0", dict(StC_X_b=0.0, StC_Y_b=0.0, StC_Z_b=0.0))):
+        d = _deck(tmp_path / key, src, Echo=False, **changes)
+        fst = build_case(name, tmp_path / key, deck=d, tmax=0.02, gravity=0.0)
+        lin_setup(fst)
+        rc, log = run(OURS, [fst.name], tmp_path / key)
+        assert rc == 0, log[-3000:]
+        res[key] = read_lin(tmp_path / key / f"{name}.1.lin")
+    to_dev, to_struct = _coupling(res["tmdi"])
+    assert to_dev > 1e-6 and to_struct > 1e-6, (to_dev, to_struct)
+    d = st.read_deck(src)
+    assert min(d[f"StC_{a}_C"] / (2 * math.sqrt(d[f"StC_{a}_K"] * d[f"StC_{a}_M"])) for a in "XY") > 1.0
+    n_blades = 3 if name == "blade_tmd" else 1
+    n_tmdi, n_b0 = len(modes(res["tmdi"])), len(modes(res["b0"]))
+    assert n_tmdi == n_b0 + 2 * n_blades, (n_tmdi, n_b0)
+    print(f"\nTMDI {name}: {n_tmdi} oscillating modes, {n_b0} with b = 0")
 
 
 TABLE2 = {"TMD": ROOT / "inputs" / "TMD-Twr-Table2-mu1.dat", "TMDI": ROOT / "inputs" / "TMDI-Twr-Table2-beta10.dat"}
@@ -233,7 +268,8 @@ def test_restart_from_a_checkpoint_equals_the_uninterrupted_run(tmp_path):
 
 def test_echo_file_is_openfasts(tmp_path):
     """Echo = true in the StC deck writes <RootName>.ech (RootName: <case>.SrvD.TStC1) line for line as
-    OpenFAST's StrucCtrl writes it, for the stored Table 2 TMD deck."""
+    OpenFAST's StrucCtrl writes it, for the stored Table 2 TMD deck; a TMDI deck's inerter lines are echoed
+    where they are read (the inline layout: T after StC_P_Z, b after StC_Z_C)."""
     deck = _deck(tmp_path / "deck", REF / "TStC_TMD.dat", Echo=True)
     text = {}
     for build, exe in (("ours", OURS), ("orig", ORIG)):
@@ -244,6 +280,15 @@ def test_echo_file_is_openfasts(tmp_path):
         text[build] = (folder / "tower_tmd.SrvD.TStC1.ech").read_text()
     assert text["ours"] == text["orig"]
     assert "StC_X_M" in text["ours"] and "#TABLE:" in text["ours"]
+    # a TMDI deck (OpenFAST cannot read one): its inerter lines are echoed too, where they are read
+    deck = _deck(tmp_path / "tmdi_deck", TABLE2["TMDI"], Echo=True)
+    fst = build_case("tower_tmd", tmp_path / "tmdi", deck=deck, tmax=0.1)
+    rc, log = run(OURS, [fst.name], tmp_path / "tmdi")
+    assert rc == 0, log[-3000:]
+    lines = [ln.split() for ln in (tmp_path / "tmdi" / "tower_tmd.SrvD.TStC1.ech").read_text().splitlines()]
+    echoed = [w[2] for w in lines if len(w) >= 3 and w[1] == "="]
+    assert echoed.index("StC_P_Z") < echoed.index("StC_T_Z") < echoed.index("StC_X_DSP")
+    assert echoed.index("StC_Z_C") < echoed.index("StC_X_b") < echoed.index("StC_X_KS")
 
 
 def test_blade_tmdi_channels(tmp_path):
