@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 import stc_tmdi as st
-from openfast_cases import CASES, build_case
+from openfast_cases import CASES, _ed, build_case
 from openfast_helpers import REF, read_out, rewrite_current, run
 from openfast_linear import ORIG, OURS, case, era, free_decay, lin_setup, linearize
 from stc_tmdi.analysis import tuning_frf
@@ -90,16 +90,21 @@ OMNI_XYZ = {"StC_DOF_MODE": 3, "StC_Z_K": 40100.0, "StC_Z_C": 3590.0}
 def test_b0_linearization_equals_the_original_openfast(name, changes, tmp_path):
     """(d) Without inertance our StrucCtrl gives OpenFAST's A, state for state, to 1e-9 of its largest entry
     (both builds with the ServoDyn fix), for the StCs of tests/openfast_cases.py: tower, nacelle, omni-
-    directional (DOF modes 2 and 3), substructure with a Z DOF, blades (on flexible blades); and in both the
-    StC rows have structural entries and the structure's rows StC entries (coupled both ways)."""
-    location, source, base_changes, _ = CASES[name]
+    directional (DOF modes 2 and 3), substructure with a Z DOF (on a platform free in surge, sway and heave),
+    blades (on flexible blades); and in both the StC rows have structural entries and the structure's rows StC
+    entries (coupled both ways).  Measured: the two A matrices are identical."""
+    location, source, base_changes, ed = CASES[name]
     deck = None
     if changes:
+        (tmp_path / "deck").mkdir()
         deck = rewrite_current(source, tmp_path / "deck", **{**base_changes, **changes})
+    if location == "SStC":   # the platform must move for its StC to couple: free surge, sway and heave
+        ed = {**ed, "PtfmSgDOF": "True", "PtfmSwDOF": "True", "PtfmHvDOF": "True"}
     res = {}
     for build, exe in (("ours", OURS), ("orig", ORIG)):
         folder = tmp_path / build
         fst = build_case(name, folder, deck=deck, tmax=0.02, gravity=0.0)
+        _ed(folder, ed)
         lin_setup(fst)
         rc, log = run(exe, [fst.name], folder)
         assert rc == 0, log[-3000:]
