@@ -32,8 +32,13 @@ dst=$(mktemp -d "$(dirname "$final")/.patch_openfast.XXXXXX")
 trap 'rm -rf "$dst"' EXIT
 cp -a "$src/." "$dst/"
 
-patch -s -p1 -d "$dst" < "$here/openfast/servodyn-linearization.patch" || {
-    echo "patch_openfast.sh: openfast/servodyn-linearization.patch does not apply to $src; patch by hand" >&2; exit 1; }
+fix="$here/openfast/servodyn-linearization.patch"
+if patch -s -f -R --dry-run -p1 -d "$dst" < "$fix" > /dev/null 2>&1; then
+    echo "patch_openfast.sh: $src has ServoDyn's linearization fix already"
+elif ! patch -s -f -p1 -d "$dst" < "$fix"; then
+    echo "patch_openfast.sh: openfast/servodyn-linearization.patch does not apply to $src; patch by hand" >&2
+    exit 1
+fi
 if [ $fix_only = 1 ]; then
     python3 "$here/openfast/sync_tree.py" "$dst" "$final"
     echo "patched copy of $src in $final (ServoDyn's linearization fix only)"
