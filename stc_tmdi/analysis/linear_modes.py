@@ -42,7 +42,7 @@ def read_lin(path):
     try:
         from openfast_io.FAST_linearization_reader import FASTLinearizationFile
     except ImportError as exc:
-        raise StcError("reading .lin files needs openfast_io (pip install openfast_io)") from exc
+        raise StcError("reading .lin files needs openfast_io (pip install openfast_io, or stc_tmdi[openfast])") from exc
     try:
         lin = FASTLinearizationFile(str(path))
     except OSError:

@@ -30,7 +30,9 @@ TIMEOUT = 3600    # s: chosen, far above the seconds a tower case takes, so a hu
 def add_arguments(p):
     p.add_argument("fst", nargs="?", help="the OpenFAST case (.fst), its input files beside it")
     p.add_argument("decks", nargs="*", metavar="DECK", help="StC decks to put in place of the case's StC")
-    p.add_argument("--lin", nargs="+", metavar="LIN", help="tables of existing .lin files instead (no run)")
+    p.add_argument("--lin", nargs="+", metavar="LIN",
+                   help="tables of existing .lin files instead (no run); reading .lin files needs openfast_io "
+                        "(pip install stc_tmdi[openfast])")
     p.add_argument("--openfast", help="the openfast executable (default: $STC_OPENFAST, else openfast on PATH)")
     p.add_argument("--location", choices=LOCATIONS,
                    help="where the decks go (default: the case's one StC location; TStC without one)")
