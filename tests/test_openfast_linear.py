@@ -56,8 +56,9 @@ def test_tmdi_with_a_fixed_terminal_linearizes_as_the_tmd_of_mass_m_plus_b(tmp_p
     is a TMD of mass m + b along its axis (gravity off; tests/test_openfast_closed.py shows it in the time
     domain).  Fore-aft devices on a tower without its side-to-side DOFs: a TMD's mass is also carried rigidly
     along the other axes, the inerter is not.  The eigenvalues agree to 1e-4 relative (the issue's tolerance;
-    measured: see the assertion's message), and differ from the bare tower's and from the damper's own
-    uncoupled frequency sqrt(k / (m + b)) by far more: the damper feels the tower."""
+    measured 5.5e-5), and differ from the bare tower's and from the damper's own uncoupled frequency
+    sqrt(k / (m + b)) by far more: the damper feels the tower (before ServoDyn's fix, its modes sat at exactly
+    that frequency)."""
     ed = {"TwSSDOF1": "False", "TwSSDOF2": "False"}
     fa = dict(StC_Y_DOF=False, StC_Y_b=0.0)
     src = ROOT / "inputs" / "TMDI-Twr-FA-SS.dat"
