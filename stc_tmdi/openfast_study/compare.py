@@ -63,7 +63,8 @@ def markdown(rows):
     for r in rows:
         m = r["metric"]
         unit = "" if m.startswith(("stroke", "inerter")) else " pt"
-        sd = "" if r["openfast_sd"] is None or m.startswith("red_") else f" ±{f(r['openfast_sd'], m)}"
+        sd = ("" if r["openfast_sd"] is None or m.startswith("red_") or r["n_seeds"] < 2
+              else f" ±{f(r['openfast_sd'], m)}")
         diff = lambda v: "" if v is None else (f(v, m) if unit == "" else f"{v:+.1f}{unit}")   # noqa: E731
         paper = f(r["paper"], m) + (f" ({r['paper_note']})" if r["paper_note"] else "")
         lines.append(f"| {r['dlc']} | {r['device']} | {m} | {f(r['openfast'], m)} ({r['n_seeds']}){sd} | "
