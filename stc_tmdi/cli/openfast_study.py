@@ -52,21 +52,21 @@ def add_arguments(p):
     r.add_argument("--scheduler", metavar="ADDRESS", help="dask.distributed scheduler instead of local processes")
     r.add_argument("--rows", metavar="FILE", help="write every finished run's row to FILE (JSON) as it finishes")
     r.add_argument("--no-progress", action="store_true", help="no progress line")
-    q = sub.add_parser("report", help="summary of the finished runs")
-    _work(q)
-    _plan_args(q)
-    q.add_argument("--rows", metavar="FILE", help="read the runs' rows from FILE instead of the work folder")
-    q.add_argument("--json", action="store_true", help="print the summary rows as JSON")
+    q = _summary_parser(sub, "report", "summary of the finished runs")
     q.add_argument("--csv", metavar="FILE", help="write the summary as CSV")
-    q.add_argument("--markdown", metavar="FILE", help="write the summary as a Markdown table")
     q.add_argument("--plot", metavar="DIR", help="write the PSD and bar-chart PNGs into DIR")
-    c = sub.add_parser("compare", help="OpenFAST beside the reduced-order study and the paper")
-    _work(c)
-    _plan_args(c)
-    c.add_argument("--rows", metavar="FILE", help="read the runs' rows from FILE instead of the work folder")
-    c.add_argument("--markdown", metavar="FILE", help="write the table as Markdown")
-    c.add_argument("--json", action="store_true", help="print the rows as JSON")
+    _summary_parser(sub, "compare", "OpenFAST beside the reduced-order study and the paper")
 
+
+def _summary_parser(sub, name, help_text):
+    """report and compare: they read the finished runs (work folder or --rows) and print or write a table."""
+    p = sub.add_parser(name, help=help_text)
+    _work(p)
+    _plan_args(p)
+    p.add_argument("--rows", metavar="FILE", help="read the runs' rows from FILE instead of the work folder")
+    p.add_argument("--json", action="store_true", help="print the rows as JSON")
+    p.add_argument("--markdown", metavar="FILE", help="write the table as Markdown")
+    return p
 
 def _plan(args):
     from ..openfast_study.dlcs import DEVICE_DECKS, DLCS, plan
