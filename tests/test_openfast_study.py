@@ -186,9 +186,11 @@ def test_metrics_are_the_closed_forms_of_sinusoids(tmp_path):
 
 
 FAKE_TURBSIM = """#!/usr/bin/env python3
-import sys
+import os, sys
 root = sys.argv[1].rsplit(".", 1)[0]
 open(root + ".bts", "wb").write(b"field")
+if os.environ.get("STC_TEST_ORDER_LOG"):
+    open(os.environ["STC_TEST_ORDER_LOG"], "a").write("wind " + root + "\\n")
 """
 
 FAKE_OPENFAST = """#!/usr/bin/env python3
@@ -198,6 +200,8 @@ import numpy as np
 from stc_tmdi.io.outfile import OutWriter
 with open("calls.log", "a") as fh:
     fh.write("run\\n")
+if os.environ.get("STC_TEST_ORDER_LOG"):
+    open(os.environ["STC_TEST_ORDER_LOG"], "a").write("case\\n")
 meta = json.load(open("case.json"))
 if meta["device"] == "tmdi:0.2":
     print("FAST_InitializeAll:SrvD_Init:StC_Init: something the test made up")
@@ -295,3 +299,17 @@ def test_runner_on_a_dask_cluster_gives_the_local_rows(tmp_path, rosco_wheel):
                 rows[how] = campaign.run(w, plan, scheduler=cluster.scheduler_address, progress=False)
     strip = lambda rs: [{k: v for k, v in r.items() if k != "wall_s"} for r in rs]   # noqa: E731
     assert len(rows["dask"]) == 2 and strip(rows["dask"]) == strip(rows["local"])
+
+
+def test_runner_starts_a_case_as_soon_as_its_wind_field_is_there(tmp_path, rosco_wheel, monkeypatch):
+    root = os.path.dirname(os.path.dirname(os.path.abspath(campaign.__file__)))
+    ts = _exe(str(tmp_path / "turbsim"), FAKE_TURBSIM)
+    of = _exe(str(tmp_path / "openfast"), FAKE_OPENFAST.format(root=os.path.dirname(root)))
+    w = str(tmp_path / "w")
+    campaign.setup(w, openfast=of, turbsim_exe=ts, wheel=rosco_wheel)
+    log = tmp_path / "order.log"
+    monkeypatch.setenv("STC_TEST_ORDER_LOG", str(log))
+    plan = [("1.2", "none", 0), ("6.1", "none", 0), ("1.2", "none", 1)]
+    campaign.run(w, plan, workers=1, progress=False)
+    order = [line.split()[0] for line in log.read_text().splitlines()]
+    assert order == ["wind", "case", "wind", "case", "wind", "case"]

@@ -145,31 +145,44 @@ def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None)
                            field="scheduler") from None
         client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
         pool = client.get_executor(pure=False)
+        slots = max(1, sum(client.nthreads().values()))
     else:
         from concurrent.futures import ThreadPoolExecutor   # each task waits on its own subprocess
-        client, pool = None, ThreadPoolExecutor(max_workers=max(1, int(workers)))
+        slots = max(1, int(workers))
+        client, pool = None, ThreadPoolExecutor(max_workers=slots)
     from concurrent.futures import FIRST_COMPLETED, wait
-    winds = sorted({(d, s) for d, _, s in plan})
+    # no more tasks submitted than there are slots, a ready case before the next wind field: the
+    # first cases start as soon as their field is there, in the plan's order
+    winds = list(dict.fromkeys((d, s) for d, _, s in plan))
+    ready, pending = [], {}
     out, start, n_done = {}, time.perf_counter(), 0
+
+    def fill():
+        while len(pending) < slots and (ready or winds):
+            if ready:
+                key = ready.pop(0)
+                pending[pool.submit(case_task, work, *key)] = ("case", *key)
+            else:
+                d, s = winds.pop(0)
+                pending[pool.submit(wind_task, work, d, s)] = ("wind", d, s)
+
     try:
-        pending = {pool.submit(wind_task, work, d, s): ("wind", d, s) for d, s in winds}
+        fill()
         while pending:
             finished, _ = wait(list(pending), return_when=FIRST_COMPLETED)
             for fut in finished:
                 kind, *key = pending.pop(fut)
                 if kind == "wind":
                     d, s = key
+                    mine = [k for k in plan if (k[0], k[2]) == (d, s)]
                     try:
                         fut.result()
-                    except StcError as exc:
-                        for dd, dev, ss in plan:
-                            if (dd, ss) == (d, s):
-                                out[(dd, dev, ss)] = {"dlc": dd, "device": dev, "seed": ss, "failed": str(exc)}
-                                n_done += 1
+                    except Exception as exc:         # TurbSim's failure, or a full disk: its cases fail
+                        for dd, dev, ss in mine:
+                            out[(dd, dev, ss)] = {"dlc": dd, "device": dev, "seed": ss, "failed": str(exc)}
+                            n_done += 1
                         continue
-                    for dd, dev, ss in plan:
-                        if (dd, ss) == (d, s):
-                            pending[pool.submit(case_task, work, dd, dev, ss)] = ("case", dd, dev, ss)
+                    ready.extend(mine)
                 else:
                     try:
                         res = fut.result()
@@ -182,6 +195,7 @@ def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None)
                         on_result(res)
                 if progress:
                     _eta(n_done, len(plan), start, sys.stderr, "cases")
+            fill()
     finally:
         pool.shutdown(wait=True)
         if client is not None and client is not scheduler:
