@@ -9,8 +9,7 @@ import numpy as np
 import pytest
 
 from stc_tmdi.io.outfile import read_out
-from stc_tmdi.openfast_study import campaign, cases, turbsim
-from stc_tmdi.openfast_study.dlcs import DLCS, seeds
+from stc_tmdi.openfast_study import campaign, cases
 
 from openfast_helpers import WORK
 
@@ -24,12 +23,7 @@ TMAX = 30.0
 def work(tmp_path_factory, rosco_wheel):
     w = str(tmp_path_factory.mktemp("iea15"))
     campaign.setup(w, openfast=str(OPENFAST), turbsim_exe=str(TURBSIM), wheel=rosco_wheel)
-    root = cases.wind_path(w, "1.2", 0)
-    os.makedirs(os.path.dirname(root))
-    with open(root + ".inp", "w") as fh:    # a 60 s field: more than the 30 s run and the grid's passage
-        fh.write(turbsim.input_file(DLCS["1.2"], seeds("1.2", 0)[0], analysis_time=60.0))
-    subprocess.run([os.path.join(w, "bin", "turbsim"), os.path.basename(root) + ".inp"],
-                   cwd=os.path.dirname(root), check=True, capture_output=True)
+    campaign.wind_task(w, "1.2", 0, analysis_time=60.0)   # more than the 30 s run and the grid's passage
     return w
 
 

@@ -217,6 +217,13 @@ with OutWriter("IEA15.outb", names, ["(-)"] * len(names)) as w:
 """
 
 
+def _fakes(tmp_path):
+    """(turbsim, openfast) stand-ins in tmp_path; the openfast one imports stc_tmdi from this checkout."""
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(campaign.__file__))))
+    return (_exe(str(tmp_path / "turbsim"), FAKE_TURBSIM),
+            _exe(str(tmp_path / "openfast"), FAKE_OPENFAST.format(root=root)))
+
+
 def _exe(path, text):
     with open(path, "w") as fh:
         fh.write(text)
@@ -225,10 +232,8 @@ def _exe(path, text):
 
 
 def test_runner_resumes_and_reports_a_failed_case_without_stopping(tmp_path, rosco_wheel):
-    root = os.path.dirname(os.path.dirname(os.path.abspath(campaign.__file__)))
     w = str(tmp_path / "w")
-    ts = _exe(str(tmp_path / "turbsim"), FAKE_TURBSIM)
-    of = _exe(str(tmp_path / "openfast"), FAKE_OPENFAST.format(root=os.path.dirname(root)))
+    ts, of = _fakes(tmp_path)
     versions = campaign.setup(w, openfast=of, turbsim_exe=ts, wheel=rosco_wheel)
     assert set(versions) == {"openfast", "turbsim"}
     plan = [("6.1", "none", 0), ("6.1", "tmd", 0), ("6.1", "tmdi:0.2", 0), ("6.1", "none", 1), ("6.1", "tmd", 1)]
@@ -283,9 +288,7 @@ def test_runner_resumes_and_reports_a_failed_case_without_stopping(tmp_path, ros
 
 def test_runner_on_a_dask_cluster_gives_the_local_rows(tmp_path, rosco_wheel):
     distributed = pytest.importorskip("distributed")
-    root = os.path.dirname(os.path.dirname(os.path.abspath(campaign.__file__)))
-    ts = _exe(str(tmp_path / "turbsim"), FAKE_TURBSIM)
-    of = _exe(str(tmp_path / "openfast"), FAKE_OPENFAST.format(root=os.path.dirname(root)))
+    ts, of = _fakes(tmp_path)
     plan = [("1.2", "none", 0), ("1.2", "tmdi:0.4", 0)]
     rows = {}
     for how in ("local", "dask"):
@@ -302,9 +305,7 @@ def test_runner_on_a_dask_cluster_gives_the_local_rows(tmp_path, rosco_wheel):
 
 
 def test_runner_starts_a_case_as_soon_as_its_wind_field_is_there(tmp_path, rosco_wheel, monkeypatch):
-    root = os.path.dirname(os.path.dirname(os.path.abspath(campaign.__file__)))
-    ts = _exe(str(tmp_path / "turbsim"), FAKE_TURBSIM)
-    of = _exe(str(tmp_path / "openfast"), FAKE_OPENFAST.format(root=os.path.dirname(root)))
+    ts, of = _fakes(tmp_path)
     w = str(tmp_path / "w")
     campaign.setup(w, openfast=of, turbsim_exe=ts, wheel=rosco_wheel)
     log = tmp_path / "order.log"

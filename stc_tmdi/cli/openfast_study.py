@@ -91,12 +91,9 @@ def _need_work(args):
 
 def write_rows(path, rows):
     """Every finished run's row (PSDs included), sorted, written atomically."""
+    from ..openfast_study.campaign import atomic_json
     rows = sorted((r for r in rows if "failed" not in r), key=lambda r: (r["dlc"], r["device"], r["seed"]))
-    tmp = path + ".tmp"
-    with open(tmp, "w") as fh:
-        json.dump({"runs": rows}, fh, indent=0)
-        fh.write("\n")
-    os.replace(tmp, path)
+    atomic_json(path, {"runs": rows})
 
 
 def read_rows(path):

@@ -30,7 +30,7 @@ from .dlcs import DLCS, seeds
 LOG_TAIL = 1500          # characters of OpenFAST's log kept in failed.json
 
 
-def _atomic_json(path, obj):
+def atomic_json(path, obj):
     tmp = path + ".tmp"
     with open(tmp, "w") as fh:
         json.dump(obj, fh, indent=1)
@@ -59,7 +59,7 @@ def setup(work, *, openfast, turbsim_exe, wheel=None):
             shutil.copy2(exe, dest + ".tmp")
             os.replace(dest + ".tmp", dest)
         versions[name] = {"from": os.path.abspath(exe), "sha256": _sha256(dest)}
-    _atomic_json(os.path.join(work, "bin", "versions.json"), versions)
+    atomic_json(os.path.join(work, "bin", "versions.json"), versions)
     iea15_model.build_model(work, wheel=wheel)
     return versions
 
@@ -72,8 +72,9 @@ def _exe(work, name):
     return path
 
 
-def wind_task(work, dlc, seed):
-    """TurbSim's field of (dlc, seed), unless already done; returns its wall time (s, 0 if done)."""
+def wind_task(work, dlc, seed, *, analysis_time=turbsim.ANALYSIS_TIME):
+    """TurbSim's field of (dlc, seed), unless already done; returns its wall time (s, 0 if done).
+    ``analysis_time`` (s): shorter fields for smoke tests."""
     root = cs.wind_path(work, dlc, seed)
     if os.path.isfile(root + ".done"):
         return 0.0
@@ -82,14 +83,14 @@ def wind_task(work, dlc, seed):
         if os.path.exists(root + ext):
             os.remove(root + ext)
     with open(root + ".inp", "w") as fh:
-        fh.write(turbsim.input_file(DLCS[dlc], seeds(dlc, seed)[0]))
+        fh.write(turbsim.input_file(DLCS[dlc], seeds(dlc, seed)[0], analysis_time=analysis_time))
     t0 = time.perf_counter()
     res = subprocess.run([_exe(work, "turbsim"), os.path.basename(root) + ".inp"], cwd=os.path.dirname(root),
                          capture_output=True, text=True)
     wall = time.perf_counter() - t0
     if res.returncode != 0 or not os.path.isfile(root + ".bts"):
         raise StcError(f"TurbSim failed on {root}.inp: {(res.stdout + res.stderr).strip()[-LOG_TAIL:]}")
-    _atomic_json(root + ".done", {"wall_s": wall, "seed": seeds(dlc, seed)[0]})
+    atomic_json(root + ".done", {"wall_s": wall, "seed": seeds(dlc, seed)[0]})
     return wall
 
 
@@ -114,11 +115,11 @@ def case_task(work, dlc, device, seed):
     outb = os.path.join(folder, "IEA15.outb")
     if rc != 0 or not os.path.isfile(outb):
         fail = {"dlc": dlc, "device": device, "seed": seed, "returncode": rc, "failed": tail.strip()}
-        _atomic_json(os.path.join(folder, "failed.json"), fail)
+        atomic_json(os.path.join(folder, "failed.json"), fail)
         return fail
     row = results.metrics(outb, dlc=dlc, device=device, seed=seed)
     row["wall_s"] = wall
-    _atomic_json(done, row)
+    atomic_json(done, row)
     return row
 
 
