@@ -84,6 +84,8 @@ def test_case_decks_carry_the_dlc_and_the_device(work, dlc):
     if dlc == "6.1":      # parked, idling: feathered, no controller, generator never on
         assert [vt["ElastoDyn"][f"BlPitch{k}"] for k in (1, 2, 3)] == [90.0] * 3
         assert (srvd["PCMode"], srvd["VSContrl"], vt["ElastoDyn"]["RotSpeed"]) == (0, 0, 0.0)
+        # with PCMode 0 ServoDyn commands PitNeut, whatever ElastoDyn's initial pitch
+        assert [srvd[f"PitNeut({k})"] for k in (1, 2, 3)] == [90.0] * 3
         assert srvd["TimGenOn"] > 700.0
     else:                 # ROSCO: pitch and torque from the DLL
         assert (srvd["PCMode"], srvd["VSContrl"]) == (5, 5)

@@ -13,7 +13,9 @@ The changes a case makes, on top of the model (``iea15_model.EDITS``):
   AeroDyn.dat       no blade-node outputs (not needed, and they are most of the output file)
   ServoDyn.dat      NumTStC 1 and TStCfiles TStC.dat with a device; OutList with the StC's
                     channels.  DLC 6.1: PCMode 0, VSContrl 0, generator never on (idling, no
-                    torque), so the controller is not called
+                    torque), so the controller is not called; PitNeut 90 deg, because with
+                    PCMode 0 ServoDyn holds the pitch at PitNeut, not at ElastoDyn's BlPitch
+                    (at 0 deg the idling rotor runs away and strikes the tower)
   TStC.dat          the device's deck of inputs/ (Table 2)
 """
 import json
@@ -130,6 +132,8 @@ def build_case(work, dlc, device, seed, *, tmax=TMAX):
     def servodyn(lines, path):
         if d.parked:
             dl.set_value(lines, "PCMode", 0, path)
+            for k in (1, 2, 3):
+                dl.set_value(lines, f"PitNeut({k})", 90.0, path)
             dl.set_value(lines, "VSContrl", 0, path)
             dl.set_value(lines, "GenTiStr", True, path)
             dl.set_value(lines, "TimGenOn", 9999.9, path)
