@@ -15,17 +15,10 @@ from .._core import ffi, lib
 from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
 from ..errors import StcError
-from .model import METHODS, Model, SimResult
-from .series import input_series
+from .methods import method_code
+from .model import Model, SimResult
+from .series import input_series, num_kept
 from .structs import dtype
-
-
-def _num_kept(n_times, samples_per_step, every):
-    """The records a run keeps (StC_NumKept), StcError naming simulate_many when they do not fit."""
-    n_keep, keep_msg = ffi.new("int *"), ffi.new("char[]", core.MSG_LEN)
-    core.check(lib.StC_NumKept(n_times, samples_per_step, every, n_keep, keep_msg), keep_msg,
-               "simulate_many: ")
-    return n_keep[0]
 
 
 class BatchResult(SimResult):
@@ -73,12 +66,9 @@ def simulate_many(decks, t, u, x0=None, method="rk4", interp_order=1, every=1, s
     samples_per_step, every = checks.whole("samples_per_step", samples_per_step), checks.whole("every", every)
     interp_order = checks.whole("interp_order", interp_order)
     threads = checks.whole("threads", threads, lo=1)
-    try:
-        code = METHODS[method.lower()]
-    except (KeyError, AttributeError):
-        raise StcError(f"method {method!r}; expected 'rk4' or 'abm4'", field="method") from None
+    code = method_code(method)
     t, _dt, series, _arrays = input_series(t, u, n_pts)
-    n_keep = _num_kept(len(t), samples_per_step, every)
+    n_keep = num_kept(len(t), samples_per_step, every, "simulate_many")
     params = np.concatenate([m.p for m in models])  # the models keep their tables alive
     x0p = ffi.NULL
     if x0 is not None:

@@ -24,12 +24,10 @@ from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
 from ..errors import StcError, StcWarning, shown
 from .inputs import Inputs
+from .methods import method_code
 from .series import input_series, num_kept
 from .stability import stability_note
 from .structs import MAX_POINTS, dtype
-
-METHODS = {"rk4": lib.STC_METHOD_RK4, "abm4": lib.STC_METHOD_ABM4}
-
 
 class Outputs:
     """Outputs of one evaluation or a history: numpy views into the C output records.
@@ -237,7 +235,7 @@ class Model:
             status = lib.StC_UpdateStates(float(t), n, float(dt),
                                           core.ptr("StC_InputType *", levels),
                                           core.ptr("double *", times), len(u_levels), int(interp_order),
-                                          _method(method), self._p,
+                                          method_code(method), self._p,
                                           core.ptr("StC_ContinuousStateType *", x),
                                           core.ptr("StC_OtherStateType *", self.other),
                                           core.ptr("StC_MiscVarType *", misc), msg)
@@ -296,7 +294,7 @@ class Model:
         interp_order = _whole(interp_order, "interp_order")
         t, dt, series, _arrays = input_series(t, u, self.n_points)
         n_keep = num_kept(len(t), samples_per_step, every)
-        code = _method(method)
+        code = method_code(method)
         if not resume:  # once per run: a run in chunks continues with resume=True
             note = stability_note(self, dt * samples_per_step, method)
             if note:
@@ -306,12 +304,7 @@ class Model:
             x0 = self._states(x0, "x0")
             x0p = core.ptr("StC_ContinuousStateType *", x0)
         misc, msg = self._scratch()
-        t_out = np.empty(n_keep)
-        x_out = np.empty((n_keep, self.n_points, 6))
-        x_last = np.empty((self.n_points, 6))
-        # not zeroed: the core writes every field of every kept record or fails (stc_outputs;
-        # test_every_returned_array_is_written_by_the_core)
-        y_out = np.empty((n_keep, self.n_points), dtype=dtype("OutputType"))
+        t_out, x_out, y_out, x_last = self._records(n_keep)
 
         def run(other):
             return lib.StC_Simulate(self._p, series, x0p, code, int(interp_order),
@@ -322,31 +315,45 @@ class Model:
                                     core.ptr("StC_OtherStateType *", other),
                                     core.ptr("StC_MiscVarType *", misc), msg)
 
-        if resume:
-            # continuing the model's one trajectory is exclusive: update_states and other
-            # continuations wait, so no step is lost or taken twice
-            with self._history:
-                other = self.other.copy()
-                status = run(other)
-                if status < lib.STC_SEVERE:
-                    self.other = other
-                    self._advanced += 1
-        else:
-            # a fresh run on its own history, side by side with other calls; its end becomes the
-            # model's trajectory (for a later resume=True) unless the trajectory was advanced
-            # meanwhile (update_states in another thread), which it must not undo
-            with self._history:
-                start = self._advanced
-            other = np.zeros_like(self.other)
-            status = run(other)
-            if status < lib.STC_SEVERE:
-                with self._history:
-                    if self._advanced == start:
-                        self.other = other
+        status = self._continue_trajectory(run) if resume else self._run_fresh(run)
         core.check(status, msg, "simulate: ")
         res = SimResult(y_out, t=t_out, x=x_out)
         res.x_last = x_last
         return res
+
+    def _records(self, n_keep):
+        """The arrays ``simulate`` fills: t (n_keep,), x (n_keep, n_points, 6), the output records
+        (n_keep, n_points) and the last state (n_points, 6)."""
+        # not zeroed: the core writes every field of every kept record or fails (stc_outputs;
+        # test_every_returned_array_is_written_by_the_core)
+        return (np.empty(n_keep), np.empty((n_keep, self.n_points, 6)),
+                np.empty((n_keep, self.n_points), dtype=dtype("OutputType")), np.empty((self.n_points, 6)))
+
+    def _continue_trajectory(self, run):
+        """``run(other)`` on a copy of the model's trajectory, which becomes the trajectory when the
+        run succeeds.  Exclusive: update_states and other continuations wait, so no step is lost
+        or taken twice."""
+        with self._history:
+            other = self.other.copy()
+            status = run(other)
+            if status < lib.STC_SEVERE:
+                self.other = other
+                self._advanced += 1
+        return status
+
+    def _run_fresh(self, run):
+        """``run(other)`` on a history of its own, side by side with other calls.  Its end becomes
+        the model's trajectory (for a later resume=True) unless the trajectory was advanced
+        meanwhile (update_states in another thread), which it must not undo."""
+        with self._history:
+            start = self._advanced
+        other = np.zeros_like(self.other)
+        status = run(other)
+        if status < lib.STC_SEVERE:
+            with self._history:
+                if self._advanced == start:
+                    self.other = other
+        return status
 
     def __repr__(self):
         kind = "TMDI" if self.is_tmdi else "TMD"
@@ -376,9 +383,3 @@ def _whole(v, name):
 def _time(v, name):
     return checks.real(name, v)
 
-
-def _method(method):
-    try:
-        return METHODS[method.lower()]
-    except (KeyError, AttributeError):
-        raise StcError(f"method {shown(method)}; expected 'rk4' or 'abm4'") from None

@@ -1,5 +1,5 @@
 """The input history of a run, as the C core reads it (StC_InputSeriesType), and its record count:
-shared by ``Model.simulate`` and ``simulate_many``.
+the one check of both for ``Model.simulate`` and ``simulate_many``.
 
 On good input the checks read each array once and make no temporary of its size, so they cost
 little beside the run (a 1e6-sample history is 56 MB): a bulk test first, and only when it fails
@@ -107,9 +107,10 @@ def _name_bad_sample(t, dt):
                        f"{t[k] - t[k - 1]:.9g} s, expected {dt:.9g} s")
 
 
-def num_kept(n_times, samples_per_step, every):
-    """The records a run keeps (StC_NumKept), StcError when the arguments do not fit."""
+def num_kept(n_times, samples_per_step, every, caller="simulate"):
+    """The records a run keeps (StC_NumKept); StcError naming ``caller`` when the arguments do not
+    fit."""
     n_keep, keep_msg = ffi.new("int *"), ffi.new("char[]", core.MSG_LEN)
     core.check(lib.StC_NumKept(n_times, int(samples_per_step), int(every), n_keep, keep_msg), keep_msg,
-               "simulate: ")
+               f"{caller}: ")
     return n_keep[0]
