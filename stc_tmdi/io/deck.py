@@ -17,8 +17,8 @@ prescribed-force files, mode codes); the rules of docs/stc-notes.md are checked 
 (``stc_tmdi.core.validate_fields``), and reported here at the line of the field they blame.
 
 The pieces: deck_layout (the layout table), deck_text (tokens, value reading and formatting),
-deck_parse (the parser), deck_model (the Deck), deck_edit (line edits), deck_series (prescribed
-forces); this module reads, validates, writes and makes new decks.
+deck_parse (the parser), deck_model (the Deck), deck_values (the text of a value set), deck_edit
+(line edits), deck_series (prescribed forces); this module reads, validates, writes and makes new decks.
 """
 import importlib
 import os

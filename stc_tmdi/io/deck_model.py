@@ -2,24 +2,21 @@
 
 Writing an unchanged deck reproduces the file byte for byte, and setting a value rewrites only
 that value's text on its line (the description stays).  The Deck gets its lines' structure from
-the parser's one public call (stc_tmdi.io.deck_parse.parse); edits that add or remove lines are in
-stc_tmdi.io.deck_edit.  Reading, writing and new decks: stc_tmdi.io.deck.
+the parser's one public call (stc_tmdi.io.deck_parse.parse).  The other jobs have files of their
+own: the text of a value set (deck_values), edits that add or remove lines (deck_edit), the
+prescribed-force files (deck_series).  Reading, writing and new decks: stc_tmdi.io.deck.
 """
-import math
-import numbers
-import os
 import warnings
 
 import numpy as np
 
 from .._registry import TYPES
-from . import deck_edit
+from . import deck_edit, deck_series
 from . import deck_text as tx
-from .deck_layout import (ALIASES, B_FIELDS, CMODES, CURRENT_CODES, CURRENT_LIST, DECK_ORDER, DOF_MODES,
-                          EXPECTED_CODES, INT32, KINDS, LAYOUTS, MAX_POINTS, OLD_LIST, OLD_TO_CURRENT, PATH_LEN,
-                          PRELD_LEN, REGISTRY_TO_DECK, TMDI_FIELDS)
+from . import deck_values as values
+from .deck_layout import (ALIASES, B_FIELDS, CURRENT_CODES, CURRENT_LIST, DECK_ORDER, DOF_MODES, EXPECTED_CODES,
+                          KINDS, LAYOUTS, MAX_POINTS, OLD_LIST, OLD_TO_CURRENT, REGISTRY_TO_DECK, TMDI_FIELDS)
 from .deck_parse import parse
-from .deck_series import read_series
 from ..errors import DeckError, StcError, StcWarning
 
 
@@ -209,7 +206,7 @@ class Deck:
             self.spring_table = value
             return
         if key == "NKInpSt":
-            n = self._int(key, value)
+            n = values.as_int(self._err, key, value)
             if n != self._p.raw["NKInpSt"]:
                 raise DeckError(self._where, self.line_of(key), key, "NKInpSt follows the table",
                                 "set deck['F_TBL'] (or deck.spring_table) to a table of the rows wanted")
@@ -218,15 +215,15 @@ class Deck:
             self._set_files(value)
             return
         if key in TMDI_FIELDS and key not in self._p.slots:
-            v = self._real(key, value)
+            v = values.as_real(self._err, key, value)
             if v == 0.0:
                 return
             self._replace(self._relayout("inline"))
         kind = KINDS[key]
         slot = self._p.slots[key]
         body = tx.body(self._lines[slot.index])
-        text = self._format(key, kind, value, slot)
-        if self._same(key, kind, value):
+        text = values.value_text(self._err, key, kind, value, slot, self.codes)
+        if values.unchanged(self[key], kind, value):
             return                      # an equal value keeps its text (2.8E4 stays 2.8E4)
         new = tx.place(body, slot.start, slot.end, slot.name_start, text)
         if new == body:
@@ -235,86 +232,11 @@ class Deck:
         lines[slot.index] = new + tx.eol(self._lines[slot.index])
         self._replace(lines)
 
-    # -- value formatting for set ------------------------------------------------------------
-    def _same(self, key, kind, value):
-        old = self[key]
-        if kind == "chan":
-            return old == ([int(value)] if isinstance(value, numbers.Real) else [int(v) for v in value])
-        if kind == "preld" and isinstance(old, str) != isinstance(value, str):
-            return False
-        return type(old) is not bool and old == value or type(old) is bool and old is bool(value)
-
     def _err(self, key, message, expected):
         return DeckError(self._where, self.line_of(key), key, message, expected)
 
-    def _int(self, key, value):
-        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-            raise self._err(key, f"{value!r} is not an integer", "an integer")
-        if isinstance(value, numbers.Integral):
-            v = int(value)
-        elif math.isfinite(float(value)) and float(value) == int(float(value)):
-            v = int(float(value))
-        else:
-            raise self._err(key, f"{value!r} is not an integer", "an integer")
-        if not INT32[0] <= v <= INT32[1]:
-            raise self._err(key, f"{v} is out of range", "a 32-bit integer")
-        return v
-
-    def _real(self, key, value):
-        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-            raise self._err(key, f"{value!r} is not a number", "a finite real number")
-        v = float(value)
-        if not math.isfinite(v):
-            raise self._err(key, f"{value!r} is not finite", "a finite real number")
-        return v
-
-    def _format(self, key, kind, value, slot):
-        if kind == "bool":
-            if isinstance(value, (bool, np.bool_)) or (isinstance(value, numbers.Integral) and value in (0, 1)):
-                return tx.fmt_bool(bool(value), slot.texts[0])
-            raise self._err(key, f"{value!r} is not a flag", "True or False")
-        if kind in ("int", "dof", "cmode"):
-            v = self._int(key, value)
-            if kind in ("dof", "cmode"):
-                if v not in CURRENT_CODES[key]:
-                    raise self._err(key, f"unknown mode {v}", EXPECTED_CODES[(key, "current")])
-                if self.codes == "old":
-                    back = {c: o for o, c in OLD_TO_CURRENT[key].items()}
-                    if v not in back:
-                        raise self._err(key, f"mode {v} ({(DOF_MODES if kind == 'dof' else CMODES)[v]}) has no "
-                                        "code in the older OpenFAST code list this deck uses",
-                                        "a mode of that list, or a deck in the current format (new_deck)")
-                    v = back[v]
-            return str(v)
-        if kind == "real":
-            return tx.fmt_real(self._real(key, value))
-        if kind == "preld":
-            if isinstance(value, str):
-                if not value.isascii() or len(value) > PRELD_LEN or any(c in value for c in "\"'\r\n"):
-                    raise self._err(key, f"{value!r} cannot be written as a pre-load", '"gravity", "none" or a number')
-                return f'"{value}"'
-            return tx.fmt_real(self._real(key, value))
-        if kind == "chan":
-            try:
-                vals = [self._int(key, v) for v in ([value] if isinstance(value, numbers.Real) else list(value))]
-            except TypeError:
-                raise self._err(key, f"{value!r} is not a list of integers", "an integer per mesh point")
-            if not 1 <= len(vals) <= MAX_POINTS:
-                raise self._err(key, f"{len(vals)} channels", f"1 to {MAX_POINTS}")
-            return " ".join(str(v) for v in vals)
-        raise self._err(key, "cannot be set", "")   # pragma: no cover
-
     def _set_files(self, value):
-        files = [value] if isinstance(value, (str, os.PathLike)) else list(value)
-        if not 1 <= len(files) <= MAX_POINTS:
-            raise self._err("PrescribedForcesFile", f"{len(files)} files", f"1 to {MAX_POINTS}")
-        texts = []
-        for f in files:
-            f = os.fspath(f) if isinstance(f, os.PathLike) else f
-            if not isinstance(f, str) or not f or '"' in f or any(ord(c) < 32 for c in f) or len(f) > PATH_LEN:
-                raise self._err("PrescribedForcesFile", f"{f!r} cannot be written as a file name",
-                                "a file name without quotes or control characters")
-            texts.append(f)
+        texts = values.file_texts(self._err, value)
         if texts == self.prescribed_files:
             return
         self._replace(deck_edit.files_lines(self._lines, self._p, texts))
@@ -353,8 +275,7 @@ class Deck:
     @property
     def prescribed_paths(self):
         """The prescribed-force files resolved relative to the deck's folder."""
-        base = os.path.dirname(os.path.abspath(self.path)) if self.path is not None else os.getcwd()
-        return [t if os.path.isabs(t) else os.path.join(base, t) for t in self.prescribed_files]
+        return deck_series.resolve_paths(self.path, self.prescribed_files)
 
     @property
     def prescribed_forces(self):
@@ -364,11 +285,8 @@ class Deck:
             return []
         key = (tuple(self.prescribed_paths), self.n_points)
         if self._series is None or self._series[0] != key:
-            series = [read_series(path, text, index + 1, self._where)
-                      for path, (text, index) in zip(self.prescribed_paths, self._p.files)]
-            if len(series) == 1:
-                series = series * self.n_points
-            self._series = (key, series)
+            self._series = (key, deck_series.read_all(self.prescribed_paths, self._p.files, self._where,
+                                                      self.n_points))
         return [s.copy() for s in self._series[1]]
 
     @property

@@ -1,4 +1,5 @@
-"""The prescribed-force time series a deck of StC_DOF_MODE 6 names (PrescribedForcesFile)."""
+"""The prescribed-force time series a deck of StC_DOF_MODE 6 names (PrescribedForcesFile): where its
+files are and what they hold."""
 import os
 
 import numpy as np
@@ -35,3 +36,19 @@ def read_series(path, text, line, where):
     if not rows:
         raise DeckError(path, None, "PrescribedForcesFile", "no data rows", _EXPECTED)
     return np.array(rows, dtype=float)
+
+
+def resolve_paths(deck_path, texts):
+    """The file names ``texts`` as written in the deck ``deck_path`` (None: a new deck, the current
+    folder), resolved relative to the deck's folder."""
+    base = os.path.dirname(os.path.abspath(deck_path)) if deck_path is not None else os.getcwd()
+    return [t if os.path.isabs(t) else os.path.join(base, t) for t in texts]
+
+
+def read_all(paths, files, where, n_points):
+    """One (n, 7) array per mesh point: each file of ``paths``, named as ``files`` gives it ((text,
+    0-based line) of the deck ``where``); a single file serves every one of ``n_points``."""
+    series = [read_series(path, text, index + 1, where) for path, (text, index) in zip(paths, files)]
+    if len(series) == 1:
+        series = series * n_points
+    return series
