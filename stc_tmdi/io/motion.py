@@ -1,10 +1,10 @@
-"""Prescribed motion of the StC mesh: the motion file formats and the built-in generators.
+"""Prescribed motion of the StC mesh: the motion file formats and their reader.
 
 A motion history gives, for every mesh point, the motion of node P (spring-damper attachment)
 and of node T (inerter terminal) in the global frame, sampled at uniform times, plus optional
-controller commands.  ``read_motion`` turns a file into ``(t, Inputs)``, ``write_motion`` (stc_tmdi.io.motion_write)
-writes one; the generators of a harmonic or a random (spectrum-shaped) history in memory are
-in stc_tmdi.signals.
+controller commands.  ``read_motion`` turns a file into ``(t, Inputs)`` (the columns into the Inputs:
+stc_tmdi.io.motion_inputs), ``write_motion`` (stc_tmdi.io.motion_write) writes one; the generators
+of a harmonic or a random (spectrum-shaped) history in memory are in stc_tmdi.signals.
 
 Columns (names are case-insensitive; k is the 1-based mesh point, N is the node P or T)
 --------------------------------------------------------------------------------------
@@ -78,49 +78,11 @@ import re
 
 import numpy as np
 
-from ..core.inputs import Inputs
 from ..errors import DeckError, StcError, clip
-from ..signals.rotations import euler_to_dcm
-from .motion_columns import (_CMD_FIELDS, _NODE_FIELDS, _UNITS, AXES, DT_TOL, ORTHO_TOL, STEP_TOL,
-                             _canonical_units, _example_names, _parse_name, command_columns, node_columns)  # noqa: F401
+from .motion_columns import (_UNITS, AXES, DT_TOL, ORTHO_TOL, STEP_TOL, _canonical_units,  # noqa: F401
+                             _example_names, _parse_name, command_columns, node_columns)
+from .motion_inputs import build_inputs as _build_inputs, point_of as _point_of  # private: st.motion is the public names
 from .motion_write import write_motion  # noqa: F401  (the format's writer, next to its reader)
-
-
-# --------------------------------------------------------------------------------------------
-# reading
-# --------------------------------------------------------------------------------------------
-def _split(line, csv):
-    if csv:
-        return [f.strip() for f in line.split(",")]
-    return line.split()
-
-
-def _strip_parens(u):
-    u = u.strip()
-    if len(u) >= 2 and u[0] == "(" and u[-1] == ")":
-        return u[1:-1].strip()
-    return u
-
-
-def _is_number(s):
-    try:
-        float(s)
-        return True
-    except ValueError:
-        return False
-
-
-def _locate_bad_field(path, rows, lines_no, names, csv):
-    """Find the first row/field that np.loadtxt refused, for a message with line and column."""
-    n = len(names)
-    for text, lno in zip(rows, lines_no):
-        fields = _split(text, csv)
-        if len(fields) != n:
-            raise DeckError(path, lno, "row", f"{len(fields)} fields, but the names line has {n} columns")
-        for f, name in zip(fields, names):
-            if not _is_number(f):
-                raise DeckError(path, lno, name, f"not a number: {clip(f)!r}")
-    raise DeckError(path, None, "data", "the data rows could not be read as numbers")
 
 
 def read_motion(path, *, n_points=None, fill_zeros=False, dt=None, nodes="PT"):
@@ -151,37 +113,76 @@ def read_motion(path, *, n_points=None, fill_zeros=False, dt=None, nodes="PT"):
     Raises DeckError (path, line, column) for every problem of the file.
     """
     path = os.fspath(path)
+    lines = _read_lines(path)
+    nodes = nodes.upper()
+    if nodes not in ("PT", "P"):
+        raise StcError(f"read_motion: nodes must be 'PT' or 'P', got {nodes!r}")
+    i_names = _names_line(path, lines)
+    csv = "," in lines[i_names]
+    names = _split(lines[i_names], csv)
+    names_lno = i_names + 1
+    units, i_data = _units_line(path, lines, i_names, names, csv)
+    keys = _column_keys(path, names_lno, names)
+    factors = _unit_factors(path, names_lno, names, keys, units)
+    n_points = _mesh_points(path, names_lno, names, keys, n_points)
+    data, rows_lno = _data_rows(path, lines, i_data, names_lno, names, csv)
+    data = data * factors
+    t_out = _sample_times(path, data[:, 0], rows_lno, dt)
+    return t_out, _build_inputs(path, names_lno, names, keys, data, rows_lno, n_points, fill_zeros, nodes)
+
+
+def _split(line, csv):
+    if csv:
+        return [f.strip() for f in line.split(",")]
+    return line.split()
+
+
+def _strip_parens(u):
+    u = u.strip()
+    if len(u) >= 2 and u[0] == "(" and u[-1] == ")":
+        return u[1:-1].strip()
+    return u
+
+
+def _is_number(s):
+    try:
+        float(s)
+        return True
+    except ValueError:
+        return False
+
+
+def _read_lines(path):
+    """The file's lines; DeckError when it is not a readable text file."""
     try:
         with open(path, "r", encoding="utf-8") as f:
-            lines = f.read().splitlines()
+            return f.read().splitlines()
     except UnicodeDecodeError:
         raise DeckError(path, None, "file", "not a text file (a binary .outb is not a motion file)") from None
     except OSError as exc:
         raise DeckError(path, None, "file", f"cannot read: {exc.strerror or exc}") from None
-    nodes = nodes.upper()
-    if nodes not in ("PT", "P"):
-        raise StcError(f"read_motion: nodes must be 'PT' or 'P', got {nodes!r}")
 
-    # names line: the first line whose first word is Time and whose second is a column name
-    # (a header line may well start with the word "Time")
-    i_names = first_time = None
+
+def _names_line(path, lines):
+    """The 0-based index of the names line: the first line whose first word is Time and whose
+    second is a column name (a header line may well start with the word "Time"), else the first
+    line that starts with Time."""
+    first_time = None
     for i, line in enumerate(lines):
         words = [w for w in re.split(r"[\s,]+", line.strip()) if w]
         if words and words[0].lower() == "time":
             first_time = i if first_time is None else first_time
             if len(words) > 1 and _parse_name(words[1]) not in (None, ("time",)):
-                i_names = i
-                break
-    if i_names is None:
-        i_names = first_time
-    if i_names is None:
+                return i
+    if first_time is None:
         raise DeckError(path, None, "Time", "no names line (a line whose first column is 'Time')",
                         expected="a header, a names line 'Time P1_TDx ...', a units line and rows")
-    csv = "," in lines[i_names]
-    names = _split(lines[i_names], csv)
-    names_lno = i_names + 1
+    return first_time
 
-    # units line: required in the text format, optional in CSV
+
+def _units_line(path, lines, i_names, names, csv):
+    """(the units without parentheses or None, the index of the first data line): the units line
+    is required in the text format, optional in CSV."""
     i_data = i_names + 1
     units = None
     if i_data < len(lines):
@@ -190,13 +191,17 @@ def read_motion(path, *, n_points=None, fill_zeros=False, dt=None, nodes="PT"):
             units = [_strip_parens(u) for u in fields]
             i_data += 1
     if units is None and not csv:
-        raise DeckError(path, names_lno + 1, "units", "no units line after the names line",
+        raise DeckError(path, i_names + 2, "units", "no units line after the names line",
                         expected="units in parentheses, e.g. (s)  (m)  (m/s)")
     if units is not None and len(units) != len(names):
-        raise DeckError(path, names_lno + 1, "units",
+        raise DeckError(path, i_names + 2, "units",
                         f"{len(units)} units for {len(names)} column names")
+    return units, i_data
 
-    # column names
+
+def _column_keys(path, names_lno, names):
+    """The parsed column names (motion_columns._parse_name); DeckError for an unknown or duplicate
+    name, or a first column other than Time."""
     keys, seen = [], {}
     for c, name in enumerate(names):
         key = _parse_name(name)
@@ -212,8 +217,12 @@ def read_motion(path, *, n_points=None, fill_zeros=False, dt=None, nodes="PT"):
             raise DeckError(path, names_lno, name, f"duplicate column (also column {seen[key] + 1}: {clip(names[seen[key]])})")
         seen[key] = c
         keys.append(key)
+    return keys
 
-    # units of every column
+
+def _unit_factors(path, names_lno, names, keys, units):
+    """The factor to SI of every column (1 without a units line); DeckError for a unit that does
+    not fit its column."""
     factors = np.ones(len(names))
     if units is not None:
         for c, (key, u) in enumerate(zip(keys, units)):
@@ -223,22 +232,30 @@ def read_motion(path, *, n_points=None, fill_zeros=False, dt=None, nodes="PT"):
                 raise DeckError(path, names_lno + 1, names[c], f"unit ({clip(u)}) does not fit this column",
                                 expected=" or ".join(f"({v})" for v in ok if v) or "(-)")
             factors[c] = ok[u.lower()]
+    return factors
 
-    # mesh points
-    pts = sorted({key[1] if key[0] == "cmd" else key[2] for key in keys if key[0] != "time"})
+
+def _mesh_points(path, names_lno, names, keys, n_points):
+    """The deck's mesh points (default: the largest point of the columns); DeckError for a column
+    of point 0 or of a point past them."""
+    pts = sorted({_point_of(key) for key in keys if key[0] != "time"})
     if pts and pts[0] < 1:
-        c = next(c for c, key in enumerate(keys) if key[0] != "time" and (key[1] if key[0] == "cmd" else key[2]) < 1)
+        c = next(c for c, key in enumerate(keys) if key[0] != "time" and _point_of(key) < 1)
         raise DeckError(path, names_lno, names[c], "mesh points are numbered from 1")
     if n_points is None:
         n_points = pts[-1] if pts else 1
     n_points = int(n_points)
     if pts and pts[-1] > n_points:
-        c = next(c for c, key in enumerate(keys)
-                 if key[0] != "time" and (key[1] if key[0] == "cmd" else key[2]) > n_points)
+        c = next(c for c, key in enumerate(keys) if key[0] != "time" and _point_of(key) > n_points)
         raise DeckError(path, names_lno, names[c],
                         f"column of mesh point {pts[-1]}, but the deck has {n_points} mesh point(s)")
+    return n_points
 
-    # data rows
+
+def _data_rows(path, lines, i_data, names_lno, names, csv):
+    """(the data as read, one row per time, the 1-based line of each row); blank lines and lines
+    starting with # or ! are skipped.  DeckError for fewer than two rows, or a field that is not a
+    finite number."""
     rows, rows_lno = [], []
     for i in range(i_data, len(lines)):
         s = lines[i].strip()
@@ -259,10 +276,26 @@ def read_motion(path, *, n_points=None, fill_zeros=False, dt=None, nodes="PT"):
     if bad.any():
         r, c = np.argwhere(bad)[0]
         raise DeckError(path, rows_lno[r], names[c], f"{data[r, c]} is not a finite number")
-    data = data * factors
+    return data, rows_lno
 
-    # time
-    t = data[:, 0]
+
+def _locate_bad_field(path, rows, lines_no, names, csv):
+    """Find the first row/field that np.loadtxt refused, for a message with line and column."""
+    n = len(names)
+    for text, lno in zip(rows, lines_no):
+        fields = _split(text, csv)
+        if len(fields) != n:
+            raise DeckError(path, lno, "row", f"{len(fields)} fields, but the names line has {n} columns")
+        for f, name in zip(fields, names):
+            if not _is_number(f):
+                raise DeckError(path, lno, name, f"not a number: {clip(f)!r}")
+    raise DeckError(path, None, "data", "the data rows could not be read as numbers")
+
+
+def _sample_times(path, t, rows_lno, dt):
+    """``t0 + k*step`` for the file's times t, step the requested dt or the file's mean step;
+    DeckError when the times do not increase, are not uniform (STEP_TOL of the median step) or
+    do not match dt (DT_TOL)."""
     steps = np.diff(t)
     if (steps <= 0).any():
         r = int(np.argmax(steps <= 0)) + 1
@@ -286,98 +319,4 @@ def read_motion(path, *, n_points=None, fill_zeros=False, dt=None, nodes="PT"):
                             f"the file's time step {dt_file:.10g} s does not match the requested "
                             f"dt {dt:.10g} s", expected="a motion sampled at dt (or pass its dt)")
     step = dt if dt is not None else dt_file
-    t_out = t[0] + step * np.arange(len(t))
-
-    return t_out, _build_inputs(path, names_lno, names, keys, data, rows_lno, n_points, fill_zeros, nodes)
-
-
-def _fill_triple(arr, k, cs, data, label, fill_zeros):
-    """Copies the columns cs (x, y, z; None where absent) into arr[:, k - 1, axis]; returns the
-    names (``label`` + axis) of the absent columns, to report unless fill_zeros."""
-    for a, c in enumerate(cs):
-        if c is not None:
-            arr[:, k - 1, a] = data[:, c]
-    return [] if fill_zeros else [f"{label}{AXES[a]}" for a in range(3) if cs[a] is None]
-
-
-def _build_inputs(path, names_lno, names, keys, data, rows_lno, n_points, fill_zeros, nodes):
-    nt = data.shape[0]
-    col = {key: c for c, key in enumerate(keys)}
-    u = Inputs(n_points, n_times=nt)
-    missing = []
-    by_point = {key[1] if key[0] == "cmd" else key[2] for key in keys if key[0] != "time"}
-
-    for k in range(1, n_points + 1):
-        for node in "PT":
-            required = node in nodes
-            # translational groups and rates
-            for grp in ("TD", "TV", "TA", "RV", "RA"):
-                cs = [col.get(("node", node, k, grp, a)) for a in range(3)]
-                field = f"{_NODE_FIELDS[grp][0]}_{node.lower()}"
-                rot_of_t = node == "T" and grp in ("RV", "RA")
-                if all(c is None for c in cs):
-                    if rot_of_t:
-                        continue            # T's rotation defaults to P's, set below
-                    if required:
-                        missing += [f"{node}{k}_{grp}{AXES[a]}" for a in range(3)]
-                    continue
-                missing += _fill_triple(getattr(u, field), k, cs, data, f"{node}{k}_{grp}", fill_zeros)
-            # orientation
-            ang = [col.get(("node", node, k, "RD", a)) for a in range(3)]
-            dcm = [[col.get(("dcm", node, k, i, j)) for j in range(3)] for i in range(3)]
-            flat = [c for row in dcm for c in row]
-            n_ang = sum(c is not None for c in ang)
-            n_dcm = sum(c is not None for c in flat)
-            o_name = f"{node}{k}_RDx..RDz or {node}{k}_R11..R33"
-            if n_ang and n_dcm:
-                raise DeckError(path, names_lno, f"{node}{k}_RDx",
-                                f"orientation of {node}{k} given both as angles and as DCM entries; give one")
-            if 0 < n_ang < 3:
-                raise DeckError(path, names_lno, names[next(c for c in ang if c is not None)],
-                                f"orientation of {node}{k}: {n_ang} of the three angles {node}{k}_RDx, "
-                                f"{node}{k}_RDy, {node}{k}_RDz (give all three)")
-            if 0 < n_dcm < 9:
-                absent = [f"{node}{k}_R{i + 1}{j + 1}" for i in range(3) for j in range(3) if dcm[i][j] is None]
-                raise DeckError(path, names_lno, absent[0],
-                                f"orientation of {node}{k}: DCM entries {', '.join(absent)} missing "
-                                "(give all nine, or three angles RDx, RDy, RDz)")
-            if n_ang == 3:
-                getattr(u, f"orient_{node.lower()}")[:, k - 1] = euler_to_dcm(data[:, ang])
-            elif n_dcm == 9:
-                r = data[:, flat].reshape(nt, 3, 3)
-                err = np.abs(r @ np.swapaxes(r, 1, 2) - np.eye(3)).max(axis=(1, 2))
-                if (err > ORTHO_TOL).any():
-                    i = int(np.argmax(err > ORTHO_TOL))
-                    raise DeckError(path, rows_lno[i], f"{node}{k}_R11..R33",
-                                    f"the DCM is not orthonormal (max |R R^T - I| = {err[i]:.3g})",
-                                    expected=f"a rotation matrix to {ORTHO_TOL:g}")
-                getattr(u, f"orient_{node.lower()}")[:, k - 1] = r
-            elif node == "P" and required:
-                missing.append(o_name)
-    # T's orientation and rotation rates default to P's (T's orientation is P's: docs/DESIGN.md)
-    if "T" in nodes or any(key[0] in ("node", "dcm") and key[1] == "T" for key in keys):
-        for k in range(1, n_points + 1):
-            if not any(key[0] == "dcm" and key[1] == "T" and key[2] == k for key in keys) and \
-                    not any(key[0] == "node" and key[1] == "T" and key[2] == k and key[3] == "RD" for key in keys):
-                u.orient_t[:, k - 1] = u.orient_p[:, k - 1]
-            for grp, field in (("RV", "omega"), ("RA", "alpha")):
-                if not any(key[0] == "node" and key[1] == "T" and key[2] == k and key[3] == grp for key in keys):
-                    getattr(u, f"{field}_t")[:, k - 1] = getattr(u, f"{field}_p")[:, k - 1]
-    # controller commands: optional, by axis triple
-    for k in range(1, n_points + 1):
-        for letter, (field, _units) in _CMD_FIELDS.items():
-            cs = [col.get(("cmd", k, letter, a)) for a in range(3)]
-            if all(c is None for c in cs):
-                continue
-            missing += _fill_triple(getattr(u, field), k, cs, data, f"Cmd{k}_{letter}", fill_zeros)
-
-    if missing and not fill_zeros:
-        absent_pts = [k for k in range(1, n_points + 1) if k not in by_point]
-        note = ""
-        if absent_pts:
-            note = (f"; the file has no columns at all for mesh point(s) "
-                    f"{', '.join(map(str, absent_pts))} of the deck's {n_points}")
-        raise DeckError(path, names_lno, missing[0],
-                        f"missing column(s): {', '.join(missing)}{note}",
-                        expected="all of them, or --fill-zeros to take missing columns as zeros")
-    return u
+    return t[0] + step * np.arange(len(t))
