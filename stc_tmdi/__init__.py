@@ -4,10 +4,12 @@
 many devices on one history), deck I/O
 (``st.read_deck``, ``st.write_deck``, ``st.new_deck``, ``st.deck_to_namelist``,
 ``st.deck_from_namelist``) and the errors; the tools load on first use: ``st.reference``,
-``st.kinematics``, ``st.tuning``, ``st.modeshape``, ``st.motion``, ``st.channels``, ``st.outfile``,
-``st.run``; the coupled structure: ``st.ModalStructure``, ``st.couple``, ``st.sweep`` (and the
+``st.cases`` (the verification cases, the module stc_tmdi.cases), ``st.tuning``, ``st.modeshape``,
+``st.motion``, ``st.channels``, ``st.outfile``, ``st.run``; the coupled structure: ``st.ModalStructure``, ``st.couple``, ``st.sweep`` (and the
 layer ``st.structure``).  For C and Fortran callers: ``st.get_include()``, ``st.get_library()``,
 ``st.get_pkgconfig_dir()``, ``st.get_fortran_sources()``; the example decks: ``st.data_dir()``.
+``st.kinematics`` is one namespace of the names of stc_tmdi.cases, the signals they use and the
+ElastoDyn shapes (a compatibility name; new code names the module that holds a thing).
 """
 import importlib
 import types
@@ -32,13 +34,15 @@ __all__ = ["DeckError", "StcError", "StcWarning", "INPUT_FIELDS", "Inputs", "val
            "deck_to_namelist", "data_dir", "get_include", "get_library", "get_pkgconfig_dir",
            "get_fortran_sources", "__version__"]
 
-# The tools' names of the flat layout -> the modules that hold them now (loaded on first use).
-# A name with several modules is a namespace of their public names (st.motion: the motion files
-# and the generators; st.kinematics: the cases and the signals and ElastoDyn shapes they use).
+# Short names of the tools -> the modules that hold them (loaded on first use, so that
+# `import stc_tmdi` loads only the model and the deck I/O).  A name with several modules is a namespace of their public names (st.motion:
+# the motion files and the generators; st.kinematics: the cases and the signals and ElastoDyn
+# shapes they use); a name with one module is that module (st.cases is stc_tmdi.cases).
 _LAZY = {
     "reference": (".analysis.reference",), "tuning": (".analysis.tuning",),
     "modeshape": (".analysis.modeshape",), "verify": (".analysis.verify",),
     "channels": (".driver.channels",), "run": (".driver.run",), "outfile": (".io.outfile",),
+    "cases": (".cases",),
     "motion": (".io.motion", ".signals.rotations", ".signals.spectra", ".signals.generators",
                ".signals.spec"),
     "kinematics": (".cases", ".signals.harmonic", ".signals.rotations", ".signals.spectra",

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Regenerate the motion files of inputs/ from stc_tmdi.kinematics (seeded, so reproducible).
+"""Regenerate the motion files of inputs/ from the verification cases of stc_tmdi.cases (seeded, so
+reproducible).
 
   inputs/Twr-DLC16-motion.out   tower top P and T 28.9 m below, IEA 15 MW DLC 1.6, 60 s at 0.02 s
   inputs/Bld-Rated-motion.out   three blade roots and T 28.9 m out, rated rotor speed, 30 s at 0.02 s
@@ -8,13 +9,13 @@
 """
 import os
 
-from stc_tmdi import cases as kinematics
+from stc_tmdi import cases
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DT = 0.02
-FILES = (("Twr-DLC16-motion.out", kinematics.tower_case, 60.0, {}),
-         ("Bld-Rated-motion.out", kinematics.blade_case, 30.0, {}),
-         ("Sub-Heave-motion.out", kinematics.semisub_case, 120.0, {"columns": (1,)}))
+FILES = (("Twr-DLC16-motion.out", cases.tower_case, 60.0, {}),
+         ("Bld-Rated-motion.out", cases.blade_case, 30.0, {}),
+         ("Sub-Heave-motion.out", cases.semisub_case, 120.0, {"columns": (1,)}))
 
 
 def main():

@@ -2,8 +2,8 @@
 
 For each of the paper's three configurations (tower-top FA+SS TMDI, blade flap+edge TMDIs,
 semi-submersible column heave TMDI) the module (C core, through ``Model.simulate``) and the
-reference (``stc_tmdi.reference``, numpy RK4 of Eq. 25) are driven by the same analytic kinematics
-(``stc_tmdi.kinematics``), sampled at every RK4 stage time: the module steps through samples at
+reference (``stc_tmdi.analysis.reference``, numpy RK4 of Eq. 25) are driven by the same analytic
+kinematics (``stc_tmdi.cases``), sampled at every RK4 stage time: the module steps through samples at
 half steps (``samples_per_step=2``), the reference evaluates its terminals at its stage times.
 
 The reference sees the motion of P and T projected on the damper axis (row ``axis`` of P's

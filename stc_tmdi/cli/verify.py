@@ -2,7 +2,7 @@
 
 Runs the tower-top FA+SS TMDI (500 s, dt = 5e-4 s), the blade flap+edge TMDIs (100 s, three blades)
 and the semi-submersible column heave TMDI (500 s, dt = 1e-4 s) with the kinematics of
-stc_tmdi.kinematics, with the rotations set to zero and with the realistic rotations, and writes
+stc_tmdi.cases, with the rotations set to zero and with the realistic rotations, and writes
 PNG figures like the paper's Figs. 5-7, verify_errors.csv and verify_errors.md into --out.
 Exits 1 when a tolerance fails: NRMSE <= 1e-6 without rotations, a discrepancy shrinking at
 least 10 times when dt halves, NRMSE <= 1e-3 (tower, columns) and 1e-2 (blades) with rotations.
