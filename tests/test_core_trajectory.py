@@ -1,6 +1,6 @@
 """One model, one trajectory: what update_states and simulate do to the step counter and ABM4
-history they share, sequentially and when a fresh simulate overlaps stepping (found in review:
-a fresh run finishing after a step used to undo it)."""
+history they share, sequentially and when a fresh simulate overlaps stepping (a fresh run that
+finishes after a step must not undo that step)."""
 import numpy as np
 import pytest
 
@@ -57,7 +57,7 @@ def test_stepping_after_an_unrelated_fresh_simulate_continues_that_run_and_an_ex
     for k in range(3):
         _step(model, x, k, n=k)
     model.simulate(np.arange(11) * 0.01, st.Inputs(1, n_times=11), method="abm4")
-    assert int(model.other[0]["n_step"]) == 9    # the fresh run is now the model's trajectory
+    assert int(model.other[0]["n_step"]) == 9    # the fresh run became the model's trajectory
     with pytest.raises(st.StcError, match="step n = 3 after n = 9"):
         _step(model, x, 3, n=3)
 

@@ -1,6 +1,6 @@
-"""The core's states and loads on the shared decks equal those recorded from the core before the
-speed work of issue 14 (tests/ref/ref_states.npz, made by tests/make_ref_states.py at commit
-226686f), to 1e-12 relative: faster code, the same results."""
+"""The core's states and loads on the shared decks equal the recorded ones (tests/ref/ref_states.npz,
+made by tests/make_ref_states.py, which says from which core), to 1e-12 relative: a change made for
+speed changes no result; only a deliberate change of results records them again."""
 import numpy as np
 import pytest
 

@@ -14,7 +14,7 @@ authors' OpenFAST branch) and ``"trailing"`` (a ``StC INERTER (TMDI)`` section a
 
 The reader checks what it parses (names, line counts, numbers, booleans, table length,
 prescribed-force files, mode codes); the rules of docs/stc-notes.md are checked once, by the C core
-(``stc_tmdi.core.validate_fields``), and reported here at the line of the field they blame.
+(``stc_tmdi.core.binding.validate_fields``), and reported here at the line of the field they blame.
 
 The pieces: deck_layout (the layout table), deck_text (tokens, value reading and formatting),
 deck_parse (the parser), deck_model (the Deck), deck_values (the text of a value set), deck_edit

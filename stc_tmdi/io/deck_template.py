@@ -1,4 +1,4 @@
-"""The built-in deck of stc_tmdi.deck.new_deck: OpenFAST's example StC deck in the current (5.0)
+"""The built-in deck of stc_tmdi.io.deck.new_deck: OpenFAST's example StC deck in the current (5.0)
 format, names and codes, with OpenFAST's usual descriptions (a mainline deck: a TMD)."""
 
 _TABLE_ROWS = [(-6.0, -4.8e6), (-5.0, -2.4e6), (-4.5, -1.2e6), (-4.0, -6.0e5), (-3.5, -3.0e5), (-3.0, -1.5e5),
