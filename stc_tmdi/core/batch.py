@@ -52,17 +52,8 @@ def simulate_many(decks, t, u, x0=None, method="rk4", interp_order=1, every=1, s
     to rounding.
     """
     n_points = getattr(u, "n_points", 1) if n_points is None else n_points
-    if isinstance(decks, (str, bytes, Mapping)) or not isinstance(decks, Iterable) or hasattr(decks, "fields"):
-        raise StcError(f"decks: expected a sequence of dicts, Decks or Models, got {type(decks).__name__}",
-                       field="decks")
-    models = [d if isinstance(d, Model) else Model(d, n_points=n_points, gravity=gravity) for d in decks]
-    if not models:
-        raise StcError("decks: expected at least one deck", field="decks")
-    n_dev = len(models)
-    n_pts = models[0].n_points
-    if any(m.n_points != n_pts for m in models):
-        raise StcError("decks: every device needs the same number of mesh points (one input history)",
-                       field="decks")
+    models = _models(decks, n_points, gravity)
+    n_dev, n_pts = len(models), models[0].n_points
     samples_per_step, every = checks.whole("samples_per_step", samples_per_step), checks.whole("every", every)
     interp_order = checks.whole("interp_order", interp_order)
     threads = checks.whole("threads", threads, lo=1)
@@ -91,7 +82,28 @@ def simulate_many(decks, t, u, x0=None, method="rk4", interp_order=1, every=1, s
                                    core.ptr("StC_OutputType *", y_out) if outputs else ffi.NULL,
                                    core.ptr("StC_ContinuousStateType *", x_last), msg)
     core.check(status, msg, "simulate_many: ")
-    if outputs:
+    return _result(t_out, x_out, y_out, x_last)
+
+
+def _models(decks, n_points, gravity):
+    """The devices as Models, all of one mesh (one input history drives them); StcError naming
+    ``decks`` otherwise."""
+    if isinstance(decks, (str, bytes, Mapping)) or not isinstance(decks, Iterable) or hasattr(decks, "fields"):
+        raise StcError(f"decks: expected a sequence of dicts, Decks or Models, got {type(decks).__name__}",
+                       field="decks")
+    models = [d if isinstance(d, Model) else Model(d, n_points=n_points, gravity=gravity) for d in decks]
+    if not models:
+        raise StcError("decks: expected at least one deck", field="decks")
+    if any(m.n_points != models[0].n_points for m in models):
+        raise StcError("decks: every device needs the same number of mesh points (one input history)",
+                       field="decks")
+    return models
+
+
+def _result(t_out, x_out, y_out, x_last):
+    """The BatchResult of the filled arrays; without output records (y_out None) every output is
+    None."""
+    if y_out is not None:
         res = BatchResult(y_out, t=t_out, x=x_out)
     else:
         res = BatchResult.__new__(BatchResult)
