@@ -174,14 +174,7 @@ def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, metho
     n_points : int, optional
         Mesh points; default from the motion file, or 3 blades / 1 point for a generator.
     """
-    if component not in PREFIX:
-        raise StcError(f"--component {component}: expected one of {', '.join(PREFIX)}")
-    if not 1 <= int(instance) <= 4:
-        raise StcError(f"--instance {instance}: expected 1 to 4 (ServoDyn's instances per location)")
-    if int(every) < 1:
-        raise StcError(f"--every {every}: expected a whole number >= 1")
-    if n_points is not None and int(n_points) < 1:
-        raise StcError(f"--n-points {n_points}: expected a whole number >= 1")
+    _check_placement(component, instance, every, n_points)
     if not os.path.isfile(deck_path):
         raise StcError(f"{deck_path}: no such deck file")
     deck = read_deck(deck_path, dof_codes=dof_codes)
@@ -200,44 +193,20 @@ def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, metho
     model = Model(deck, n_points=n_points, gravity=gravity)
     if len(t) < 2:
         raise StcError(f"--motion {motion}: {len(t)} sample(s); a run needs at least two")
-    # simulate warns on the first chunk (RK4 and ABM4); the note also explains a failure
-    unstable = stability_note(model, t[1] - t[0], method)
 
     names, units = zip(*channel_table(component, instance, n_points, model.is_tmdi))
-    n_steps = len(t) - 1
-    n_rows = n_steps // every + 1
-    chunk = max(every, (CHUNK_STEPS // every) * every)
     desc = (f"stc-tmdi run of {os.path.basename(deck_path)} on {os.path.basename(motion)} "
             f"({method.upper()}, dt = {t[1] - t[0]:.6g} s)")
-    progress = Progress(n_steps, enabled=not quiet and sys.stderr.isatty())
-    peak_stroke = np.zeros((n_points, 3))
-    peak_inerter = np.zeros((n_points, 3))
-    x0, resume, done, rows_written = None, False, 0, 0
+    progress = Progress(len(t) - 1, enabled=not quiet and sys.stderr.isatty())
+    chunks = _Chunks(model, t, u, method, interp, every, component, instance)
     status = "complete"
     wall0 = time.perf_counter()
-    writer = OutWriter(path, list(names), list(units), fmt=fmt, description=desc, n_rows=n_rows)
+    writer = OutWriter(path, list(names), list(units), fmt=fmt, description=desc, n_rows=chunks.n_rows)
     try:
-        while done < n_steps:
-            steps = min(chunk, n_steps - done)
-            # every step is computed and its peaks taken; every `every`-th is written
-            try:
-                res = model.simulate(t[done:done + steps + 1], _head(u, steps + 1, done), x0=x0,
-                                     method=method, interp_order=interp, resume=resume)
-            except StcError as exc:
-                raise StcError(f"{exc}" + (f" ({unstable})" if unstable else "")) from None
-            np.maximum(peak_stroke, np.abs(res.x[:, :, 0::2]).max(axis=0), out=peak_stroke)
-            np.maximum(peak_inerter, np.abs(res.inerter_force).max(axis=0), out=peak_inerter)
-            start = 0 if done == 0 else every  # a chunk starts on a written row, the last one's end
-            kept = SimResult(res.records[start::every], t=res.t[start::every], x=res.x[start::every])
-            _, _, data = channel_data(kept, component, instance, model.is_tmdi)
-            writer.write(data)
-            rows_written += len(data)
-            x0, resume = res.x_last, True
-            done += steps
-            progress.update(done, t[done])
+        chunks.stream(writer, progress)
         writer.close()
     except KeyboardInterrupt:
-        status = f"interrupted at t = {t[done]:.6g} s"
+        status = f"interrupted at t = {t[chunks.done]:.6g} s"
         writer.abort(status)  # keeps what was written, header marked INCOMPLETE; no rows: no file
         raise
     except BaseException as exc:
@@ -248,11 +217,63 @@ def run_deck(deck_path, motion, *, out=None, fmt=None, dt=None, tmax=None, metho
         progress.close()
         wall = time.perf_counter() - wall0
         result = RunResult(deck=deck, model=model, out_path=path, root=root, fmt=fmt, t0=t[0],
-                           t_end=t[done], dt=t[1] - t[0], n_steps=done, rows=rows_written,
+                           t_end=t[chunks.done], dt=t[1] - t[0], n_steps=chunks.done, rows=chunks.rows,
                            wall=wall, method=method, interp=interp, every=every,
                            component=component, instance=instance, motion=motion, status=status,
-                           peak_stroke=peak_stroke, peak_inerter=peak_inerter, n_points=n_points,
-                           channels=len(names))
+                           peak_stroke=chunks.peak_stroke, peak_inerter=chunks.peak_inerter,
+                           n_points=n_points, channels=len(names))
         result.sum_path = write_summary(sum_path, result)
         result.echo_path = write_echo(echo_path, deck) if deck["Echo"] else None
     return result
+
+
+def _check_placement(component, instance, every, n_points):
+    """StcError for a component, instance, --every or --n-points the run cannot take."""
+    if component not in PREFIX:
+        raise StcError(f"--component {component}: expected one of {', '.join(PREFIX)}")
+    if not 1 <= int(instance) <= 4:
+        raise StcError(f"--instance {instance}: expected 1 to 4 (ServoDyn's instances per location)")
+    if int(every) < 1:
+        raise StcError(f"--every {every}: expected a whole number >= 1")
+    if n_points is not None and int(n_points) < 1:
+        raise StcError(f"--n-points {n_points}: expected a whole number >= 1")
+
+
+class _Chunks:
+    """The run in chunks of about CHUNK_STEPS steps, each continuing the last (resume=True): every
+    step computed and its peaks taken, every ``every``-th written.  ``done`` (steps), ``rows``
+    (written), ``peak_stroke`` and ``peak_inerter`` say how far it got when it stops."""
+
+    def __init__(self, model, t, u, method, interp, every, component, instance):
+        self.model, self.t, self.u, self.method, self.interp, self.every = model, t, u, method, interp, every
+        self.component, self.instance = component, instance
+        self.n_steps = len(t) - 1
+        self.n_rows = self.n_steps // every + 1
+        self.chunk = max(every, (CHUNK_STEPS // every) * every)
+        # simulate warns on the first chunk (RK4 and ABM4); the note also explains a failure
+        self.unstable = stability_note(model, t[1] - t[0], method)
+        self.peak_stroke = np.zeros((model.n_points, 3))
+        self.peak_inerter = np.zeros((model.n_points, 3))
+        self.done, self.rows = 0, 0
+
+    def stream(self, writer, progress):
+        model, t, every = self.model, self.t, self.every
+        x0, resume = None, False
+        while self.done < self.n_steps:
+            done = self.done
+            steps = min(self.chunk, self.n_steps - done)
+            try:
+                res = model.simulate(t[done:done + steps + 1], _head(self.u, steps + 1, done), x0=x0,
+                                     method=self.method, interp_order=self.interp, resume=resume)
+            except StcError as exc:
+                raise StcError(f"{exc}" + (f" ({self.unstable})" if self.unstable else "")) from None
+            np.maximum(self.peak_stroke, np.abs(res.x[:, :, 0::2]).max(axis=0), out=self.peak_stroke)
+            np.maximum(self.peak_inerter, np.abs(res.inerter_force).max(axis=0), out=self.peak_inerter)
+            start = 0 if done == 0 else every  # a chunk starts on a written row, the last one's end
+            kept = SimResult(res.records[start::every], t=res.t[start::every], x=res.x[start::every])
+            _, _, data = channel_data(kept, self.component, self.instance, model.is_tmdi)
+            writer.write(data)
+            self.rows += len(data)
+            x0, resume = res.x_last, True
+            self.done += steps
+            progress.update(self.done, t[self.done])
