@@ -83,6 +83,33 @@ def tower_case(seed=0, duration=500.0, rotations=True, **overrides):    # 500 s:
     = 1); rotations from the slopes: the frame at P or T is Ry(theta_FA) Rx(-theta_SS) with
     theta = sum_j phi_j'(x) q_j / L.  ``overrides``: any key of ``TOWER_DEFAULTS``.
     """
+    p = _tower_params(overrides)
+    length = p["tower_height"] - p["tower_base"]
+    x_t = 1.0 - p["h"] / length
+    rng = np.random.default_rng([int(seed), 1])      # chosen: stream 1 of the seed (blade 2, semisub 3)
+    f, df, phases = _frequencies(p, rng)
+    coef, stats = _modal_coefficients(p, f, df, phases, length)
+    hsum = HarmonicSum(2 * math.pi * f, np.stack([coef[j] for j in TOWER_MODES], axis=1))
+    phi = {"p": {j: 1.0 for j in TOWER_MODES},
+           "t": {j: float(mode_shape(TOWER_MODE_COEFFS[j], x_t)) for j in TOWER_MODES}}
+    slope = {"p": {j: float(mode_shape(TOWER_MODE_COEFFS[j], 1.0, 1)) / length for j in TOWER_MODES},
+             "t": {j: float(mode_shape(TOWER_MODE_COEFFS[j], x_t, 1)) / length for j in TOWER_MODES}}
+    mean = {"fa1": p["mean_fa"], "fa2": 0.0, "ss1": p["mean_ss"], "ss2": 0.0}
+
+    def modal(t):
+        q, qd, qdd = hsum(t)
+        return {j: (q[:, i] + mean[j], qd[:, i], qdd[:, i]) for i, j in enumerate(TOWER_MODES)}
+
+    top = np.array([0.0, 0.0, p["tower_height"]])
+    desc = _description(p, seed, rotations, length, x_t, f, coef, stats, phi)
+    return Kinematics(name="tower", n_points=1, t_offset=(0.0, 0.0, -p["h"]), params=p,
+                      description=desc, rotations=rotations, duration=duration,
+                      evaluate=_evaluator(phi, slope, rotations), modal=modal, ref_pos_p=top[None],
+                      ref_orient=np.eye(3)[None], ref_pos_t=(top - [0.0, 0.0, p["h"]])[None])
+
+
+def _tower_params(overrides):
+    """TOWER_DEFAULTS with ``overrides``, checked (StcError naming tower_case)."""
     case = "tower_case"
     p = merge_params(TOWER_DEFAULTS, overrides, case)
     positive(p, case, "tower_height", "h", "f_fa1", "f_fa2", "f_ss1", "f_ss2", "zeta_fa1", "zeta_fa2",
@@ -94,19 +121,29 @@ def tower_case(seed=0, duration=500.0, rotations=True, **overrides):    # 500 s:
         raise StcError(f"{case}: h must be in (0, {length:g}) m (the flexible tower), got {p['h']:g}")
     if p["turb"] not in ("ntm", "etm"):
         raise StcError(f"{case}: turb must be ntm or etm, got {p['turb']!r}")
-    x_t = 1.0 - p["h"] / length
-    rng = np.random.default_rng([int(seed), 1])      # chosen: stream 1 of the seed (blade 2, semisub 3)
+    return p
+
+
+def _frequencies(p, rng):
+    """(f, df, (wind, wave, side-side wave phasors)): the sinusoids' frequencies (Hz), their bins'
+    widths and random phases, drawn from rng in this order."""
     fn = {j: p[f"f_{j}"] for j in TOWER_MODES}
     zeta = {j: p[f"zeta_{j}"] for j in TOWER_MODES}
-
     # frequencies: log bins, plus dense bins over +-8 zeta of each resonance (chosen: down to 1/65 of
     # the peak's power) and over 0.5-3 f_p of the wave peak (chosen: JONSWAP is below 1 % of its peak outside)
     dense = [(fn[j] * (1 - 8 * zeta[j]), fn[j] * (1 + 8 * zeta[j]), p["n_peak"]) for j in TOWER_MODES]
     fp = 1.0 / p["tp"]
     dense.append((0.5 * fp, 3.0 * fp, p["n_wave"]))
     f, df = components(rng, bins(p["f_min"], p["f_max"], p["n_log"], dense))
-    ph_u, ph_w, ph_ws = phasors(rng, len(f)), phasors(rng, len(f)), phasors(rng, len(f))
+    return f, df, (phasors(rng, len(f)), phasors(rng, len(f)), phasors(rng, len(f)))
 
+
+def _modal_coefficients(p, f, df, phases, length):
+    """({mode: complex amplitude of q_j per frequency}, variance shares per direction): the rotor
+    and wave loads through each mode's response, the FA and SS sums scaled to std_fa and std_ss."""
+    ph_u, ph_w, ph_ws = phases
+    fn = {j: p[f"f_{j}"] for j in TOWER_MODES}
+    zeta = {j: p[f"zeta_{j}"] for j in TOWER_MODES}
     # source amplitudes (one-sided spectra: a = sqrt(2 S df)) and their gains
     area = math.pi * p["rotor_radius"] ** 2
     # chosen: a rotor-disc admittance of the Vickery type (gusts smaller than sqrt(A) average out)
@@ -137,17 +174,13 @@ def tower_case(seed=0, duration=500.0, rotations=True, **overrides):    # 500 s:
         coef[j1], coef[j2] = coef[j1] * scale, coef[j2] * scale
         stats[d] = {"wind": 0.5 * np.sum(np.abs(scale * (wind_part[j1] + wind_part[j2])) ** 2) / p[f"std_{d}"] ** 2,
                     "mode2": 0.5 * np.sum(np.abs(coef[j2]) ** 2) / p[f"std_{d}"] ** 2}
-    hsum = HarmonicSum(2 * math.pi * f, np.stack([coef[j] for j in TOWER_MODES], axis=1))
-    phi = {"p": {j: 1.0 for j in TOWER_MODES},
-           "t": {j: float(mode_shape(TOWER_MODE_COEFFS[j], x_t)) for j in TOWER_MODES}}
-    slope = {"p": {j: float(mode_shape(TOWER_MODE_COEFFS[j], 1.0, 1)) / length for j in TOWER_MODES},
-             "t": {j: float(mode_shape(TOWER_MODE_COEFFS[j], x_t, 1)) / length for j in TOWER_MODES}}
-    mean = {"fa1": p["mean_fa"], "fa2": 0.0, "ss1": p["mean_ss"], "ss2": 0.0}
+    return coef, stats
 
-    def modal(t):
-        q, qd, qdd = hsum(t)
-        return {j: (q[:, i] + mean[j], qd[:, i], qdd[:, i]) for i, j in enumerate(TOWER_MODES)}
 
+def _evaluator(phi, slope, rotations):
+    """The Kinematics' evaluate(t, want, modal coordinates, points): the motion of P and T from the
+    mode shapes ``phi`` and slopes ``slope`` at each node; the frame Ry(theta_FA) Rx(-theta_SS)
+    (identity without ``rotations``)."""
     def evaluate(t, want, mq, pts):
         n = len(t)
         out = zeros(want, n, 1)
@@ -172,15 +205,20 @@ def tower_case(seed=0, duration=500.0, rotations=True, **overrides):    # 500 s:
                 if f"alpha_{node}" in want:
                     out[f"alpha_{node}"][:, 0] = a.T
         return out
+    return evaluate
 
-    top = np.array([0.0, 0.0, p["tower_height"]])
+
+def _description(p, seed, rotations, length, x_t, f, coef, stats, phi):
+    """The case's description: its sources, assumptions and resulting statistics."""
+    fn = {j: p[f"f_{j}"] for j in TOWER_MODES}
+    zeta = {j: p[f"zeta_{j}"] for j in TOWER_MODES}
     w2 = (2 * math.pi * f) ** 2
     acc_std = {d: math.sqrt(0.5 * np.sum(np.abs(w2 * (coef[d + "1"] + coef[d + "2"])) ** 2)) for d in ("fa", "ss")}
     t_std = {d: math.sqrt(0.5 * np.sum(np.abs(phi["t"][d + "1"] * coef[d + "1"] + phi["t"][d + "2"] * coef[d + "2"]) ** 2))
              for d in ("fa", "ss")}
     sig_u = kaimal_sigma_u(p["u_hub"], p["turb"])
     pt = phi["t"]
-    desc = f"""\
+    return f"""\
 tower: IEA 15 MW on monopile, DLC 1.6 (paper Appendix B, Table B.1), seed {seed}, rotations={rotations}
   P: tower top, {p['tower_height']:g} m above MSL (ElastoDyn TowerHt; TowerBsHt {p['tower_base']:g} m, flexible length L = {length:g} m);
   T: h = {p['h']:g} m below P (paper Sec. 3), height fraction x_T = {x_t:.4f}; local axes = global (x FA, y SS, z up).
@@ -201,7 +239,3 @@ tower: IEA 15 MW on monopile, DLC 1.6 (paper Appendix B, Table B.1), seed {seed}
     variance shares: FA wind {stats['fa']['wind']:.2f}, 2nd mode {stats['fa']['mode2']:.4f}; SS wind {stats['ss']['wind']:.2f}, 2nd mode {stats['ss']['mode2']:.4f}.
   Result: P acceleration std FA {acc_std['fa']:.3f} m/s^2, SS {acc_std['ss']:.3f} m/s^2; T displacement std FA {t_std['fa']:.3f} m, SS {t_std['ss']:.3f} m.
   {len(f)} sinusoids, {f.min():.4f} to {f.max():.3f} Hz (log bins plus dense bins over each resonance and the wave peak)."""
-    return Kinematics(name="tower", n_points=1, t_offset=(0.0, 0.0, -p["h"]), params=p,
-                      description=desc, rotations=rotations, duration=duration, evaluate=evaluate,
-                      modal=modal, ref_pos_p=top[None], ref_orient=np.eye(3)[None],
-                      ref_pos_t=(top - [0.0, 0.0, p["h"]])[None])
