@@ -52,6 +52,37 @@ def blade_case(seed=0, duration=100.0, rotations=True, **overrides):    # 100 s:
     response to gravity, g int(mu phi) sin(psi) / (m w^2 (1 - r^2 + 2 i zeta r)) with the blade's
     generalized mass and load (unscaled).  ``overrides``: any key of ``BLADE_DEFAULTS``.
     """
+    p = _blade_params(overrides)
+    nb = p["n_blades"]
+    big_omega = p["rotor_rpm"] * math.pi / 30.0
+    length = p["blade_length"]
+    x_t = p["h"] / length
+    rng = np.random.default_rng([int(seed), 2])      # chosen: stream 2 of the seed (tower 1, semisub 3)
+    psi0 = math.radians(p["azimuth0"]) + 2.0 * math.pi * np.arange(nb) / nb
+    f, coef, grav = _modal_coefficients(p, rng, psi0, big_omega)
+    hsum = HarmonicSum(np.concatenate([2 * math.pi * f, [big_omega]]), coef)
+    phi_fl, phi_ed = (float(mode_shape(BLADE_MODE_COEFFS[m], x_t)) for m in ("flap", "edge"))
+    sl_fl, sl_ed = (float(mode_shape(BLADE_MODE_COEFFS[m], x_t, 1)) / length for m in ("flap", "edge"))
+    r_p = p["hub_radius"]
+    r_t = p["hub_radius"] + p["h"]
+    hub = np.array([0.0, 0.0, p["hub_height"]])
+    q_ref = [active(0, a) for a in psi0]
+
+    def modal(t):
+        q, qd, qdd = hsum(t)
+        return {"flap": (q[:, :nb], qd[:, :nb], qdd[:, :nb]), "edge": (q[:, nb:], qd[:, nb:], qdd[:, nb:])}
+
+    evaluate = _evaluator(psi0, big_omega, q_ref, r_p, r_t, (phi_fl, phi_ed), (sl_fl, sl_ed), rotations)
+    desc = _description(p, seed, rotations, big_omega, r_p, x_t, length, phi_fl, phi_ed, grav, f)
+    ref_orient = np.stack([q.T for q in q_ref])
+    return Kinematics(name="blade", n_points=nb, t_offset=(0.0, 0.0, p["h"]), params=p, description=desc,
+                      rotations=rotations, duration=duration, evaluate=evaluate, modal=modal,
+                      ref_pos_p=hub + np.stack([q[:, 2] * r_p for q in q_ref]), ref_orient=ref_orient,
+                      ref_pos_t=hub + np.stack([q[:, 2] * r_t for q in q_ref]))
+
+
+def _blade_params(overrides):
+    """BLADE_DEFAULTS with ``overrides``, checked (StcError naming blade_case)."""
     case = "blade_case"
     p = merge_params(BLADE_DEFAULTS, overrides, case)
     positive(p, case, "rotor_rpm", "hub_radius", "blade_length", "h", "f_flap", "f_edge", "zeta_flap",
@@ -61,11 +92,14 @@ def blade_case(seed=0, duration=100.0, rotations=True, **overrides):    # 100 s:
         raise StcError(f"{case}: h must be in (0, {p['blade_length']:g}) m (the blade span), got {p['h']:g}")
     if p["turb"] not in ("ntm", "etm"):
         raise StcError(f"{case}: turb must be ntm or etm, got {p['turb']!r}")
+    return p
+
+
+def _modal_coefficients(p, rng, psi0, big_omega):
+    """(f, coefficients, gravity amplitude): the frequencies (Hz) and the complex amplitudes of the
+    flap (columns 0..nb-1) and edge (nb..2nb-1) coordinates per frequency, the 1P line last; one
+    turbulence history per blade, drawn from rng after the frequencies."""
     nb = p["n_blades"]
-    big_omega = p["rotor_rpm"] * math.pi / 30.0
-    length = p["blade_length"]
-    x_t = p["h"] / length
-    rng = np.random.default_rng([int(seed), 2])      # chosen: stream 2 of the seed (tower 1, semisub 3)
     # dense bins over +-8 zeta of each resonance (chosen, as in the tower case)
     dense = [(p["f_flap"] * (1 - 8 * p["zeta_flap"]), p["f_flap"] * (1 + 8 * p["zeta_flap"]), p["n_peak"]),
              (p["f_edge"] * (1 - 8 * p["zeta_edge"]), p["f_edge"] * (1 + 8 * p["zeta_edge"]), p["n_peak"])]
@@ -73,7 +107,6 @@ def blade_case(seed=0, duration=100.0, rotations=True, **overrides):    # 100 s:
     a_u = np.sqrt(2.0 * kaimal(f, u_hub=p["u_hub"], comp="x", turb=p["turb"]) * df)        # Eq. B.1
     h_fl = sdof(f, p["f_flap"], p["zeta_flap"])
     h_ed = sdof(f, p["f_edge"], p["zeta_edge"])
-    psi0 = math.radians(p["azimuth0"]) + 2.0 * math.pi * np.arange(nb) / nb
     # 1P edgewise gravity: gravity along local y is -g sin(psi) = Re(i g e^{i psi}); the mode's
     # static response per unit acceleration is int(mu phi) / (m w^2)
     w_e = 2 * math.pi * p["f_edge"]
@@ -86,18 +119,16 @@ def blade_case(seed=0, duration=100.0, rotations=True, **overrides):    # 100 s:
         coef[:-1, k] = cf * p["std_flap_tip"] / math.sqrt(0.5 * np.sum(np.abs(cf) ** 2))
         coef[:-1, nb + k] = ce * p["std_edge_tip"] / math.sqrt(0.5 * np.sum(np.abs(ce) ** 2))
         coef[-1, nb + k] = 1j * grav * np.exp(1j * psi0[k])
-    hsum = HarmonicSum(np.concatenate([2 * math.pi * f, [big_omega]]), coef)
-    phi_fl, phi_ed = (float(mode_shape(BLADE_MODE_COEFFS[m], x_t)) for m in ("flap", "edge"))
-    sl_fl, sl_ed = (float(mode_shape(BLADE_MODE_COEFFS[m], x_t, 1)) / length for m in ("flap", "edge"))
-    r_p = p["hub_radius"]
-    r_t = p["hub_radius"] + p["h"]
-    hub = np.array([0.0, 0.0, p["hub_height"]])
-    q_ref = [active(0, a) for a in psi0]
-    wvec = np.array([big_omega, 0.0, 0.0])[:, None]
+    return f, coef, grav
 
-    def modal(t):
-        q, qd, qdd = hsum(t)
-        return {"flap": (q[:, :nb], qd[:, :nb], qdd[:, :nb]), "edge": (q[:, nb:], qd[:, nb:], qdd[:, nb:])}
+
+def _evaluator(psi0, big_omega, q_ref, r_p, r_t, phis, slopes, rotations):
+    """The Kinematics' evaluate(t, want, modal coordinates, points): the motion of each blade's P
+    (root, rigid) and T (deflected by the flap and edge shapes ``phis`` and tilted by ``slopes`` at
+    T) on the rotor turning at big_omega from the azimuths psi0."""
+    phi_fl, phi_ed = phis
+    sl_fl, sl_ed = slopes
+    wvec = np.array([big_omega, 0.0, 0.0])[:, None]
 
     def evaluate(t, want, mq, pts):
         n = len(t)
@@ -145,7 +176,13 @@ def blade_case(seed=0, duration=100.0, rotations=True, **overrides):    # 100 s:
                     out["alpha_t"][:, ik] = at.T
         return out
 
-    desc = f"""\
+    return evaluate
+
+
+def _description(p, seed, rotations, big_omega, r_p, x_t, length, phi_fl, phi_ed, grav, f):
+    """The case's description: its sources, assumptions and resulting amplitudes."""
+    nb = p["n_blades"]
+    return f"""\
 blade: IEA 15 MW rotor at rated speed, one history per blade, seed {seed}, rotations={rotations}
   Rotor speed {p['rotor_rpm']:g} rpm (Omega = {big_omega:.5f} rad/s; IEA 15 MW rated, Gaertner et al. 2020), rotor axis global x,
     hub fixed at (0, 0, {p['hub_height']:g}) m (tower top), no tilt, precone or pitch; blades at azimuth {p['azimuth0']:g} + {360 / nb:g} k deg.
@@ -162,8 +199,3 @@ blade: IEA 15 MW rotor at rated speed, one history per blade, seed {seed}, rotat
     flap {p['std_flap_tip']:g} m, edge {p['std_edge_tip']:g} m (assumed); plus 1P edgewise gravity, tip amplitude {abs(grav):.3f} m
     (generalized mass {BLADE_MODAL_MASS['edge']:g} kg and load {BLADE_MODAL_LOAD['edge']:g} kg of the blade file's BMassDen).
   {len(f)} sinusoids per signal, {f.min():.4f} to {f.max():.3f} Hz, plus the 1P line."""
-    ref_orient = np.stack([q.T for q in q_ref])
-    return Kinematics(name="blade", n_points=nb, t_offset=(0.0, 0.0, p["h"]), params=p, description=desc,
-                      rotations=rotations, duration=duration, evaluate=evaluate, modal=modal,
-                      ref_pos_p=hub + np.stack([q[:, 2] * r_p for q in q_ref]), ref_orient=ref_orient,
-                      ref_pos_t=hub + np.stack([q[:, 2] * r_t for q in q_ref]))
