@@ -128,6 +128,34 @@ def spectrum(t, n_points=1, **values):
     """
     t, n_points = _check_t(t), int(n_points)
     values = _numbers("spectrum", values, SPECTRUM_KEYS, WORD_KEYS)
+    spec, fmin, fmax, nf, seed, axes = _spectrum_settings(values, t)
+    tr = values.get("tr", 0.0)
+
+    df = (fmax - fmin) / nf
+    freq = fmin + (np.arange(nf) + 0.5) * df
+    amp = np.sqrt(2.0 * spec(freq) * df)            # one-sided S: var = sum A^2 / 2
+    if "std" in values:
+        amp *= values["std"] / math.sqrt(0.5 * np.sum(amp ** 2))
+    rng = np.random.default_rng(int(seed))
+    phases = {a: rng.uniform(0.0, 2.0 * math.pi, nf) for a in "xyz" if a in axes}
+    w = 2.0 * math.pi * freq
+    d = np.zeros((len(t), 3))
+    v = np.zeros((len(t), 3))
+    acc = np.zeros((len(t), 3))
+    cols = ["xyz".index(a) for a in phases]
+    # A cos(w t + phi) = Re (A e^{i phi}) e^{i w t}
+    coef = np.stack([amp * np.exp(1j * ph) for ph in phases.values()], axis=1)
+    d[:, cols], v[:, cols], acc[:, cols] = HarmonicSum(w, coef)(t)
+    u = Inputs(n_points, n_times=len(t))
+    for k in range(n_points):  # translations only: orientations stay NULL (identity) for the core
+        u.disp_p[:, k], u.vel_p[:, k], u.acc_p[:, k] = d, v, acc
+        u.disp_t[:, k], u.vel_t[:, k], u.acc_t[:, k] = tr * d, tr * v, tr * acc
+    return u
+
+
+def _spectrum_settings(values, t):
+    """(S(f), fmin, fmax, nf, seed, axes) of a spectrum generator's checked ``values`` for the
+    sample times t; StcError naming the key that does not fit."""
     kind = values.get("kind")
     if kind not in ("jonswap", "kaimal"):
         raise StcError(f"--motion spectrum: kind must be jonswap or kaimal, got {kind!r}", field="kind")
@@ -178,25 +206,4 @@ def spectrum(t, n_points=1, **values):
     axes = values.get("dir", "x")
     if not axes or any(a not in "xyz" for a in axes) or len(set(axes)) != len(axes):
         raise StcError(f"--motion spectrum: dir must be x, y, z, xy, xz, yz or xyz, got {axes!r}", field="dir")
-    tr = values.get("tr", 0.0)
-
-    df = (fmax - fmin) / nf
-    freq = fmin + (np.arange(nf) + 0.5) * df
-    amp = np.sqrt(2.0 * spec(freq) * df)            # one-sided S: var = sum A^2 / 2
-    if "std" in values:
-        amp *= values["std"] / math.sqrt(0.5 * np.sum(amp ** 2))
-    rng = np.random.default_rng(int(seed))
-    phases = {a: rng.uniform(0.0, 2.0 * math.pi, nf) for a in "xyz" if a in axes}
-    w = 2.0 * math.pi * freq
-    d = np.zeros((len(t), 3))
-    v = np.zeros((len(t), 3))
-    acc = np.zeros((len(t), 3))
-    cols = ["xyz".index(a) for a in phases]
-    # A cos(w t + phi) = Re (A e^{i phi}) e^{i w t}
-    coef = np.stack([amp * np.exp(1j * ph) for ph in phases.values()], axis=1)
-    d[:, cols], v[:, cols], acc[:, cols] = HarmonicSum(w, coef)(t)
-    u = Inputs(n_points, n_times=len(t))
-    for k in range(n_points):  # translations only: orientations stay NULL (identity) for the core
-        u.disp_p[:, k], u.vel_p[:, k], u.acc_p[:, k] = d, v, acc
-        u.disp_t[:, k], u.vel_t[:, k], u.acc_t[:, k] = tr * d, tr * v, tr * acc
-    return u
+    return spec, fmin, fmax, nf, seed, axes
