@@ -83,6 +83,25 @@ def build_case(work, dlc, device, seed, *, tmax=TMAX):
             raise StcError(f"{need} does not exist: run `stc-tmdi openfast-study setup` (the model) and the "
                            "campaign's wind step first")
     case = os.path.join(work, "cases", case_name(dlc, device, seed))
+    _link_model(model, case, bts)
+    wind_seed, wave_seed = seeds(dlc, seed)
+    deck = DEVICE_DECKS[device]
+    for name, change in zip(CHANGED, _input_edits(d, tmax, wave_seed, deck)):
+        _edit(model, case, name, change)
+    if deck:
+        shutil.copy(data_file(deck), os.path.join(case, "TStC.dat"))
+    meta = {"dlc": dlc, "device": device, "seed": seed, "wind_seed": wind_seed, "wave_seed": wave_seed,
+            "deck": deck, "tmax": float(tmax), "dt": DT, "dt_out": DT_OUT,
+            "wind_speed": d.wind_speed, "sigma_u": d.sigma_u, "shear": d.shear, "hs": d.hs, "tp": d.tp,
+            "gamma": d.gamma, "parked": d.parked}
+    with open(os.path.join(case, "case.json"), "w") as fh:
+        json.dump(meta, fh, indent=1)
+    return case
+
+
+def _link_model(model, case, bts):
+    """A fresh folder ``case`` with the model's files hard-linked in (but the CHANGED inputs, which
+    the case writes) and the wind field as wind.bts."""
     shutil.rmtree(case, ignore_errors=True)
     os.makedirs(case)
     for root, _, files in os.walk(model):
@@ -93,9 +112,11 @@ def build_case(work, dlc, device, seed, *, tmax=TMAX):
                 continue
             _link(os.path.join(root, f), os.path.join(case, rel, f))
     _link(bts, os.path.join(case, "wind.bts"))
-    wind_seed, wave_seed = seeds(dlc, seed)
-    deck = DEVICE_DECKS[device]
 
+
+def _input_edits(d, tmax, wave_seed, deck):
+    """The edits of the CHANGED inputs for DLC ``d``, in CHANGED's order: each change(lines, path)
+    sets the case's values in the model's lines."""
     def fst(lines, path):
         dl.set_value(lines, "TMax", float(tmax), path)
         dl.set_value(lines, "DT", DT, path)
@@ -138,14 +159,4 @@ def build_case(work, dlc, device, seed, *, tmax=TMAX):
             dl.set_value(lines, "TStCfiles", "TStC.dat", path)
         _outlist(lines, SRVD_CHANNELS + (STC_CHANNELS if deck else ()), path)
 
-    for name, change in zip(CHANGED, (fst, inflow, sea, elastodyn, aerodyn, servodyn)):
-        _edit(model, case, name, change)
-    if deck:
-        shutil.copy(data_file(deck), os.path.join(case, "TStC.dat"))
-    meta = {"dlc": dlc, "device": device, "seed": seed, "wind_seed": wind_seed, "wave_seed": wave_seed,
-            "deck": deck, "tmax": float(tmax), "dt": DT, "dt_out": DT_OUT,
-            "wind_speed": d.wind_speed, "sigma_u": d.sigma_u, "shear": d.shear, "hs": d.hs, "tp": d.tp,
-            "gamma": d.gamma, "parked": d.parked}
-    with open(os.path.join(case, "case.json"), "w") as fh:
-        json.dump(meta, fh, indent=1)
-    return case
+    return fst, inflow, sea, elastodyn, aerodyn, servodyn
