@@ -138,19 +138,7 @@ def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None)
     returns the result of every case of the plan.  workers: local processes; scheduler: a
     dask.distributed address or Client instead (the work folder must be on a file system every
     worker sees).  on_result(result) is called as each case finishes (e.g. to commit rows)."""
-    if scheduler is not None:
-        try:
-            from distributed import Client
-        except ImportError:
-            raise StcError("a Dask scheduler needs dask.distributed: pip install 'stc_tmdi[dask]'",
-                           field="scheduler") from None
-        client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
-        pool = client.get_executor(pure=False)
-        slots = max(1, sum(client.nthreads().values()))
-    else:
-        from concurrent.futures import ThreadPoolExecutor   # each task waits on its own subprocess
-        slots = max(1, int(workers))
-        client, pool = None, ThreadPoolExecutor(max_workers=slots)
+    client, pool, slots = _executor(workers, scheduler)
     from concurrent.futures import FIRST_COMPLETED, wait
     # no more tasks submitted than there are slots, a ready case before the next wind field: the
     # first cases start as soon as their field is there, in the plan's order
@@ -174,22 +162,16 @@ def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None)
             for fut in finished:
                 kind, *key = pending.pop(fut)
                 if kind == "wind":
-                    d, s = key
-                    mine = [k for k in plan if (k[0], k[2]) == (d, s)]
-                    try:
-                        fut.result()
-                    except Exception as exc:         # TurbSim's failure, or a full disk: its cases fail
+                    mine = [k for k in plan if (k[0], k[2]) == tuple(key)]
+                    failed = _wind_failure(fut)
+                    if failed is not None:           # its cases fail
                         for dd, dev, ss in mine:
-                            out[(dd, dev, ss)] = {"dlc": dd, "device": dev, "seed": ss, "failed": str(exc)}
+                            out[(dd, dev, ss)] = {"dlc": dd, "device": dev, "seed": ss, "failed": failed}
                             n_done += 1
                         continue
                     ready.extend(mine)
                 else:
-                    try:
-                        res = fut.result()
-                    except Exception as exc:         # a bug or a full disk: report it, go on
-                        d, dev, s = key
-                        res = {"dlc": d, "device": dev, "seed": s, "failed": f"{type(exc).__name__}: {exc}"}
+                    res = _case_result(fut, key)
                     out[tuple(key)] = res
                     n_done += 1
                     if on_result:
@@ -202,6 +184,44 @@ def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None)
         if client is not None and client is not scheduler:
             client.close()
     return [out[k] for k in plan if k in out]
+
+
+def _executor(workers, scheduler):
+    """(client or None, executor, slots): the Dask cluster of ``scheduler`` (an address or a
+    Client), else a local pool of ``workers`` threads, each waiting on its own subprocess."""
+    if scheduler is not None:
+        try:
+            from distributed import Client
+        except ImportError:
+            raise StcError("a Dask scheduler needs dask.distributed: pip install 'stc_tmdi[dask]'",
+                           field="scheduler") from None
+        client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
+        pool = client.get_executor(pure=False)
+        slots = max(1, sum(client.nthreads().values()))
+    else:
+        from concurrent.futures import ThreadPoolExecutor   # each task waits on its own subprocess
+        slots = max(1, int(workers))
+        client, pool = None, ThreadPoolExecutor(max_workers=slots)
+    return client, pool, slots
+
+
+def _wind_failure(fut):
+    """The message of a wind task's failure (TurbSim's, or a full disk), None when it succeeded."""
+    try:
+        fut.result()
+    except Exception as exc:
+        return str(exc)
+    return None
+
+
+def _case_result(fut, key):
+    """A case task's result, or the row that reports its failure (a bug or a full disk), so that
+    the other cases go on."""
+    try:
+        return fut.result()
+    except Exception as exc:
+        d, dev, s = key
+        return {"dlc": d, "device": dev, "seed": s, "failed": f"{type(exc).__name__}: {exc}"}
 
 
 def collect(work, plan):
