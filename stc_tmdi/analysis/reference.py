@@ -124,9 +124,21 @@ def simulate_network_sampled(t, *, m, b, k, c, u1, v1, a2, g=0.0, f_ext=0.0, um0
     drive = ((b * a2 + m * g + f_ext) / mb).tolist()
     cm = c / mb
     km = k / mb
-    U = u1.tolist()
-    V = v1.tolist()
-    T = t.tolist()
+    um, vm = _rk4(t.tolist(), u1.tolist(), v1.tolist(), drive, cm, km, x, v)
+    u1g, v1g, a2g = u1[0::2], v1[0::2], a2[0::2]
+    am = np.asarray(drive[0::2]) - cm * (vm - v1g) - km * (um - u1g)   # Eq. 25 at the grid times
+    return {
+        "t": t, "u_m": um, "v_m": vm, "a_m": am,
+        "stroke": um - u1g, "rel_vel": vm - v1g,
+        "inerter_force": b * (am - a2g),                                   # Eq. 24
+        "u_1": u1g.copy(), "v_1": v1g.copy(), "a_2": a2g.copy(),
+    }
+
+
+def _rk4(T, U, V, drive, cm, km, x, v):
+    """(u_m, v_m) arrays on the grid T of the classical RK4 of Eq. 25 from (x, v), with terminal 1's
+    samples U, V and the prescribed acceleration ``drive`` at the half-step stage times."""
+    n = len(T)
     xs = [0.0] * n
     vs = [0.0] * n
     xs[0] = x
@@ -154,17 +166,7 @@ def simulate_network_sampled(t, *, m, b, k, c, u1, v1, a2, g=0.0, f_ext=0.0, um0
         v = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
         xs[i + 1] = x
         vs[i + 1] = v
-
-    um = np.array(xs)
-    vm = np.array(vs)
-    u1g, v1g, a2g = u1[0::2], v1[0::2], a2[0::2]
-    am = np.asarray(drive[0::2]) - cm * (vm - v1g) - km * (um - u1g)   # Eq. 25 at the grid times
-    return {
-        "t": t, "u_m": um, "v_m": vm, "a_m": am,
-        "stroke": um - u1g, "rel_vel": vm - v1g,
-        "inerter_force": b * (am - a2g),                                   # Eq. 24
-        "u_1": u1g.copy(), "v_1": v1g.copy(), "a_2": a2g.copy(),
-    }
+    return np.array(xs), np.array(vs)
 
 
 def _terminal(name, fun, times):
