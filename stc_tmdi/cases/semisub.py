@@ -38,17 +38,8 @@ def semisub_case(seed=0, duration=500.0, rotations=True, **overrides):  # chosen
     The start-up transient of Fig. 7 is the TMDI's: released at rest on P at t = 0 under its
     weight with no pre-load.  ``overrides``: any key of ``SEMISUB_DEFAULTS``.
     """
-    case = "semisub_case"
-    p = merge_params(SEMISUB_DEFAULTS, overrides, case)
-    positive(p, case, "hs", "tp", "gamma", "f_heave", "zeta_heave", "water_depth", "column_radius",
-              "f_min", "f_max")
-    count(p, case, "n_log", "n_peak")
-    cols = tuple(int(c) for c in np.atleast_1d(p["columns"]))
-    if not cols or any(c not in (1, 2, 3) for c in cols):
-        raise StcError(f"{case}: columns must be a subset of (1, 2, 3), got {p['columns']!r}")
-    p["columns"] = cols
-    if not 0 <= p["draft"] < p["water_depth"]:
-        raise StcError(f"{case}: draft must be in [0, water_depth), got {p['draft']!r}")
+    p = _semisub_params(overrides)
+    cols = p["columns"]
     rng = np.random.default_rng([int(seed), 3])      # chosen: stream 3 of the seed (tower 1, blade 2)
     fp = 1.0 / p["tp"]
     # dense bins over +-8 zeta of the heave resonance and 0.6-2 f_p of the sea (gamma = 1: a broad peak)
@@ -71,21 +62,49 @@ def semisub_case(seed=0, duration=500.0, rotations=True, **overrides):  # chosen
         q, qd, qdd = hsum(t)
         return {"heave": (q[:, 0], qd[:, 0], qdd[:, 0])}
 
-    def evaluate(t, want, mq, pts):
-        out = zeros(want, len(t), len(pts))
-        z = mq["heave"]
-        for o, name in enumerate(("disp", "vel", "acc")):
-            for node in ("p", "t"):                                 # T at P
-                if f"{name}_{node}" in want:
-                    out[f"{name}_{node}"][:, :, 2] = z[o][:, None]
-        for node in ("p", "t"):
-            if f"orient_{node}" in want:
-                out[f"orient_{node}"][:] = np.eye(3)
-        return out
+    desc = _description(p, seed, f, coef, hsum)
+    return Kinematics(name="semisub", n_points=npt, t_offset=(0.0, 0.0, 0.0), params=p, description=desc,
+                      rotations=False, duration=duration, evaluate=_evaluate, modal=modal,
+                      ref_pos_p=ref, ref_orient=np.broadcast_to(np.eye(3), (npt, 3, 3)).copy(), ref_pos_t=ref)
 
+
+def _semisub_params(overrides):
+    """SEMISUB_DEFAULTS with ``overrides``, checked (StcError naming semisub_case); ``columns`` a
+    tuple of column numbers."""
+    case = "semisub_case"
+    p = merge_params(SEMISUB_DEFAULTS, overrides, case)
+    positive(p, case, "hs", "tp", "gamma", "f_heave", "zeta_heave", "water_depth", "column_radius",
+              "f_min", "f_max")
+    count(p, case, "n_log", "n_peak")
+    cols = tuple(int(c) for c in np.atleast_1d(p["columns"]))
+    if not cols or any(c not in (1, 2, 3) for c in cols):
+        raise StcError(f"{case}: columns must be a subset of (1, 2, 3), got {p['columns']!r}")
+    p["columns"] = cols
+    if not 0 <= p["draft"] < p["water_depth"]:
+        raise StcError(f"{case}: draft must be in [0, water_depth), got {p['draft']!r}")
+    return p
+
+
+def _evaluate(t, want, mq, pts):
+    """The Kinematics' evaluate: P and T (at P) of every column heave together; no rotations."""
+    out = zeros(want, len(t), len(pts))
+    z = mq["heave"]
+    for o, name in enumerate(("disp", "vel", "acc")):
+        for node in ("p", "t"):                                 # T at P
+            if f"{name}_{node}" in want:
+                out[f"{name}_{node}"][:, :, 2] = z[o][:, None]
+    for node in ("p", "t"):
+        if f"orient_{node}" in want:
+            out[f"orient_{node}"][:] = np.eye(3)
+    return out
+
+
+def _description(p, seed, f, coef, hsum):
+    """The case's description: its sources, assumptions and resulting statistics."""
+    cols = p["columns"]
     std = math.sqrt(hsum.variance()[0])
     acc_std = math.sqrt(0.5 * np.sum(np.abs((2 * math.pi * f) ** 2 * coef[:, 0]) ** 2))
-    desc = f"""\
+    return f"""\
 semisub: OC4 DeepCwind semi-submersible, heave, columns {cols}, seed {seed}
   Sea: JONSWAP Hs = {p['hs']:g} m, Tp = {p['tp']:g} s, gamma = {p['gamma']:g} (paper Sec. 3, Eqs. B.2-B.4), linear waves in {p['water_depth']:g} m of water.
   Heave response: single mode at {p['f_heave']:g} Hz (OC4 DeepCwind heave natural frequency, OC4 Phase II, Robertson et al.),
@@ -95,6 +114,3 @@ semisub: OC4 DeepCwind semi-submersible, heave, columns {cols}, seed {seed}
     T at P (h = 0); local = global, damper axis z (up), gravity (0, 0, -{G:g}) m/s^2 along it.
   Start-up (Fig. 7): the TMDI mass is released at rest on P at t = 0 under its weight with no pre-load.
   {len(f)} sinusoids, {f.min():.4f} to {f.max():.3f} Hz."""
-    return Kinematics(name="semisub", n_points=npt, t_offset=(0.0, 0.0, 0.0), params=p, description=desc,
-                      rotations=False, duration=duration, evaluate=evaluate, modal=modal,
-                      ref_pos_p=ref, ref_orient=np.broadcast_to(np.eye(3), (npt, 3, 3)).copy(), ref_pos_t=ref)
