@@ -15,17 +15,10 @@ from .._core import ffi, lib
 from .._registry import OUTPUT_FIELDS
 from ..constants import GRAVITY
 from ..errors import StcError
-from .model import METHODS, Model, SimResult
-from .series import input_series
+from .methods import method_code
+from .model import Model, SimResult
+from .series import input_series, num_kept
 from .structs import dtype
-
-
-def _num_kept(n_times, samples_per_step, every):
-    """The records a run keeps (StC_NumKept), StcError naming simulate_many when they do not fit."""
-    n_keep, keep_msg = ffi.new("int *"), ffi.new("char[]", core.MSG_LEN)
-    core.check(lib.StC_NumKept(n_times, samples_per_step, every, n_keep, keep_msg), keep_msg,
-               "simulate_many: ")
-    return n_keep[0]
 
 
 class BatchResult(SimResult):
@@ -59,26 +52,14 @@ def simulate_many(decks, t, u, x0=None, method="rk4", interp_order=1, every=1, s
     to rounding.
     """
     n_points = getattr(u, "n_points", 1) if n_points is None else n_points
-    if isinstance(decks, (str, bytes, Mapping)) or not isinstance(decks, Iterable) or hasattr(decks, "fields"):
-        raise StcError(f"decks: expected a sequence of dicts, Decks or Models, got {type(decks).__name__}",
-                       field="decks")
-    models = [d if isinstance(d, Model) else Model(d, n_points=n_points, gravity=gravity) for d in decks]
-    if not models:
-        raise StcError("decks: expected at least one deck", field="decks")
-    n_dev = len(models)
-    n_pts = models[0].n_points
-    if any(m.n_points != n_pts for m in models):
-        raise StcError("decks: every device needs the same number of mesh points (one input history)",
-                       field="decks")
+    models = _models(decks, n_points, gravity)
+    n_dev, n_pts = len(models), models[0].n_points
     samples_per_step, every = checks.whole("samples_per_step", samples_per_step), checks.whole("every", every)
     interp_order = checks.whole("interp_order", interp_order)
     threads = checks.whole("threads", threads, lo=1)
-    try:
-        code = METHODS[method.lower()]
-    except (KeyError, AttributeError):
-        raise StcError(f"method {method!r}; expected 'rk4' or 'abm4'", field="method") from None
+    code = method_code(method)
     t, _dt, series, _arrays = input_series(t, u, n_pts)
-    n_keep = _num_kept(len(t), samples_per_step, every)
+    n_keep = num_kept(len(t), samples_per_step, every, "simulate_many")
     params = np.concatenate([m.p for m in models])  # the models keep their tables alive
     x0p = ffi.NULL
     if x0 is not None:
@@ -101,7 +82,28 @@ def simulate_many(decks, t, u, x0=None, method="rk4", interp_order=1, every=1, s
                                    core.ptr("StC_OutputType *", y_out) if outputs else ffi.NULL,
                                    core.ptr("StC_ContinuousStateType *", x_last), msg)
     core.check(status, msg, "simulate_many: ")
-    if outputs:
+    return _result(t_out, x_out, y_out, x_last)
+
+
+def _models(decks, n_points, gravity):
+    """The devices as Models, all of one mesh (one input history drives them); StcError naming
+    ``decks`` otherwise."""
+    if isinstance(decks, (str, bytes, Mapping)) or not isinstance(decks, Iterable) or hasattr(decks, "fields"):
+        raise StcError(f"decks: expected a sequence of dicts, Decks or Models, got {type(decks).__name__}",
+                       field="decks")
+    models = [d if isinstance(d, Model) else Model(d, n_points=n_points, gravity=gravity) for d in decks]
+    if not models:
+        raise StcError("decks: expected at least one deck", field="decks")
+    if any(m.n_points != models[0].n_points for m in models):
+        raise StcError("decks: every device needs the same number of mesh points (one input history)",
+                       field="decks")
+    return models
+
+
+def _result(t_out, x_out, y_out, x_last):
+    """The BatchResult of the filled arrays; without output records (y_out None) every output is
+    None."""
+    if y_out is not None:
         res = BatchResult(y_out, t=t_out, x=x_out)
     else:
         res = BatchResult.__new__(BatchResult)
