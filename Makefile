@@ -58,7 +58,7 @@ fortran: lib
 	    -L$(BUILD) -lstc_tmdi -Wl,-rpath,$(CURDIR)/$(BUILD) -o $(BUILD)/test_fortran && $(BUILD)/test_fortran
 
 # Host programs coupling a modal structure to the library through the C ABI and the Fortran shim
-# (tests/test_coupled.py runs them and checks what they print).
+# (tests/core/test_core_host_programs.py runs them and checks what they print).
 coupled: lib
 	$(CC) $(CFLAGS) -Icsrc/include tests/c/coupled_modal.c -L$(BUILD) -lstc_tmdi \
 	    -Wl,-rpath,$(CURDIR)/$(BUILD) -lm -o $(BUILD)/coupled_modal
@@ -74,20 +74,20 @@ test:
 FUZZ_CASES ?= 100000
 FUZZ_SEED ?= 13
 fuzz:
-	STC_FUZZ_CASES=$(FUZZ_CASES) STC_FUZZ_SEED=$(FUZZ_SEED) $(PYTHON) -m pytest -q tests/test_fuzz.py
+	STC_FUZZ_CASES=$(FUZZ_CASES) STC_FUZZ_SEED=$(FUZZ_SEED) $(PYTHON) -m pytest -q tests/io/test_fuzz_readers_and_api.py
 
-# Every benchmark prints its figures and records them as JSON in build/bench/ (tests/bench_record.py);
+# Every benchmark prints its figures and records them as JSON in build/bench/ (tests/bench/bench_record.py);
 # bench_openfast builds OpenFAST's ServoDyn from ../shared/vendor once (STC_OPENFAST_ROOT, default
 # build/openfast) and times its StC beside ours.
 bench: lib
 	mkdir -p build/bench
 	$(CC) $(CFLAGS) $(INC) tests/c/bench_core.c $(CSRC) -lm -o $(BUILD)/bench_core && $(BUILD)/bench_core build/bench/core.json
-	$(PYTHON) tests/bench_simulate.py
-	$(PYTHON) tests/bench_run.py
-	$(PYTHON) tests/bench_sweep.py
-	$(PYTHON) tests/bench_threads.py
-	$(PYTHON) tests/bench_batch.py
-	$(PYTHON) tests/bench_openfast.py
+	$(PYTHON) tests/bench/bench_simulate.py
+	$(PYTHON) tests/bench/bench_run.py
+	$(PYTHON) tests/bench/bench_sweep.py
+	$(PYTHON) tests/bench/bench_threads.py
+	$(PYTHON) tests/bench/bench_batch.py
+	$(PYTHON) tests/bench/bench_openfast.py
 
 clean:
 	rm -rf build dist stc_tmdi/lib stc_tmdi/_core*.so stc_tmdi/_core.c stc_tmdi/_core.o *.egg-info
@@ -137,14 +137,15 @@ openfast-servodyn: orig-configure
 
 # Open-loop parity (fast: CI), then everything with the full `openfast` of ours (closed loop, TMDI).
 test-openfast-openloop: openfast-servodyn
-	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/test_openfast_openloop.py \
-	    tests/test_openfast_servodyn.py tests/test_openfast_data.py
+	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/openfast/test_openfast_openloop.py \
+	    tests/openfast/test_openfast_servodyn.py tests/openfast/test_openfast_data.py
 
-# The original `openfast` too: the linearization tests compare ours with it (tests/test_openfast_linear.py).
+# The original `openfast` too: the linearization tests compare ours with it (tests/openfast/test_openfast_linear.py).
 test-openfast: openfast-servodyn
 	openfast/build_openfast.sh $(OPENFAST_VENDOR) $(OPENFAST_WORK)/stc openfast turbsim servodynlib
 	$(MAKE) -C $(OPENFAST_WORK)/orig -j$(JOBS) openfast
-	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/test_openfast*.py
+	STC_OPENFAST_WORK=$(abspath $(OPENFAST_WORK)) $(PYTHON) -m pytest -q tests/openfast/test_openfast*.py \
+	    tests/openfast_study/test_openfast*.py
 
 # ---- The IEA 15 MW campaign in OpenFAST (stc_tmdi/openfast_study, README "The OpenFAST campaign") -----------
 # make iea15: our openfast and TurbSim from the vendored tarball, then `stc-tmdi openfast-study setup`: the

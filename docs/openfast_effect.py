@@ -12,10 +12,10 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT))
 
-from openfast_cases import build_case, fst  # noqa: E402
-from openfast_helpers import copy_case, read_out, run  # noqa: E402
+from tests.support.openfast_cases import build_case, fst  # noqa: E402
+from tests.support.openfast_helpers import copy_case, read_out, run  # noqa: E402
 
 CASES = {"no StC": None, "TMD, mu = 1 %": ROOT / "inputs" / "TMD-Twr-Table2-mu1.dat",
          "TMDI, beta = 10 %": ROOT / "inputs" / "TMDI-Twr-Table2-beta10.dat"}

@@ -3,9 +3,9 @@
 !   srvd_openloop SRVD_FILE OUT_FILE [DT NSTEPS [MOTION_FILE]]
 ! MOTION_FILE receives the prescribed motion of every StC mesh node at t = -dt, 0, dt, ..., NSTEPS dt (per node:
 ! TranslationDisp, Orientation column by column, TranslationVel, RotationVel, TranslationAcc, RotationAcc), so
-! the loads can be recomputed from the motion ServoDyn saw (tests/test_openfast_errors.py).
+! the loads can be recomputed from the motion ServoDyn saw (tests/openfast/test_openfast_servodyn.py).
 ! Built against any servodynlib (OpenFAST's own or the one with stc_tmdi's StrucCtrl), so the two can be compared
-! channel by channel (tests/test_openfast_openloop.py).  It exists because ServoDyn's own driver cannot exercise
+! channel by channel (tests/openfast/test_openfast_openloop.py).  It exists because ServoDyn's own driver cannot exercise
 ! StCs (it never moves their meshes).  The glue code's conventions are kept: three input levels (InterpOrder 2)
 ! at t + dt, t, t - dt; UpdateStates(t, n) then CalcOutput at t + dt.
 program srvd_openloop

@@ -8,7 +8,7 @@
  *
  *   bench_core [JSON] [--quick] [--per-step]
  * JSON: where the figures go (default build/bench/core.json); --quick: a short run for the test
- * that checks it runs; --per-step: no simulate (tests/bench_openfast.py runs it beside OpenFAST).
+ * that checks it runs; --per-step: no simulate (tests/bench/bench_openfast.py runs it beside OpenFAST).
  * Besides the text it prints every figure as a "name value" line.
  * Times are the best of several rounds (the machine is shared: the minimum is the code's cost). */
 #include <math.h>

@@ -1,5 +1,5 @@
 ! OpenFAST's own StC (modules/servodyn/src/StrucCtrl.f90 of the OpenFAST sources, built by
-! tests/bench_openfast.py from the tarball, never copied here): ns per StC_UpdateStates step (RK4,
+! tests/bench/bench_openfast.py from the tarball, never copied here): ns per StC_UpdateStates step (RK4,
 ! inputs at t and t + dt, linear interpolation) and per StC_CalcOutput call, one mesh point, on the
 ! motion tests/c/bench_core.c gives our core (node P: OpenFAST has no node T): the same ring of 1024 steps of tower-top
 ! accelerations, rotation rate and a small tilt, dt = 5e-4 s.

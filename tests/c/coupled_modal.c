@@ -18,7 +18,7 @@
  * beta > beta* = mu / (phiT^2 mu - 1) (only when phiT^2 mu > 1).  The added mass is m b / (m + b),
  * the series connection of the mass and the inerter, not b: the small TMDI mass is the limit.
  *
- * Prints, one line each (key value pairs, parsed by tests/test_coupled.py):
+ * Prints, one line each (key value pairs, parsed by tests/core/test_core_host_programs.py):
  *   stability: per beta the predicted and the measured lambda (a frozen-state fixed-point
  *     iteration of the lagged map) and the peak |eta| of a free decay from eta = 1 with both
  *     couplings (a passive system cannot exceed 1);

@@ -4,7 +4,7 @@
 ! acceleration columns of StC_JacobianPInput; "loose" coupling lags the accelerations by one
 ! evaluation, whose error grows by lambda = -phiT^2 (m b / (m + b)) / M1 per evaluation (the
 ! derivation is in coupled_modal.c).  Prints the same lines as coupled_modal.c (a subset of the
-! cases), for tests/test_coupled.py.
+! cases), for tests/core/test_core_host_programs.py.
 module coupled_host
    use, intrinsic :: iso_c_binding
    use stc_tmdi_c_types

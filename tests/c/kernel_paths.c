@@ -1,7 +1,7 @@
 /* The passive mode-1 RK4 has two kernels, the three axes as AVX2 vector lanes where the processor
  * has AVX2 and the scalar one elsewhere (stc_tmd_coef.h), and mode 1's loads are built for AVX2
  * and for any x86-64 (stc_tmd.c).  This program runs a few decks through StC_Simulate and prints
- * every kept state and load, and StC_CalcOutput's loads at some of them; tests/test_kernel_paths.py
+ * every kept state and load, and StC_CalcOutput's loads at some of them; tests/core/test_kernel_paths.py
  * builds it as is and with -DSTC_NO_SIMD_CLONES (the scalar builds only) and compares.  Built with
  * -DSTC_TRACE_KERNELS, it ends with "kernel ..." lines: whether the processor has AVX2 and how many
  * times each AVX2 kernel ran (stc_internal.h's counters, defined here). */

@@ -1,0 +1,1 @@
+"""Tests of stc_tmdi.cli commands whose logic lives in the command module."""

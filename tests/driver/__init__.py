@@ -1,0 +1,1 @@
+"""Tests of stc_tmdi.driver: the standalone driver behind stc-tmdi run."""

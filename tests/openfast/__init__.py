@@ -1,0 +1,1 @@
+"""Tests of the OpenFAST drop-in (openfast/); most need OpenFAST builds (marker openfast)."""

@@ -1,0 +1,1 @@
+"""Tests of stc_tmdi.openfast_study: the IEA 15 MW campaign in OpenFAST."""

@@ -1,0 +1,50 @@
+"""The campaign's model in our OpenFAST (`make test-openfast`): 30 s of DLC 1.2 through the fully
+coupled IEA 15 MW monopile (ElastoDyn, AeroDyn, InflowWind with a TurbSim field, ServoDyn with ROSCO,
+SeaState, HydroDyn, SubDyn) with no device, the TMD and a TMDI; each run ends normally, with no
+format error, and the TMDI's channels are in the output, finite and moving."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from stc_tmdi.io.outfile import read_out
+from stc_tmdi.openfast_study import campaign, cases
+
+from tests.support.openfast_helpers import WORK
+
+pytestmark = pytest.mark.openfast
+OPENFAST = WORK / "stc" / "glue-codes" / "openfast" / "openfast"
+TURBSIM = WORK / "stc" / "modules" / "turbsim" / "turbsim"
+TMAX = 30.0
+
+
+@pytest.fixture(scope="module")
+def work(tmp_path_factory, rosco_wheel):
+    w = str(tmp_path_factory.mktemp("iea15"))
+    campaign.setup(w, openfast=str(OPENFAST), turbsim_exe=str(TURBSIM), wheel=rosco_wheel)
+    campaign.wind_task(w, "1.2", 0, analysis_time=60.0)   # more than the 30 s run and the grid's passage
+    return w
+
+
+@pytest.mark.parametrize("device", ["none", "tmd", "tmdi:0.4"])
+def test_dlc12_runs_30s_fully_coupled(work, device):
+    folder = cases.build_case(work, "1.2", device, 0, tmax=TMAX)
+    res = subprocess.run([os.path.join(work, "bin", "openfast"), "IEA15.fst"], cwd=folder,
+                         capture_output=True, text=True)
+    log = res.stdout + res.stderr
+    assert res.returncode == 0, log[-2000:]
+    assert "OpenFAST terminated normally" in log
+    names, _, data = read_out(os.path.join(folder, "IEA15.outb"))
+    assert data[-1, 0] == pytest.approx(TMAX)
+    col = {n: i for i, n in enumerate(names)}
+    assert np.all(np.isfinite(data))
+    assert np.ptp(data[:, col["TwrTpTDxi"]]) > 1e-3       # the tower moves under the turbulent wind
+    stc = [n for n in names if n.startswith("TStC1_")]
+    if device == "none":
+        assert stc == []
+    else:
+        assert set(cases.STC_CHANNELS) <= set(stc)
+        assert np.ptp(data[:, col["TStC1_XQ"]]) > 1e-4    # the damper mass moves
+        inerter = np.abs(data[:, col["TStC1_XFIn"]]).max()
+        assert (inerter > 0) if device.startswith("tmdi") else (inerter == 0)

@@ -1,0 +1,1 @@
+"""Tests of stc_tmdi.signals: motion conventions and generators."""

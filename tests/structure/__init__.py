@@ -1,0 +1,1 @@
+"""Tests of stc_tmdi.structure: modal structures, coupling, loads, the study and the sweep."""

@@ -1,0 +1,1 @@
+"""What the tests import: helpers, transcriptions of equations, case builders, reference makers."""
