@@ -1,4 +1,4 @@
-"""Issue 13, inputs: what the fault campaign found in the deck and motion readers and the API.
+"""Extreme inputs to the deck and motion readers and the API (the classes a fault campaign found).
 
 Every case is judged against the rule it breaks (a deck of any content reads as a Deck or a
 DeckError, in time linear in its size; a bad argument is an StcError), never against our own
@@ -22,7 +22,7 @@ from stc_tmdi.io.deck import new_deck, read_deck
 
 ROOT = Path(__file__).resolve().parents[2]
 MB = 1_000_000
-CLIP = 60                  # a quoted token is cut to 60 characters with "..." (issue 13)
+CLIP = 60                  # a quoted token is cut to 60 characters with "...": a message stays readable
 
 
 def _deck(**values):

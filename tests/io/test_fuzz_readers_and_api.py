@@ -1,4 +1,4 @@
-"""Seeded fuzzing of decks, motion files and API arguments (issue 13): every outcome is a valid
+"""Seeded fuzzing of decks, motion files and API arguments: every outcome is a valid
 object or one of the package's exceptions (DeckError, StcError), never another exception and
 never a hang.
 

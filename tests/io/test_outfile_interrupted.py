@@ -1,4 +1,4 @@
-"""Issue 13, outputs: a file is complete or marked INCOMPLETE whatever stops the run, and what
+"""Interrupted output: a file is complete or marked INCOMPLETE whatever stops the run, and what
 openfast-io (an independent reader) reads of it is whole rows under distinct names.
 """
 import errno

@@ -1,8 +1,8 @@
 """Records the states (and outputs) of the shared decks on fixed motions into
 tests/ref/ref_states.npz, for tests/core/test_core_ref_states.py.
 
-The file was made by this script from the core BEFORE the speed work of issue 14 (commit 226686f),
-so the test holds the faster core to the results of the old one (1e-12 relative).  Re-run it only
+The recorded file comes from a core without the fast paths (its general path alone, commit 226686f),
+so the test holds every fast path to the general one (1e-12 relative).  Re-run it only
 to record a deliberate change of results:
 
     python3 tests/support/make_ref_states.py        (from the worktree root, after building the core)
