@@ -8,10 +8,11 @@
 #define _POSIX_C_SOURCE 200809L
 #include <pthread.h>
 
-#include "stc_diagnose.h"
+#include "stc_check.h"
 #include "stc_dispatch.h"
-#include "stc_integrate.h"
-#include "stc_series.h"
+#include "stc_fast_step.h"
+#include "stc_nonfinite.h"
+#include "stc_ring.h"
 
 enum { BLOCK = 64, MAX_THREADS = 32 };
 
@@ -143,7 +144,7 @@ static int run_block(const batch *b, int d0, int n, char *msg)
                 StC_ContinuousStateType x;
                 soa_state(&s, e, &x);
                 if (b->x_out) b->x_out[at] = x;
-                if (b->y_out && (st = stc_outputs(t, &b->p[d0 + e], now, &x, m, &b->y_out[at],
+                if (b->y_out && (st = stc_dispatch_outputs(t, &b->p[d0 + e], now, &x, m, &b->y_out[at],
                                                   "StC_CalcOutput", msg)))
                     return st;
             }
@@ -155,9 +156,9 @@ static int run_block(const batch *b, int d0, int n, char *msg)
             return st;
         stc_kin k0, km, k1;
         const int nl = b->interp_order + 1;
-        stc_kin_at(p, lev, lev_t, nl, t, &k0);
-        stc_kin_at(p, lev, lev_t, nl, t + 0.5 * dt, &km);
-        stc_kin_at(p, lev, lev_t, nl, t + dt, &k1);
+        stc_fast_step_kin(p, lev, lev_t, nl, t, &k0);
+        stc_fast_step_kin(p, lev, lev_t, nl, t + 0.5 * dt, &km);
+        stc_fast_step_kin(p, lev, lev_t, nl, t + dt, &k1);
         soa_rk4(&s, n, dt, &k0, &km, &k1);
     }
     if (b->x_last)
@@ -218,9 +219,8 @@ int StC_SimulateBatch(int n_dev, const StC_ParameterType *p, const StC_InputSeri
     if (!p || !u) return stc_fail(msg, STC_FATAL, "%s: parameters and input series are required", who);
     if (n_dev < 1) return stc_fail(msg, STC_SEVERE, "%s: %d devices; expected at least 1", who, n_dev);
     batch b = {n_dev, method, interp_order, samples_per_step, every, 0, 0, 0, p, u, x0, x_out, x_last, y_out};
-    int s = stc_check_run(who, u, method, &b.interp_order, samples_per_step, every, msg);
+    int s = stc_check_run(who, u, method, &b.interp_order, samples_per_step, every, &b.n_keep, msg);
     if (s == STC_OK) s = check_devices(&b, msg);
-    if (s == STC_OK) s = StC_NumKept(u->n_times, samples_per_step, every, &b.n_keep, msg);
     if (s != STC_OK) return s;
     b.n_steps = (u->n_times - 1) / samples_per_step;
     if (t_out)

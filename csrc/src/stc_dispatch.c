@@ -1,11 +1,14 @@
 /* The public per-step entry points StC_CalcContStateDeriv and StC_CalcOutput: argument checks,
  * the loop over mesh points, and the choice of the DOF mode's equations (stc_modes.h). */
-#include "stc_diagnose.h"
+#include "stc_check.h"
 #include "stc_dispatch.h"
 #include "stc_fields.h"
-#include "stc_modes.h"
+#include "stc_forced.h"
+#include "stc_omni.h"
+#include "stc_tlcd.h"
+#include "stc_tmd.h"
 
-int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+int stc_dispatch_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                     StC_MiscVarType *m, double dxdt[6])
 {
     switch (p->StC_DOF_MODE) {
@@ -21,7 +24,7 @@ int stc_deriv_point(const StC_ParameterType *p, const StC_InputType *u, const do
     case STC_DOF_MODE_TLCD:
         return stc_tlcd_deriv(p, u, x, m, dxdt);
     default:  /* STC_DOF_MODE_PRESCRIBED, STC_DOF_MODE_FORCE_DLL (validated) */
-        return stc_force_deriv(p, u, m, dxdt);
+        return stc_forced_deriv(p, u, m, dxdt);
     }
 }
 
@@ -37,7 +40,7 @@ static int output_point(double t, int i, const StC_ParameterType *p, const StC_I
             y->MeasDisp[j] = x[2 * j];
             y->MeasVel[j] = x[2 * j + 1];
         }
-        return stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
+        return stc_check_outputs_finite(y) ? STC_OK : STC_SEVERE;
     case STC_DOF_MODE_INDEPT:
         return stc_tmd_output(p, u, x, m, y);
     case STC_DOF_MODE_OMNI:
@@ -46,9 +49,9 @@ static int output_point(double t, int i, const StC_ParameterType *p, const StC_I
     case STC_DOF_MODE_TLCD:
         return stc_tlcd_output(p, u, x, m, y);
     case STC_DOF_MODE_PRESCRIBED:
-        return stc_prescribed_output(t, i, p, u, m, y);
+        return stc_forced_prescribed_output(t, i, p, u, m, y);
     default:  /* STC_DOF_MODE_FORCE_DLL (validated) */
-        return stc_external_output(p, u, m, y);
+        return stc_forced_external_output(p, u, m, y);
     }
 }
 
@@ -57,13 +60,11 @@ static int check_args(double t, const StC_ParameterType *p, const void *u, const
 {
     if (!p || !u || !x || !m || !out)
         return stc_fail(msg, STC_FATAL, "%s: parameters, inputs, states, misc and result are required", who);
-    if (p->NumMeshPts < 1 || p->NumMeshPts > STC_MAX_POINTS)
-        return stc_fail(msg, STC_FATAL, "%s: parameters not initialised (NumMeshPts = %d)", who,
-                        p->NumMeshPts);
-    return stc_check_time(t, who, msg);
+    const int status = stc_check_ready(p, who, msg);
+    return status != STC_OK ? status : stc_check_time(t, who, msg);
 }
 
-/* Everything the equations read is checked first (stc_diagnose.h), so a result that is still not
+/* Everything the equations read is checked first (stc_check.h), so a result that is still not
  * finite comes from an overflow inside them. */
 static int overflow(const char *who, double t, int i, char *msg)
 {
@@ -77,32 +78,17 @@ int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_Parameter
 {
     static const char who[] = "StC_CalcContStateDeriv";
     int status = check_args(t, p, u, x, m, dxdt, who, msg);
-    if (status == STC_OK) status = stc_check_call(p, u, x, who, t, msg);
+    if (status == STC_OK) status = stc_check_call(p, u, 1, NULL, x, who, t, msg);
     if (status != STC_OK) return status;
     for (int i = 0; i < p->NumMeshPts; ++i)
-        if (stc_deriv_point(p, &u[i], x[i].StC_x, &m[i], dxdt[i].StC_x) != STC_OK)
+        if (stc_dispatch_deriv(p, &u[i], x[i].StC_x, &m[i], dxdt[i].StC_x) != STC_OK)
             return overflow(who, t, i, msg);
     stc_clear(msg);
     return STC_OK;
 }
 
-_Static_assert(sizeof(StC_OutputType) == STC_OUTPUTTYPE_N_DOUBLES * sizeof(double),
-               "StC_OutputType is its registry's doubles, without padding");
-
-/* (Built for AVX2 too: it runs at every output.  Static, with a plain wrapper: the resolver of an
- * external clone would be exported.) */
-STC_SIMD_CLONES static int outputs_finite(const StC_OutputType *y)
-{
-    return stc_all_finite((const double *)y, STC_OUTPUTTYPE_N_DOUBLES);
-}
-
-int stc_outputs_finite(const StC_OutputType *y)
-{
-    return outputs_finite(y);
-}
-
 /* The loads of every mesh point, the arguments checked (StC_CalcOutput, StC_Simulate's records). */
-int stc_outputs(double t, const StC_ParameterType *p, const StC_InputType *u,
+int stc_dispatch_outputs(double t, const StC_ParameterType *p, const StC_InputType *u,
                 const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
                 const char *who, char *msg)
 {
@@ -128,7 +114,7 @@ int StC_CalcOutput(double t, const StC_InputType *u, const StC_ParameterType *p,
             return STC_OK;
         }
     }
-    status = stc_check_call(p, u, x, who, t, msg);
+    status = stc_check_call(p, u, 1, NULL, x, who, t, msg);
     if (status != STC_OK) return status;
-    return stc_outputs(t, p, u, x, m, y, who, msg);
+    return stc_dispatch_outputs(t, p, u, x, m, y, who, msg);
 }

@@ -164,7 +164,7 @@ STC_AVX2 void stc_v4_kin_level(const StC_ParameterType *restrict p, const StC_In
 }
 
 /* kin_interp_point (stc_interp.c) of two levels on the lanes, the same operations in the same
- * order; the rotation log of a turn beyond the small-angle series through stc_dcm_logmap. */
+ * order; the rotation log of a turn beyond the small-angle series through stc_rotation_logmap. */
 STC_AVX2 void stc_v4_kin_interp2(const StC_ParameterType *restrict p, const StC_InputType *u0,
                                  const StC_InputType *u1, const double w[3], stc_kin *restrict kin)
 {
@@ -188,7 +188,7 @@ STC_AVX2 void stc_v4_kin_interp2(const StC_ParameterType *restrict p, const StC_
     for (int r = 0; r < 3; ++r) memcpy(relm[r], &rel[r], 3 * sizeof(double));
     double s, cc;
     stc_v4 lam, out0, out1, out2;
-    if (stc_dcm_logmap_small_parts((const double(*)[3])relm, v, &f)) {
+    if (stc_rotation_logmap_small_parts((const double(*)[3])relm, v, &f)) {
         const double wf = w[1] * f, v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
         stc_exp_factors(wf * wf * v2, &s, &cc);
         s = s * wf;  /* sv and cv of kin_interp_point */
@@ -196,7 +196,7 @@ STC_AVX2 void stc_v4_kin_interp2(const StC_ParameterType *restrict p, const StC_
         lam = (stc_v4){v[0], v[1], v[2], 0.0};
     } else {
         double l[3];
-        stc_dcm_logmap((const double(*)[3])relm, l);
+        stc_rotation_logmap((const double(*)[3])relm, l);
         const double lm[3] = {0.0 + w[1] * l[0], 0.0 + w[1] * l[1], 0.0 + w[1] * l[2]};
         stc_exp_factors(lm[0] * lm[0] + lm[1] * lm[1] + lm[2] * lm[2], &s, &cc);
         lam = (stc_v4){lm[0], lm[1], lm[2], 0.0};

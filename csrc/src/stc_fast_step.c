@@ -1,24 +1,24 @@
-/* The passive mode-1 step (stc_tmd_coef.h, stc_fast_avx2.h) of stc_step, and the motion's scalars
- * at a stage time (stc_kin_at, for the batch too). */
+/* The passive mode-1 step (stc_fast_step.h). */
 #include "stc_fast_avx2.h"
-#include "stc_integrate.h"
+#include "stc_fast_step.h"
 #include "stc_interp.h"
+#include "stc_nonfinite.h"
 
 /* The scalars at tau of the level l (l >= 0) or between the levels. */
 static void kin_of(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
                    int n, double tau, int l, stc_kin *kin)
 {
     if (l < 0) {
-        stc_kin_interp(p, lev, times, n, tau, kin);
+        stc_interp_kin(p, lev, times, n, tau, kin);
         return;
     }
     for (int i = 0; i < p->NumMeshPts; ++i) stc_kin_level(p, &lev[l][i], &kin[i]);
 }
 
-void stc_kin_at(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+void stc_fast_step_kin(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
                 int n, double tau, stc_kin *kin)
 {
-    kin_of(p, lev, times, n, tau, stc_level_index(times, n, tau), kin);
+    kin_of(p, lev, times, n, tau, stc_interp_level_index(times, n, tau), kin);
 }
 
 /* RK4 of every mesh point's enabled axes from the scalars at t, t + dt/2 and t + dt. */
@@ -96,7 +96,7 @@ STC_AVX2 void kin_avx2(const StC_ParameterType *p, const StC_InputType *const le
         stc_lagrange(times, 2, tau, w);
         for (int i = 0; i < p->NumMeshPts; ++i) stc_v4_kin_interp2(p, &lev[0][i], &lev[1][i], w, &kin[i]);
     } else {
-        stc_kin_interp(p, lev, times, n, tau, kin);
+        stc_interp_kin(p, lev, times, n, tau, kin);
     }
 }
 
@@ -112,7 +112,7 @@ __attribute__((target("avx2"))) static int fast_rk4_avx2(const StC_ParameterType
     STC_TRACE_AVX2(STC_TRACE_RK4);
     if (need_k0) kin_avx2(p, lev, times, nl, t, l0, k0);
     kin_avx2(p, lev, times, nl, t + dt, l1, k1);
-    kin_avx2(p, lev, times, nl, t + 0.5 * dt, stc_level_index(times, nl, t + 0.5 * dt), km);
+    kin_avx2(p, lev, times, nl, t + 0.5 * dt, stc_interp_level_index(times, nl, t + 0.5 * dt), km);
     stc_axes ax;
     stc_axes_of(p, &ax);
     int ok = 1;
@@ -124,15 +124,15 @@ __attribute__((target("avx2"))) static int fast_rk4_avx2(const StC_ParameterType
 /* The passive mode-1 step (stc_tmd_coef.h): the motion's scalars of every mesh point at the stage
  * times (at t the cache's, when it holds that level), then RK4 or ABM4 axis by axis (the axes are
  * independent; a locked axis keeps its states and has f0 = 0).  1 when the new states are
- * finite (stc_step then runs the general path's step, which names the overflow). */
+ * finite (stc_integrate_step then runs the general path's step, which names the overflow). */
 int stc_fast_step(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
                   int nl, double t, double dt, int abm4, int push, const StC_OtherStateType *other,
-                  stc_kin_cache *cache, double (*x)[6], double (*f0)[6])
+                  stc_fast_step_cache *cache, double (*x)[6], double (*f0)[6])
 {
     stc_kin own[2][STC_MAX_POINTS];
     stc_kin (*kin)[STC_MAX_POINTS] = cache ? cache->kin : own;  /* [cur]: at t, [!cur]: at t + dt */
     const int cur = cache ? cache->cur : 0;
-    const int l0 = stc_level_index(times, nl, t), l1 = stc_level_index(times, nl, t + dt);
+    const int l0 = stc_interp_level_index(times, nl, t), l1 = stc_interp_level_index(times, nl, t + dt);
     const int need_k0 = !(cache && cache->valid && l0 >= 0 && cache->tau == times[l0]);
     int ok;
 #if STC_X86_DISPATCH
@@ -148,7 +148,7 @@ int stc_fast_step(const StC_ParameterType *p, const StC_InputType *const lev[3],
             ok = stc_all_finite(&x[0][0], 6 * p->NumMeshPts);
         } else {
             stc_kin km[STC_MAX_POINTS];
-            stc_kin_at(p, lev, times, nl, t + 0.5 * dt, km);
+            stc_fast_step_kin(p, lev, times, nl, t + 0.5 * dt, km);
             ok = fast_rk4(p, kin[cur], km, kin[!cur], dt, x, f0);
         }
     }

@@ -1,39 +1,11 @@
 /* StC_Init and StC_End: deck data to parameters, initial states and node positions
  * (OpenFAST's StC_Init, StC_SetParameters and the two-node mesh of the paper's Appendix A).
  * Every DOF mode and control mode of the current OpenFAST codes has its equations in the
- * mode files: mode 1 in stc_tmd.c, the others in stc_omni.c, stc_tlcd.c and stc_force.c, and
+ * mode files: mode 1 in stc_tmd.c, the others in stc_omni.c, stc_tlcd.c and stc_forced.c, and
  * semi-active control in stc_semi.c. */
 #include "stc_fields.h"
-#include "stc_internal.h"
+#include "stc_vec3.h"
 #include "stc_validate.h"
-
-/* The prescribed force series of StC_DOF_MODE 6 (OpenFAST reads them in StC_Init from
- * PrescribedForcesFile, one per mesh point, or takes PassedPrescribeFrcData from the init input;
- * here the caller passes the rows, NumPrescribed per mesh point, one point after another). */
-int stc_check_prescribed(const double *series, const int *counts, int n, char *msg)
-{
-    if (!series)
-        return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: StC_DOF_MODE 6 (prescribed force) needs "
-                        "the time series of every mesh point (init input PrescribedForces, NumPrescribed)");
-    const double *row = series;
-    for (int i = 0; i < n; ++i) {
-        const int rows = counts[i];
-        if (rows < 1)
-            return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: mesh point %d: %d rows; expected at "
-                            "least one row of time, FX, FY, FZ, MX, MY, MZ", i + 1, rows);
-        for (int r = 0; r < rows; ++r, row += 7) {
-            for (int c = 0; c < 7; ++c)
-                if (!isfinite(row[c]))
-                    return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: mesh point %d, row %d, column "
-                                    "%d is not finite", i + 1, r + 1, c + 1);
-            if (r > 0 && row[0] < row[-7])  /* InterpStp needs times that do not decrease */
-                return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: mesh point %d, row %d: time %g s "
-                                "after %g s; expected times that do not decrease", i + 1, r + 1,
-                                row[0], row[-7]);
-        }
-    }
-    return STC_OK;
-}
 
 int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_ParameterType *p,
              StC_ContinuousStateType *x, StC_OtherStateType *other, StC_InitOutputType *initout,
@@ -59,7 +31,7 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
         }
     const int dm = inp->StC_DOF_MODE;
     if (dm == STC_DOF_MODE_PRESCRIBED) {
-        int s = stc_check_prescribed(init->PrescribedForces, init->NumPrescribed, n, msg);
+        int s = stc_validate_prescribed(init->PrescribedForces, init->NumPrescribed, n, msg);
         if (s != STC_OK) return s;
     }
 
@@ -115,7 +87,7 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
 
     int preload_mode = 0;
     double preload = 0.0;
-    stc_parse_preload(inp->StC_Z_PreLdC, &preload_mode, &preload);  /* validated above */
+    stc_validate_preload(inp->StC_Z_PreLdC, &preload_mode, &preload);  /* validated above */
     if (preload_mode == STC_PRELD_GRAVITY)
         p->Z_PreLd = p->DOF[2] ? -p->Gravity[2] * p->M[2] : 0.0;  /* docs/stc-notes.md: -g_z m */
     else

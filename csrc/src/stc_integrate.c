@@ -1,12 +1,11 @@
 /* StC_UpdateStates: one step of classical RK4 or ABM4, with the inputs interpolated between the
  * glue code's input time levels (OpenFAST's StC_RK4 / StC_ABM4; the interpolation in
  * stc_interp.c), and the step counter n of OpenFAST's UpdateStates(t, n, ...). */
-#include "stc_diagnose.h"
+#include "stc_check.h"
 #include "stc_dispatch.h"
 #include "stc_fields.h"
 #include "stc_integrate.h"
 #include "stc_interp.h"
-#include "stc_tmd_coef.h"
 
 _Static_assert(sizeof(StC_ContinuousStateType) == 6 * sizeof(double) &&
                STC_CONTINUOUSSTATETYPE_N_DOUBLES == 6, "the states of a mesh point are double[6]");
@@ -16,7 +15,7 @@ static int deriv_all(const StC_ParameterType *p, const StC_InputType *u, const d
                      StC_MiscVarType *m, double (*f)[6])
 {
     for (int i = 0; i < p->NumMeshPts; ++i)
-        if (stc_deriv_point(p, &u[i], x[i], &m[i], f[i]) != STC_OK) return i + 1;
+        if (stc_dispatch_deriv(p, &u[i], x[i], &m[i], f[i]) != STC_OK) return i + 1;
     return 0;
 }
 
@@ -39,7 +38,7 @@ typedef struct {
 static const StC_InputType *level_at(const StC_InputType *const lev[3], const double *times, int n,
                                      double tau)
 {
-    const int k = stc_level_index(times, n, tau);
+    const int k = stc_interp_level_index(times, n, tau);
     return k < 0 ? NULL : lev[k];
 }
 
@@ -168,8 +167,9 @@ int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const d
     if (!p || !u || !u_times || !x || !m)
         return stc_fail(msg, STC_FATAL, "StC_UpdateStates: parameters, inputs, input times, states "
                         "and misc are required");
-    if (p->NumMeshPts < 1 || p->NumMeshPts > STC_MAX_POINTS)
-        return stc_fail(msg, STC_FATAL, "StC_UpdateStates: parameters not initialised");
+    static const char who[] = "StC_UpdateStates";
+    int s = stc_check_ready(p, who, msg);
+    if (s != STC_OK) return s;
     if (!(dt > 0.0) || !isfinite(dt) || !isfinite(t))
         return stc_fail(msg, STC_SEVERE, "StC_UpdateStates: dt = %g s at t = %g s; expected a finite "
                         "step > 0", dt, t);
@@ -192,26 +192,19 @@ int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const d
                         method, STC_METHOD_RK4, STC_METHOD_ABM4);
     if (method == STC_METHOD_ABM4 && !other)
         return stc_fail(msg, STC_FATAL, "StC_UpdateStates: ABM4 needs the other states");
-    /* every number the step reads is finite (stc_diagnose.h): the levels, the states, the history */
-    static const char who[] = "StC_UpdateStates";
-    int s = STC_OK;
-    if (!stc_all_finite_call(p, u, interp_order + 1, x)) {  /* name the field */
-        s = stc_check_params(p, who, msg);
-        for (int k = 0; k < interp_order + 1 && s == STC_OK; ++k)
-            s = stc_check_inputs(p, &u[k * p->NumMeshPts], who, "input level", k + 1, u_times[k], msg);
-        if (s == STC_OK) s = stc_check_states(p, x, who, NULL, -1, t, msg);
-    }
+    /* every number the step reads is finite (stc_check.h): the levels, the states, the history */
+    s = stc_check_call(p, u, interp_order + 1, u_times, x, who, t, msg);
     if (s == STC_OK && method == STC_METHOD_ABM4) s = stc_check_history(p, other, who, msg);
     if (s != STC_OK) return s;
 
     const StC_InputType *lev[3];
     for (int k = 0; k < interp_order + 1; ++k) lev[k] = &u[k * p->NumMeshPts];
-    return stc_step(t, n, dt, lev, u_times, interp_order, method, p, x, other, m, NULL, msg);
+    return stc_integrate_step(t, n, dt, lev, u_times, interp_order, method, p, x, other, m, NULL, msg);
 }
 
-int stc_step(double t, int n, double dt, const StC_InputType *const lev[3], const double *u_times,
+int stc_integrate_step(double t, int n, double dt, const StC_InputType *const lev[3], const double *u_times,
              int interp_order, int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
-             StC_OtherStateType *other, StC_MiscVarType *m, stc_kin_cache *cache, char *msg)
+             StC_OtherStateType *other, StC_MiscVarType *m, stc_fast_step_cache *cache, char *msg)
 {
     const int np = p->NumMeshPts;
     int s = check_step(other, n, msg);

@@ -31,11 +31,11 @@ static inline void interp_orientation(const double (*const Rk[3])[3], int n, con
             for (int j = 0; j < 3; ++j)
                 rel[i][j] = Rk[k][i][0] * Rk[0][j][0] + Rk[k][i][1] * Rk[0][j][1] +
                             Rk[k][i][2] * Rk[0][j][2];
-        stc_dcm_logmap((const double(*)[3])rel, l);
+        stc_rotation_logmap((const double(*)[3])rel, l);
         for (int i = 0; i < 3; ++i) lam[i] += w[k] * l[i];
     }
     double E[3][3];
-    stc_dcm_expmap(lam, E);
+    stc_rotation_expmap(lam, E);
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
             out[i][j] = E[i][0] * Rk[0][0][j] + E[i][1] * Rk[0][1][j] + E[i][2] * Rk[0][2][j];
@@ -81,10 +81,10 @@ void stc_interp_inputs(const StC_ParameterType *p, const StC_InputType *const le
  * Lagrange weights w: the vectors blended, taken into level 0's frame, then turned by the
  * interpolated rotation exp(lambda), lambda = sum_k w_k log(R_k R_0^T) (R(tau) = exp(lambda) R_0,
  * as in interp_orientation, without forming R(tau)).  When every level has the same orientation,
- * lambda is exactly 0 and the vectors are R_0's.  n is a constant at each call (stc_kin_interp),
+ * lambda is exactly 0 and the vectors are R_0's.  n is a constant at each call (stc_interp_kin),
  * so every loop unrolls.  This sits on the longest chain of dependent operations of a step (the
  * middle RK4 stages wait for it), so the small-angle case of two levels, lambda = w_1 f v with
- * log(R_1 R_0^T) = f v (stc_dcm_logmap_small), turns the vectors by the cross products with v,
+ * log(R_1 R_0^T) = f v (stc_rotation_logmap_small), turns the vectors by the cross products with v,
  * which need not wait for f, and the factors of exp(lambda) from |lambda|^2 = w_1^2 f^2 |v|^2. */
 static inline void kin_interp_point(const StC_ParameterType *restrict p, const StC_InputType *const u[3],
                                     const double w[3], const int n, stc_kin *restrict kin)
@@ -112,9 +112,9 @@ static inline void kin_interp_point(const StC_ParameterType *restrict p, const S
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c)
                 rel[r][c] = Rk[r][0] * R0[c][0] + Rk[r][1] * R0[c][1] + Rk[r][2] * R0[c][2];
-        if (n == 2 && (small = stc_dcm_logmap_small_parts((const double(*)[3])rel, v, &f))) break;
+        if (n == 2 && (small = stc_rotation_logmap_small_parts((const double(*)[3])rel, v, &f))) break;
         double l[3];
-        stc_dcm_logmap((const double(*)[3])rel, l);
+        stc_rotation_logmap((const double(*)[3])rel, l);
         for (int c = 0; c < 3; ++c) lam[c] += w[k] * l[c];
     }
     double out[3][3];
@@ -140,7 +140,7 @@ static inline void kin_interp_point(const StC_ParameterType *restrict p, const S
     stc_kin_cent(out[2], kin);
 }
 
-void stc_kin_interp(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
+void stc_interp_kin(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
                     int n, double tau, stc_kin *kin)
 {
     double w[3];

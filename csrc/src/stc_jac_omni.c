@@ -1,11 +1,12 @@
 /* Jacobian of the omni modes 2 and 3 (stc_omni.c: OpenFAST's StC_CalcContStateDeriv and
- * StC_CalcOutput for DOFMode_Omni and DOFMode_Omni3) over the local variables of stc_jacobian.h.
+ * StC_CalcOutput for DOFMode_Omni and DOFMode_Omni3) over the local variables of stc_jac_local.h.
  * Mode 2 is mode 3's equations with z, zd = 0 and no z row (stc_omni.c writes both out), so one
  * gradient serves both.  Gains, stops, table segment and semi-active switches are the branch
  * the mode's routines chose (read back from m). */
-#include "stc_forces.h"
-#include "stc_jacobian.h"
-#include "stc_modes.h"
+#include "stc_mode_shared.h"
+#include "stc_jac_local.h"
+#include "stc_jac_omni.h"
+#include "stc_omni.h"
 
 /* d(F_table_j F_k_j)/dq_i of the radial table force T_j(r) q_j / r, r = |q|.  At the origin,
  * where stc_omni.c sets F_k = 0, the term is differentiable only for a table through zero, with

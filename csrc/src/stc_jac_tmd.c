@@ -1,26 +1,20 @@
-/* Jacobian of DOF mode 1, the TMD(I) (stc_tmd.c), over the local variables of stc_jacobian.h:
+/* Jacobian of DOF mode 1, the TMD(I) (stc_tmd.c), over the local variables of stc_jac_local.h:
  * the derivative of Eqs. 7, 12, 17 (rows 2, 4, 6 of Eqs. 20-22) and the loads of Eqs. 23-24.
  * Gains, stop and table branches and semi-active switches are those the mode's own routines
  * chose (read back from m): the Jacobian of the branch in use. */
-#include "stc_forces.h"
-#include "stc_jacobian.h"
-#include "stc_modes.h"
-
-/* Levi-Civita symbol of three distinct indices. */
-static double levi(int i, int j, int k)
-{
-    (void)k;
-    return (j - i + 3) % 3 == 1 ? 1.0 : -1.0;
-}
+#include "stc_mode_shared.h"
+#include "stc_jac_local.h"
+#include "stc_jac_tmd.h"
+#include "stc_tmd.h"
 
 /* The constraint reaction on the mass of axis a along local component c != a (Eqs. 8, 13, 18,
  * Eq. 13 with its erratum): M_a (-a_G,c + rdd_c + q (eps al_k + w_a w_c) + 2 eps w_k qd), with k the
- * third index and eps = levi(c, k, a).  Returns the value and adds its gradient to g. */
+ * third index and eps = stc_levi(c, k, a) (stc_vec3.h).  Returns the value and adds its gradient to g. */
 static double reaction(const StC_ParameterType *p, const StC_MiscVarType *m, const double x[6],
                        int a, int c, double *g)
 {
     const int k = 3 - a - c;
-    const double eps = levi(c, k, a), Ma = p->M[a], q = x[2 * a], qd = x[2 * a + 1];
+    const double eps = stc_levi(c, k, a), Ma = p->M[a], q = x[2 * a], qd = x[2 * a + 1];
     const double *w = m->omega_P, *al = m->alpha_P;
     g[JL_AG + c] -= Ma;
     g[JL_RDD + c] += Ma;
@@ -115,7 +109,7 @@ int stc_jac_tmd(const StC_ParameterType *p, const StC_InputType *u, const double
             double gr[JL_N] = {0.0};
             const double F = reaction(p, m, x, a, c, gr);
             const int i = 3 - a - c;
-            const double e = levi(i, a, c), qa = x[2 * a];
+            const double e = stc_levi(i, a, c), qa = x[2 * a];
             for (int k = 0; k < JL_N; ++k) {
                 Y[STC_JAC_Y_FORCEP + c][k] -= gr[k];
                 Y[STC_JAC_Y_MOMENTP + i][k] -= e * qa * gr[k];

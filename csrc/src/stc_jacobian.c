@@ -1,8 +1,10 @@
 /* The public Jacobians StC_JacobianPInput and StC_JacobianPContState and their names: argument
- * checks, the loop over mesh points, and the chain from a mode's local gradients (stc_jacobian.h)
+ * checks, the loop over mesh points, and the chain from a mode's local gradients (stc_jac_local.h)
  * to the global input columns and load rows of stc_tmdi.h. */
-#include "stc_diagnose.h"
-#include "stc_jacobian.h"
+#include "stc_check.h"
+#include "stc_jac_local.h"
+#include "stc_jac_omni.h"
+#include "stc_jac_tmd.h"
 
 #include "stc_jac_names.h"  /* after the constants it sizes its tables with */
 
@@ -127,16 +129,14 @@ static int jacobian(const char *who, int input, double t, const StC_InputType *u
 {
     if (!p || !u || !x || !m)
         return stc_fail(msg, STC_FATAL, "%s: parameters, inputs, states and misc are required", who);
-    if (p->NumMeshPts < 1 || p->NumMeshPts > STC_MAX_POINTS)
-        return stc_fail(msg, STC_FATAL, "%s: parameters not initialised (NumMeshPts = %d)", who,
-                        p->NumMeshPts);
+    int status = stc_check_ready(p, who, msg);
+    if (status != STC_OK) return status;
     const int mode = p->StC_DOF_MODE;
     if (mode != STC_DOF_MODE_INDEPT && mode != STC_DOF_MODE_OMNI && mode != STC_DOF_MODE_OMNI_XYZ)
         return stc_fail(msg, STC_SEVERE,
                         "%s: no analytic Jacobian for StC_DOF_MODE %d (%s); DOF modes 1, 2 and 3 have one",
                         who, mode, mode_name(mode));
-    int status = stc_check_time(t, who, msg);
-    if (status == STC_OK) status = stc_check_call(p, u, x, who, t, msg);
+    status = stc_check_call(p, u, 1, NULL, x, who, t, msg);
     if (status != STC_OK) return status;
     const int nc = input ? STC_JAC_NU : STC_JAC_NX;
     for (int i = 0; i < p->NumMeshPts; ++i) {

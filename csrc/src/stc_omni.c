@@ -1,6 +1,6 @@
 /* DOF modes 2 (omni-directional XY) and 3 (omni-directional XYZ), per mesh point.
  *
- * The paper covers only DOF mode 1, so every equation here, and in stc_tlcd.c, stc_force.c and
+ * The paper covers only DOF mode 1, so every equation here, and in stc_tlcd.c, stc_forced.c and
  * stc_semi.c, is OpenFAST's, from StrucCtrl.f90 of ServoDyn (the development version with the 5.0
  * mode codes, DOFMode_Omni3 = 3, TLCD = 5, Prescribed = 6, ForceDLL = 7); each comment names the
  * routine and branch it comes from: StC_CalcContStateDeriv (states), StC_CalcOutput (loads),
@@ -17,8 +17,10 @@
  *   leaves them zero for mode 3, which it added later). */
 #include <float.h>
 
-#include "stc_forces.h"
-#include "stc_modes.h"
+#include "stc_check.h"
+#include "stc_mode_shared.h"
+#include "stc_nonfinite.h"
+#include "stc_omni.h"
 #include "stc_semi.h"
 
 static void cross(const double a[3], const double b[3], double out[3])
@@ -52,7 +54,7 @@ static void omni_terms(const StC_ParameterType *restrict p, const StC_InputType 
     if (p->StC_CMODE == STC_CMODE_SEMI) {
         /* StC_GroundHookDamp with dxdt(1), dxdt(3), dxdt(5): dxdt(5) = 0 in mode 2 */
         const double qd[3] = {x[1], x[3], n == 3 ? x[5] : 0.0};
-        stc_ground_hook(p, u, x, qd, m);
+        stc_semi_ground_hook(p, u, x, qd, m);
         if (n == 2) m->C_ctrl[2] = m->C_Brake[2] = m->F_fr[2] = 0.0;  /* unused on z in mode 2 */
     }
 }
@@ -149,5 +151,5 @@ int stc_omni_output(const StC_ParameterType *p, const StC_InputType *u, const do
         y->MeasVel[j] = x[2 * j + 1];
     }
     const int loads = stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3);
-    return loads && stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
+    return loads && stc_check_outputs_finite(y) ? STC_OK : STC_SEVERE;
 }

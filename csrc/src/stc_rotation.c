@@ -4,9 +4,9 @@
 #include "stc_internal.h"
 #include "stc_rotation.h"
 
-void stc_dcm_logmap(const double R[3][3], double lambda[3])
+void stc_rotation_logmap(const double R[3][3], double lambda[3])
 {
-    if (stc_dcm_logmap_small(R, lambda)) return;
+    if (stc_rotation_logmap_small(R, lambda)) return;
     const double tr = R[0][0] + R[1][1] + R[2][2];
     const double v[3] = {R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]};
     /* atan2 of sin and cos keeps the angle accurate near a half turn, where acos of the trace
@@ -33,7 +33,7 @@ void stc_dcm_logmap(const double R[3][3], double lambda[3])
     for (int i = 0; i < 3; ++i) lambda[i] = s * theta * a[i] / n;
 }
 
-void stc_dcm_expmap(const double lambda[3], double R[3][3])
+void stc_rotation_expmap(const double lambda[3], double R[3][3])
 {
     const double x = lambda[0], y = lambda[1], z = lambda[2];
     double s, c;

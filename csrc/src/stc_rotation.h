@@ -4,15 +4,15 @@
 
 #include "stc_internal.h"
 
-void stc_dcm_logmap(const double R[3][3], double lambda[3]);
+void stc_rotation_logmap(const double R[3][3], double lambda[3]);
 
 /* The logarithmic map of a small rotation (the change of orientation over a time step), inline:
- * 1 with lambda = f v set when R turns by less than 0.01 rad, else 0 (stc_dcm_logmap then); the
+ * 1 with lambda = f v set when R turns by less than 0.01 rad, else 0 (stc_rotation_logmap then); the
  * _parts form gives v (the antisymmetric part of R, 2 sin(theta) times the axis) and f apart.  With
  * s = sin(theta) = |v| / 2 and cos(theta) > 0, theta / (2 sin theta) = asin(s) / (2 s) = (1 +
  * s^2/6 + 3 s^4/40 + 5 s^6/112 + ...) / 2, whose next term (35/1152 s^8) is below 1e-17 for s^2 <
  * 1e-4: no atan2, sqrt or sin on the path every interpolated input takes. */
-static inline int stc_dcm_logmap_small_parts(const double R[3][3], double v[3], double *f)
+static inline int stc_rotation_logmap_small_parts(const double R[3][3], double v[3], double *f)
 {
     const double tr = R[0][0] + R[1][1] + R[2][2];
     v[0] = R[2][1] - R[1][2];
@@ -25,15 +25,15 @@ static inline int stc_dcm_logmap_small_parts(const double R[3][3], double v[3], 
     return 1;
 }
 
-static inline int stc_dcm_logmap_small(const double R[3][3], double lambda[3])
+static inline int stc_rotation_logmap_small(const double R[3][3], double lambda[3])
 {
     double v[3], f;
-    if (!stc_dcm_logmap_small_parts(R, v, &f)) return 0;
+    if (!stc_rotation_logmap_small_parts(R, v, &f)) return 0;
     for (int i = 0; i < 3; ++i) lambda[i] = f * v[i];
     return 1;
 }
 
-void stc_dcm_expmap(const double lambda[3], double R[3][3]);
+void stc_rotation_expmap(const double lambda[3], double R[3][3]);
 
 /* sin(theta)/theta and (1 - cos(theta))/theta^2 of theta^2 = t2 (the factors of Rodrigues'
  * formula, exp(lambda) = I + s K + c K^2 with K = skew(lambda)). */

@@ -3,6 +3,7 @@
  * Where this core departs from OpenFAST, on purpose: the Z brake of semi-active mode 3 tests the Z
  * displacement (OpenFAST tests Y's, an index slip). */
 #include "stc_semi.h"
+#include "stc_vec3.h"
 
 /* StC_GroundHookDamp, phase difference algorithm: the four cases (a)-(d) in which P and the mass
  * move out of phase; returns the sign of OpenFAST's friction force (modes 4 and 5 share the
@@ -16,7 +17,7 @@ static int phase_case(double dP, double vP, double q, double qd)
     return 0;
 }
 
-void stc_ground_hook(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+void stc_semi_ground_hook(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
                      const double *restrict x, const double *restrict qd, StC_MiscVarType *restrict m)
 {
     double dP[3], vP[3];  /* StC_CalcContStateDeriv: rdisp_P, rdot_P (for StC_GroundHookDamp) */

@@ -1,8 +1,10 @@
 /* DOF mode 5: tuned liquid column dampers along x (fore-aft) and y (side-side), per mesh point.
  * OpenFAST's equations (StrucCtrl.f90; sources and notation as in stc_omni.c), as written,
  * although some terms look doubtful (see tlcd_accel and tlcd_loads). */
-#include "stc_forces.h"
-#include "stc_modes.h"
+#include "stc_check.h"
+#include "stc_mode_shared.h"
+#include "stc_nonfinite.h"
+#include "stc_tlcd.h"
 
 typedef struct {
     double L, B, A, r, xi, rho;
@@ -109,5 +111,5 @@ int stc_tlcd_output(const StC_ParameterType *p, const StC_InputType *u, const do
     tlcd_loads(p, x, dxdt[1], dxdt[3], m, F, Mo);
     stc_loads_to_global(u->P.Orientation, F, Mo, y);  /* measured motion: zero (StC_CalcOutput) */
     const int loads = stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3);
-    return loads && stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
+    return loads && stc_check_outputs_finite(y) ? STC_OK : STC_SEVERE;
 }

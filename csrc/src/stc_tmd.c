@@ -2,8 +2,9 @@
  * at P (Eq. 23) and T (Eq. 24), per mesh point, with the errata of docs/stc-notes.md (Eq. 13's Coriolis
  * sign; node T's acceleration taken into the local frame with P's direction cosine matrix).
  * With b = 0 these are OpenFAST's TMD equations of StrucCtrl.f90 term by term. */
-#include "stc_bulk_check.h"
-#include "stc_modes.h"
+#include "stc_check_bulk.h"
+#include "stc_tmd.h"
+#include "stc_tmd_avx2.h"
 #include "stc_semi.h"
 #include "stc_tmd_coef.h"
 
@@ -42,7 +43,7 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
          * force; its dxdt(1), dxdt(3), dxdt(5) are zero on locked axes, which get no friction. */
         double qd[3];
         for (int j = 0; j < 3; ++j) qd[j] = p->DOF[j] ? x[2 * j + 1] : 0.0;
-        stc_ground_hook(p, u, x, qd, m);
+        stc_semi_ground_hook(p, u, x, qd, m);
         for (int j = 0; j < 3; ++j) if (!p->DOF[j]) m->F_fr[j] = 0.0;
     }
     double Cd[3];
@@ -193,7 +194,7 @@ int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const dou
                    StC_MiscVarType *m, StC_OutputType *y)
 {
 #if STC_X86_DISPATCH
-    if (lanes(p)) return stc_tmd_passive_output_avx2(p, u, x, m, y);
+    if (lanes(p)) return stc_tmd_avx2_output(p, u, x, m, y);
 #endif
     return tmd_output_built(p, u, x, m, y);
 }
@@ -214,7 +215,7 @@ int stc_tmd_calc_output(const StC_ParameterType *p, const StC_InputType *u, cons
                         StC_MiscVarType *m, StC_OutputType *y)
 {
 #if STC_X86_DISPATCH
-    if (lanes(p)) return stc_tmd_passive_calc_output_avx2(p, u, x, m, y);
+    if (lanes(p)) return stc_tmd_avx2_calc_output(p, u, x, m, y);
 #endif
     return tmd_calc_output(p, u, x, m, y);
 }

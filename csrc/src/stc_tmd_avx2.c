@@ -5,9 +5,9 @@
  * numbers but for the sign of a zero (tests/test_kernel_paths.py compares a build without this
  * file's code, -DSTC_NO_SIMD_CLONES).  Vectors are built element by element and stored in halves
  * (stc_fast_avx2.h: no wide load of numbers just stored one by one). */
-#include "stc_bulk_check.h"
+#include "stc_check_bulk.h"
 #include "stc_fast_avx2.h"
-#include "stc_modes.h"
+#include "stc_tmd_avx2.h"
 
 #if STC_X86_DISPATCH
 
@@ -118,7 +118,7 @@ STC_AVX2 int passive_output(const StC_ParameterType *restrict p, const StC_Input
     return (__builtin_ia32_movmskpd256((stc_v4)ok) & 7) == 7 ? STC_OK : STC_SEVERE;
 }
 
-__attribute__((target("avx2"))) int stc_tmd_passive_output_avx2(const StC_ParameterType *p,
+__attribute__((target("avx2"))) int stc_tmd_avx2_output(const StC_ParameterType *p,
                                                                  const StC_InputType *u, const double x[6],
                                                                  StC_MiscVarType *m, StC_OutputType *y)
 {
@@ -126,7 +126,7 @@ __attribute__((target("avx2"))) int stc_tmd_passive_output_avx2(const StC_Parame
     return passive_output(p, u, x, m, y);
 }
 
-__attribute__((target("avx2"))) int stc_tmd_passive_calc_output_avx2(const StC_ParameterType *p,
+__attribute__((target("avx2"))) int stc_tmd_avx2_calc_output(const StC_ParameterType *p,
                                                                       const StC_InputType *u,
                                                                       const StC_ContinuousStateType *x,
                                                                       StC_MiscVarType *m, StC_OutputType *y)

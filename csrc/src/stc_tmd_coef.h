@@ -13,7 +13,7 @@
 #ifndef STC_TMD_COEF_H
 #define STC_TMD_COEF_H
 
-#include "stc_forces.h"
+#include "stc_mode_shared.h"
 
 /* The motion's scalars at one time, per axis (the same for every device on the same motion). */
 typedef struct {

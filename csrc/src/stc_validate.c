@@ -40,7 +40,7 @@ static void warn(int *status, char *field, char *msg, const char *name, const ch
     *status = STC_WARNING;
 }
 
-int stc_parse_preload(const char *text, int *mode, double *value)
+int stc_validate_preload(const char *text, int *mode, double *value)
 {
     char buf[64];  /* the field is CHARACTER(64): never read past it, NUL or not */
     size_t n = 0;
@@ -135,7 +135,7 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
 
     int mode = 0;
     double preload = 0.0;
-    if (stc_parse_preload(in->StC_Z_PreLdC, &mode, &preload) != 0)
+    if (stc_validate_preload(in->StC_Z_PreLdC, &mode, &preload) != 0)
         return bad(field, msg, "StC_Z_PreLd", "\"%.63s\"; expected \"gravity\", \"none\" or a number",
                    in->StC_Z_PreLdC);
 
@@ -228,4 +228,32 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
             }
     }
     return status;
+}
+
+/* The prescribed force series of StC_DOF_MODE 6 (OpenFAST reads them in StC_Init from
+ * PrescribedForcesFile, one per mesh point, or takes PassedPrescribeFrcData from the init input;
+ * here the caller passes the rows, NumPrescribed per mesh point, one point after another). */
+int stc_validate_prescribed(const double *series, const int *counts, int n, char *msg)
+{
+    if (!series)
+        return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: StC_DOF_MODE 6 (prescribed force) needs "
+                        "the time series of every mesh point (init input PrescribedForces, NumPrescribed)");
+    const double *row = series;
+    for (int i = 0; i < n; ++i) {
+        const int rows = counts[i];
+        if (rows < 1)
+            return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: mesh point %d: %d rows; expected at "
+                            "least one row of time, FX, FY, FZ, MX, MY, MZ", i + 1, rows);
+        for (int r = 0; r < rows; ++r, row += 7) {
+            for (int c = 0; c < 7; ++c)
+                if (!isfinite(row[c]))
+                    return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: mesh point %d, row %d, column "
+                                    "%d is not finite", i + 1, r + 1, c + 1);
+            if (r > 0 && row[0] < row[-7])  /* InterpStp needs times that do not decrease */
+                return stc_fail(msg, STC_SEVERE, "PrescribedForcesFile: mesh point %d, row %d: time %g s "
+                                "after %g s; expected times that do not decrease", i + 1, r + 1,
+                                row[0], row[-7]);
+        }
+    }
+    return STC_OK;
 }

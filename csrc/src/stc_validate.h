@@ -1,4 +1,5 @@
-/* Deck helpers shared by StC_ValidateInputFile and StC_Init (not part of the ABI). */
+/* The deck checks of stc_validate.c that StC_Init and StC_Simulate share, and the deck field macros
+ * (not part of the ABI). */
 #ifndef STC_VALIDATE_H
 #define STC_VALIDATE_H
 
@@ -13,12 +14,12 @@
 
 /* Parses StC_Z_PreLd ("gravity", "none", or a number, any case, quotes allowed): sets *mode to
  * STC_PRELD_NONE, STC_PRELD_GRAVITY or STC_PRELD_VALUE and *value; returns 0, or -1 when it is none of them. */
-int stc_parse_preload(const char *text, int *mode, double *value);
+int stc_validate_preload(const char *text, int *mode, double *value);
 
-/* The prescribed force series of StC_DOF_MODE 6 (stc_init.c): counts[i] rows of time, FX, FY, FZ,
+/* The prescribed force series of StC_DOF_MODE 6 (stc_validate.c): counts[i] rows of time, FX, FY, FZ,
  * MX, MY, MZ for each of n mesh points, one point after another; every number finite, times that
  * do not decrease.  STC_OK, or STC_SEVERE with the mesh point, row and column in msg.  StC_Init
  * checks the init input's series, StC_Simulate the parameters' (the caller's, kept by pointer). */
-int stc_check_prescribed(const double *series, const int *counts, int n, char *msg);
+int stc_validate_prescribed(const double *series, const int *counts, int n, char *msg);
 
 #endif

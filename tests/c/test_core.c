@@ -245,7 +245,7 @@ int main(void)
     CHECK(StC_Simulate(&p, &s, NULL, 1, 1, 1, 1, t_out, x_out, y_out, NULL, other, m, msg) == STC_SEVERE,
           "negative dt");
 
-    /* the other DOF modes and semi-active control (stc_omni.c, stc_tlcd.c, stc_force.c,
+    /* the other DOF modes and semi-active control (stc_omni.c, stc_tlcd.c, stc_forced.c,
      * stc_semi.c) through every entry point, three mesh points, moving and rotating inputs:
      * finite results, no out-of-bounds access (ASan) */
     {
@@ -360,7 +360,7 @@ int main(void)
               "TLCD without lengths");
     }
 
-    /* non-finite numbers reach no computation (stc_diagnose.c): a series sample, the prescribed
+    /* non-finite numbers reach no computation (stc_check.c): a series sample, the prescribed
      * series changed after StC_Init, an Inf orientation in mode 7 (once returned as loads) */
     {
         tmdi_deck(&in);

@@ -1,20 +1,15 @@
-/* What StC_Simulate and StC_SimulateBatch share (stc_series.c): the checks of a run's arguments
- * and the input levels of its steps, sliding along a ring of samples. */
+/* The input levels of a run's steps, sliding along a ring of samples (stc_ring.c), for StC_Simulate
+ * and StC_SimulateBatch. */
 #ifndef STC_SERIES_H
 #define STC_SERIES_H
 
 #include "stc_internal.h"
 
-/* The series, the method and the sampling of a run; *interp_order becomes the order the run uses
- * (2 with two samples per step, 1 for a series of two samples).  Messages start with who. */
-int stc_check_run(const char *who, const StC_InputSeriesType *u, int method, int *interp_order,
-                  int samples_per_step, int every, char *msg);
-
 /* The samples of the levels in use, three slots: each sample is taken from the series and checked
  * (stc_check_inputs, "sample k") once, and read through pointers, so nothing is copied from slot
  * to slot.  The slots start with every field the series does not give (zeros, the identity for an
  * orientation); a sample then copies and tests only the fields given that the mode reads
- * (stc_reads_input: the others are never read, and stay as they started).  Set up with
+ * (stc_check_reads_input: the others are never read, and stay as they started).  Set up with
  * stc_ring_init. */
 typedef struct {
     StC_InputType slot[3][STC_MAX_POINTS];

@@ -1,12 +1,14 @@
-/* Finiteness checks by registry field (the X-macro tables of stc_fields.h), so that every message
- * names the field: "P Orientation", "state StC_x 3", "parameter K 2".  Each check first tests its
- * numbers in bulk (stc_all_finite: a few nanoseconds, at every public entry point and every
- * StC_Simulate sample) and looks for the field only when that fails. */
+/* The entry points' checks (stc_check.h).  Finiteness by registry field (the X-macro tables of
+ * stc_fields.h), so that every message names the field: "P Orientation", "state StC_x 3",
+ * "parameter K 2".  Each check first tests its numbers in bulk (stc_check_bulk.h: a few
+ * nanoseconds, at every public entry point and every StC_Simulate sample) and looks for the field
+ * only when that fails. */
 #include <stddef.h>
 
-#include "stc_bulk_check.h"
-#include "stc_diagnose.h"
+#include "stc_check.h"
+#include "stc_check_bulk.h"
 #include "stc_fields.h"
+#include "stc_nonfinite.h"
 
 typedef struct {
     size_t offset;
@@ -99,7 +101,7 @@ STC_SIMD_CLONES static int all_finite_call(const StC_ParameterType *p, const StC
 }
 
 /* (A clone of static linkage: the resolver of an external one would be exported.) */
-int stc_all_finite_call(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
+int stc_check_all_finite(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
                         const StC_ContinuousStateType *x)
 {
     return all_finite_call(p, u, n_levels, x);
@@ -110,17 +112,75 @@ int stc_check_time(double t, const char *who, char *msg)
     return isfinite(t) ? STC_OK : stc_fail(msg, STC_SEVERE, "%s: time t = %g s is not finite", who, t);
 }
 
-int stc_check_call(const StC_ParameterType *p, const StC_InputType *u, const StC_ContinuousStateType *x,
-                   const char *who, double t, char *msg)
+int stc_check_ready(const StC_ParameterType *p, const char *who, char *msg)
 {
-    if (all_finite_call(p, u, 1, x)) return STC_OK;
-    int status = stc_check_params(p, who, msg);
-    if (status == STC_OK) status = stc_check_inputs(p, u, who, NULL, -1, t, msg);
+    if (p->NumMeshPts < 1 || p->NumMeshPts > STC_MAX_POINTS)
+        return stc_fail(msg, STC_FATAL, "%s: parameters not initialised (NumMeshPts = %d)", who,
+                        p->NumMeshPts);
+    return STC_OK;
+}
+
+int stc_check_fields(const StC_ParameterType *p, const StC_InputType *u, int n_levels, const double *u_times,
+                     const StC_ContinuousStateType *x, const char *who, double t, char *msg)
+{
+    int status = stc_check_time(t, who, msg);
+    if (status == STC_OK) status = stc_check_params(p, who, msg);
+    for (int k = 0; k < n_levels && status == STC_OK; ++k)
+        status = u_times ? stc_check_inputs(p, &u[k * p->NumMeshPts], who, "input level", k + 1, u_times[k], msg)
+                         : stc_check_inputs(p, &u[k * p->NumMeshPts], who, NULL, -1, t, msg);
     if (status == STC_OK) status = stc_check_states(p, x, who, NULL, -1, t, msg);
     return status;
 }
 
-int stc_reads_input(const StC_ParameterType *p, size_t offset)
+_Static_assert(sizeof(StC_OutputType) == STC_OUTPUTTYPE_N_DOUBLES * sizeof(double),
+               "StC_OutputType is its registry's doubles, without padding");
+
+/* (Built for AVX2 too: it runs at every output.  Static, with a plain wrapper: the resolver of an
+ * external clone would be exported.) */
+STC_SIMD_CLONES static int outputs_finite(const StC_OutputType *y)
+{
+    return stc_all_finite((const double *)y, STC_OUTPUTTYPE_N_DOUBLES);
+}
+
+int stc_check_outputs_finite(const StC_OutputType *y)
+{
+    return outputs_finite(y);
+}
+
+int stc_check_sampling(const char *who, int n_times, int samples_per_step, int every, int *n_keep,
+                       char *msg)
+{
+    if (every < 1) return stc_fail(msg, STC_SEVERE, "%s: every = %d; expected >= 1", who, every);
+    if (samples_per_step != 1 && samples_per_step != 2)
+        return stc_fail(msg, STC_SEVERE, "%s: samples_per_step %d; expected 1 or 2", who, samples_per_step);
+    if (samples_per_step == 2 && n_times % 2 == 0)
+        return stc_fail(msg, STC_SEVERE, "%s: with two samples per step the number of samples must be "
+                        "odd (2 n_steps + 1), got %d", who, n_times);
+    if (n_keep) *n_keep = (n_times - 1) / samples_per_step / every + 1;
+    return STC_OK;
+}
+
+int stc_check_run(const char *who, const StC_InputSeriesType *u, int method, int *interp_order,
+                  int samples_per_step, int every, int *n_keep, char *msg)
+{
+    if (u->n_times < 2)
+        return stc_fail(msg, STC_SEVERE, "%s: %d input samples; expected at least 2", who, u->n_times);
+    if (!(u->dt > 0.0) || !isfinite(u->dt) || !isfinite(u->t0))
+        return stc_fail(msg, STC_SEVERE, "%s: sample step dt = %g s, t0 = %g s; expected finite values "
+                        "and dt > 0", who, u->dt, u->t0);
+    const int s = stc_check_sampling(who, u->n_times, samples_per_step, every, n_keep, msg);
+    if (s != STC_OK) return s;
+    if (samples_per_step == 2) *interp_order = 2;
+    if (*interp_order != 1 && *interp_order != 2)
+        return stc_fail(msg, STC_SEVERE, "%s: interp_order %d; expected 1 or 2", who, *interp_order);
+    if (*interp_order == 2 && u->n_times < 3) *interp_order = 1;
+    if (method != STC_METHOD_RK4 && method != STC_METHOD_ABM4)
+        return stc_fail(msg, STC_SEVERE, "%s: method %d; expected %d (RK4) or %d (ABM4)", who, method,
+                        STC_METHOD_RK4, STC_METHOD_ABM4);
+    return STC_OK;
+}
+
+int stc_check_reads_input(const StC_ParameterType *p, size_t offset)
 {
     if (offset < offsetof(StC_InputType, T)) return 1;
     if (offset < offsetof(StC_InputType, CmdStiff))
@@ -138,10 +198,10 @@ int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const c
     static const char *const node_names[] = {STC_INPUTTYPE_STRUCTS(NODE_NAME)};
     for (int i = 0; i < p->NumMeshPts; ++i) {
         const StC_NodeMotionType *nodes[] = {STC_INPUTTYPE_STRUCTS(NODE)};
-        /* nodes in registry order, P then T; the fields the mode reads (stc_reads_input) */
+        /* nodes in registry order, P then T; the fields the mode reads (stc_check_reads_input) */
         for (int nd = 0; nd < p->NumNodes; ++nd)
             for (int f = 0; f < COUNT(node_fields); ++f)
-                if (stc_reads_input(p, (size_t)((const char *)nodes[nd] - (const char *)&u[i]) +
+                if (stc_check_reads_input(p, (size_t)((const char *)nodes[nd] - (const char *)&u[i]) +
                                            node_fields[f].offset) &&
                     first_bad(nodes[nd], &node_fields[f], node_fields[f].rows) >= 0)
                     return bad_point(msg, who, label, index, t, i, node_names[nd], node_fields[f].name);

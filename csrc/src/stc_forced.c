@@ -3,8 +3,10 @@
  * the NWTC library (sources as in stc_omni.c). */
 #include <stddef.h>
 
-#include "stc_forces.h"
-#include "stc_modes.h"
+#include "stc_check.h"
+#include "stc_forced.h"
+#include "stc_mode_shared.h"
+#include "stc_nonfinite.h"
 
 /* InterpStp (NWTC_Num): column col of the (n, 7) series at time t; the first row's value at or
  * before its time, the last row's at or after its time, linear in between on the interval
@@ -23,7 +25,7 @@ static double interp_stp(const double *tbl, int n, int col, double t)
     return (b[col] - a[col]) * (t - a[0]) / (b[0] - a[0]) + a[col];
 }
 
-int stc_force_deriv(const StC_ParameterType *p, const StC_InputType *u, StC_MiscVarType *m,
+int stc_forced_deriv(const StC_ParameterType *p, const StC_InputType *u, StC_MiscVarType *m,
                     double dxdt[6])
 {
     stc_local_frame_fresh(p, u, m);
@@ -32,11 +34,11 @@ int stc_force_deriv(const StC_ParameterType *p, const StC_InputType *u, StC_Misc
     return STC_OK;
 }
 
-int stc_prescribed_output(double t, int i, const StC_ParameterType *p, const StC_InputType *u,
+int stc_forced_prescribed_output(double t, int i, const StC_ParameterType *p, const StC_InputType *u,
                           StC_MiscVarType *m, StC_OutputType *y)
 {
     double dxdt[6];
-    stc_force_deriv(p, u, m, dxdt);  /* StC_CalcOutput calls StC_CalcContStateDeriv first */
+    stc_forced_deriv(p, u, m, dxdt);  /* StC_CalcOutput calls StC_CalcContStateDeriv first */
     memset(y, 0, sizeof *y);
     const double (*R)[3] = u->P.Orientation;
     double F[3], Mo[3];
@@ -53,18 +55,18 @@ int stc_prescribed_output(double t, int i, const StC_ParameterType *p, const StC
         memcpy(y->MomentP, Mo, sizeof Mo);
         stc_matvec(R, y->ForceP, y->ForcePLocal);
         stc_matvec(R, y->MomentP, y->MomentPLocal);
-        return stc_finite_sum(&y->ForceP[0], 6) && stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
+        return stc_finite_sum(&y->ForceP[0], 6) && stc_check_outputs_finite(y) ? STC_OK : STC_SEVERE;
     }
     stc_loads_to_global(R, F, Mo, y);
     const int loads = stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3);
-    return loads && stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
+    return loads && stc_check_outputs_finite(y) ? STC_OK : STC_SEVERE;
 }
 
-int stc_external_output(const StC_ParameterType *p, const StC_InputType *u, StC_MiscVarType *m,
+int stc_forced_external_output(const StC_ParameterType *p, const StC_InputType *u, StC_MiscVarType *m,
                         StC_OutputType *y)
 {
     double dxdt[6];
-    stc_force_deriv(p, u, m, dxdt);  /* StC_CalcOutput calls StC_CalcContStateDeriv first */
+    stc_forced_deriv(p, u, m, dxdt);  /* StC_CalcOutput calls StC_CalcContStateDeriv first */
     memset(y, 0, sizeof *y);
     /* STC_DOF_MODE_FORCE_DLL: y = F_ext, M_ext, global coordinates only (validated) */
     const double (*R)[3] = u->P.Orientation;
@@ -73,5 +75,5 @@ int stc_external_output(const StC_ParameterType *p, const StC_InputType *u, StC_
     stc_matvec(R, y->ForceP, y->ForcePLocal);
     stc_matvec(R, y->MomentP, y->MomentPLocal);
     const int loads = stc_finite_sum(y->ForceP, 3) && stc_finite_sum(y->MomentP, 3);
-    return loads && stc_outputs_finite(y) ? STC_OK : STC_SEVERE;
+    return loads && stc_check_outputs_finite(y) ? STC_OK : STC_SEVERE;
 }

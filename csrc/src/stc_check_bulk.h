@@ -1,4 +1,4 @@
-/* The bulk NaN/Inf tests of the entry points (stc_diagnose.c names the field when one fails),
+/* The bulk NaN/Inf tests of the entry points (stc_check.c names the field when one fails),
  * inline, so that a function built for AVX2 (STC_SIMD_CLONES) runs them in its own build: the
  * registry's runs of doubles ORed into one accumulator (stc_nonfinite_acc). */
 #ifndef STC_BULK_CHECK_H
@@ -7,10 +7,10 @@
 #include <stddef.h>
 
 #include "stc_fields.h"
-#include "stc_internal.h"
+#include "stc_nonfinite.h"
 
 /* The parameter struct's reals are two runs of doubles, M .. Gravity and X0 .. rho_Y (the registry's
- * order), so the bulk test is two loops of constant length; the field search (stc_diagnose.c) is
+ * order), so the bulk test is two loops of constant length; the field search (stc_check.c) is
  * the registry's table, so a field outside the runs would still be named (and the assertion says the
  * runs hold every real). */
 #define STC_RUN_DOUBLES(first, last) \
@@ -35,7 +35,7 @@ STC_BULK void stc_params_acc(stc_bits4 *acc, const StC_ParameterType *p)
     stc_params_acc_of(acc, p, p->Use_F_TBL);
 }
 
-/* The commands enter only under active control (stc_gains) and in DOF mode 7 (stc_force.c). */
+/* The commands enter only under active control (stc_gains) and in DOF mode 7 (stc_forced.c). */
 STC_BULK int stc_reads_commands(const StC_ParameterType *p)
 {
     return p->StC_CMODE == STC_CMODE_ACTIVE_EXTERN || p->StC_CMODE == STC_CMODE_ACTIVE_DLL ||
@@ -92,7 +92,7 @@ STC_BULK int stc_passive_point_finite(const StC_ParameterType *p, const StC_Inpu
 }
 
 /* 1 when the parameters, n_levels levels of inputs (of the mesh points each) and the states are
- * all finite (stc_all_finite_call). */
+ * all finite (stc_check_all_finite). */
 STC_BULK int stc_all_finite_inline(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
                                    const StC_ContinuousStateType *x)
 {

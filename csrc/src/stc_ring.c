@@ -1,31 +1,38 @@
-/* The checks of a run's arguments and the ring of input levels (stc_series.h). */
-#include "stc_diagnose.h"
+/* The ring of a run's input levels (stc_ring.h) and StC_SeriesSample, which fills its slots. */
 #include <stddef.h>
 
+#include "stc_check.h"
 #include "stc_fields.h"
-#include "stc_series.h"
+#include "stc_ring.h"
 
-int stc_check_run(const char *who, const StC_InputSeriesType *u, int method, int *interp_order,
-                  int samples_per_step, int every, char *msg)
+/* n doubles of sample `at` of a series field into dst; NULL means zeros, or the identity for an
+ * orientation (n = 9). */
+static void copy_sample(double *dst, const double *src, size_t at, int n)
 {
-    if (u->n_times < 2)
-        return stc_fail(msg, STC_SEVERE, "%s: %d input samples; expected at least 2", who, u->n_times);
-    if (!(u->dt > 0.0) || !isfinite(u->dt) || !isfinite(u->t0))
-        return stc_fail(msg, STC_SEVERE, "%s: sample step dt = %g s, t0 = %g s; expected finite values "
-                        "and dt > 0", who, u->dt, u->t0);
-    if (every < 1) return stc_fail(msg, STC_SEVERE, "%s: every = %d; expected >= 1", who, every);
-    if (samples_per_step != 1 && samples_per_step != 2)
-        return stc_fail(msg, STC_SEVERE, "%s: samples_per_step %d; expected 1 or 2", who, samples_per_step);
-    if (samples_per_step == 2 && u->n_times % 2 == 0)
-        return stc_fail(msg, STC_SEVERE, "%s: with two samples per step the number of samples must be "
-                        "odd (2 n_steps + 1), got %d", who, u->n_times);
-    if (samples_per_step == 2) *interp_order = 2;
-    if (*interp_order != 1 && *interp_order != 2)
-        return stc_fail(msg, STC_SEVERE, "%s: interp_order %d; expected 1 or 2", who, *interp_order);
-    if (*interp_order == 2 && u->n_times < 3) *interp_order = 1;
-    if (method != STC_METHOD_RK4 && method != STC_METHOD_ABM4)
-        return stc_fail(msg, STC_SEVERE, "%s: method %d; expected %d (RK4) or %d (ABM4)", who, method,
-                        STC_METHOD_RK4, STC_METHOD_ABM4);
+    if (src) {
+        memcpy(dst, src + (size_t)n * at, n * sizeof(double));
+        return;
+    }
+    for (int k = 0; k < n; ++k) dst[k] = n == 9 ? (k % 4 == 0) : 0.0;
+}
+
+int StC_SeriesSample(const StC_InputSeriesType *u, int np, int k, StC_InputType *out, char *msg)
+{
+    stc_clear(msg);
+    if (!u || !out) return stc_fail(msg, STC_FATAL, "StC_SeriesSample: the series and the output are required");
+    if (np < 1 || np > STC_MAX_POINTS)
+        return stc_fail(msg, STC_SEVERE, "StC_SeriesSample: %d mesh points; expected 1 to %d", np,
+                        STC_MAX_POINTS);
+    if (k < 0 || k >= u->n_times)
+        return stc_fail(msg, STC_SEVERE, "StC_SeriesSample: sample %d of %d; expected 0 to %d", k,
+                        u->n_times, u->n_times - 1);
+    for (int i = 0; i < np; ++i) {
+        const size_t at = (size_t)k * np + i;
+        StC_InputType *o = &out[i];
+#define COPY(series, field, n) copy_sample((double *)&o->field, u->series, at, n);
+        STC_INPUTSERIESTYPE_TARGETS(COPY)
+#undef COPY
+    }
     return STC_OK;
 }
 
@@ -38,7 +45,7 @@ void stc_ring_init(stc_ring *r, const StC_ParameterType *p, const StC_InputSerie
 {
     r->n_fields = 0;
 #define FIELD(series, field, len)                                                       \
-    if (u->series && stc_reads_input(p, offsetof(StC_InputType, field))) {              \
+    if (u->series && stc_check_reads_input(p, offsetof(StC_InputType, field))) {              \
         r->src[r->n_fields] = u->series;                                                \
         r->at[r->n_fields] = (int)(offsetof(StC_InputType, field) / sizeof(double));    \
         r->n[r->n_fields++] = len;                                                      \

@@ -4,7 +4,7 @@
 #ifndef STC_FORCES_H
 #define STC_FORCES_H
 
-#include "stc_internal.h"
+#include "stc_vec3.h"
 
 /* Gravity, acceleration, rotational velocity and (with_alpha) rotational acceleration of P in the
  * local frame, v_L = R v_G, and node T's acceleration with P's direction cosine matrix

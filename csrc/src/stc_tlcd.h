@@ -1,0 +1,14 @@
+/* DOF mode 5, tuned liquid column dampers, per mesh point (stc_tlcd.c).  Each derivative fills m and dxdt; each output
+ * fills m and y (the derivative's terms first, as OpenFAST's StC_CalcOutput does), and returns
+ * STC_SEVERE when one of its outputs is not finite. */
+#ifndef STC_TLCD_H
+#define STC_TLCD_H
+
+#include "stc_internal.h"
+
+int stc_tlcd_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                   StC_MiscVarType *m, double dxdt[6]);
+int stc_tlcd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
+                    StC_MiscVarType *m, StC_OutputType *y);
+
+#endif
