@@ -33,9 +33,9 @@ typedef struct {
     char msg[STC_MSG_LEN];
 } worker;
 
-/* The block's constants and states, axis by axis over its devices: the blocks of stc_tmd_coef.h
- * divided by Meff (MI = M / Meff, ...), so A = MI cent - KI, D = -CI, B = MI (aG - rdd) - bI (rdd -
- * rddT) + Z (the Z pre-load, on z); the stops; on = 1 on an enabled axis, else 0. */
+/* The block's constants and states, axis by axis over its devices: each field of stc_axis
+ * (stc_tmd_coef.h: the deck's constants over Meff, MI = M / Meff, ...) as an array over devices, so
+ * A = MI cent - KI, D = -CI, B = MI ga - bI d + Z (Eqs. 7, 12, 17); the states q, v. */
 typedef struct {
     double MI[3][BLOCK], KI[3][BLOCK], CI[3][BLOCK], bI[3][BLOCK], Z[3][BLOCK];
     double PSP[3][BLOCK], NSP[3][BLOCK], KS[3][BLOCK], CS[3][BLOCK], on[3][BLOCK];
@@ -75,6 +75,7 @@ static void soa_rk4(soa *s, int n, double dt, const stc_kin *k0, const stc_kin *
     }
 }
 
+/* Each device's stc_axis_of into the block's arrays, and its initial states. */
 static void soa_load(soa *s, const batch *b, int d0, int n)
 {
     s->any[0] = s->any[1] = s->any[2] = 0;
@@ -82,18 +83,19 @@ static void soa_load(soa *s, const batch *b, int d0, int n)
         const StC_ParameterType *p = &b->p[d0 + e];
         const double *x = b->x0 ? b->x0[d0 + e].StC_x : p->X0;
         for (int j = 0; j < 3; ++j) {
-            const double I = p->InvMeff[j];
-            s->MI[j][e] = p->M[j] * I;
-            s->KI[j][e] = p->K[j] * I;
-            s->CI[j][e] = p->C[j] * I;
-            s->bI[j][e] = p->B[j] * I;
-            s->PSP[j][e] = p->P_SP[j];
-            s->NSP[j][e] = p->N_SP[j];
-            s->KS[j][e] = p->K_S[j] * I;
-            s->CS[j][e] = p->C_S[j] * I;
-            s->on[j][e] = p->DOF[j] ? 1.0 : 0.0;
+            stc_axis a;
+            stc_axis_of(p, j, &a);
+            s->MI[j][e] = a.mI;
+            s->KI[j][e] = a.kI;
+            s->CI[j][e] = a.cI;
+            s->bI[j][e] = a.bI;
+            s->Z[j][e] = a.zI;
+            s->PSP[j][e] = a.psp;
+            s->NSP[j][e] = a.nsp;
+            s->KS[j][e] = a.ksI;
+            s->CS[j][e] = a.csI;
+            s->on[j][e] = a.on;
             s->any[j] |= p->DOF[j] != 0;
-            s->Z[j][e] = j == 2 ? p->Z_PreLd * I : 0.0;
             s->q[j][e] = x[2 * j];
             s->v[j][e] = x[2 * j + 1];
         }

@@ -25,15 +25,33 @@ typedef struct {
     stc_v4 mI, kI, cI, bI, zI, psp, nsp, ksI, csI, on;
 } stc_axes;
 
-/* Three doubles into the first lanes, 0 in the fourth. */
-STC_AVX2 stc_v4 stc_v4_load3(const double v[3])
+/* The one lane loader: (*a, *b, *c, 0), each number loaded alone (a 32-byte load of numbers just
+ * stored one by one would wait for the stores to reach the cache, a failed store-to-load
+ * forwarding) and the third put beside a zero by a blend, so that no register move zero-fills
+ * (vmovq xmm, xmm, which valgrind 3.19 does not decode and the compiler picks for some registers). */
+STC_AVX2 stc_v4 stc_v4_lanes3(const double *a, const double *b, const double *c)
 {
-    /* element by element: one 32-byte load of numbers just stored one by one would wait for the
-     * stores to reach the cache (a failed store-to-load forwarding) */
-    return (stc_v4){v[0], v[1], v[2], 0.0};
+    const __m128d lo = _mm_loadh_pd(_mm_load_sd(a), b);
+    const __m128d hi = _mm_blend_pd(_mm_setzero_pd(), _mm_loaddup_pd(c), 1);
+    return (stc_v4)_mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1);
 }
 
-/* stc_axis_of of the three axes, lane by lane. */
+/* Three consecutive doubles into the first lanes, 0 in the fourth. */
+STC_AVX2 stc_v4 stc_v4_load3(const double v[3])
+{
+    return stc_v4_lanes3(&v[0], &v[1], &v[2]);
+}
+
+/* The first three lanes into out[0..3), a 16-byte and an 8-byte store. */
+STC_AVX2 void stc_v4_store3(stc_v4 a, double out[3])
+{
+    _mm_storeu_pd(out, _mm256_castpd256_pd128((__m256d)a));
+    _mm_store_sd(out + 2, _mm256_extractf128_pd((__m256d)a, 1));
+}
+
+/* stc_axis_of of the three axes, lane by lane: the same products in vector form (built from
+ * three stc_axis_of structs this costs 4 % of a step).  A copy kept for speed: tests/c/mode1_copies.c
+ * compares it with stc_axis_of bit for bit (docs/c-layout.md, "files that change together"). */
 STC_AVX2 void stc_axes_of(const StC_ParameterType *p, stc_axes *a)
 {
     const stc_v4 I = stc_v4_load3(p->InvMeff);
@@ -41,12 +59,14 @@ STC_AVX2 void stc_axes_of(const StC_ParameterType *p, stc_axes *a)
     a->kI = stc_v4_load3(p->K) * I;
     a->cI = stc_v4_load3(p->C) * I;
     a->bI = stc_v4_load3(p->B) * I;
-    a->zI = (stc_v4){0.0, 0.0, p->Z_PreLd * p->InvMeff[2], 0.0};
+    const double zero = 0.0, z = p->Z_PreLd * p->InvMeff[2];  /* the Z pre-load on z only */
+    a->zI = stc_v4_lanes3(&zero, &zero, &z);
     a->psp = stc_v4_load3(p->P_SP);
     a->nsp = stc_v4_load3(p->N_SP);
     a->ksI = stc_v4_load3(p->K_S) * I;
     a->csI = stc_v4_load3(p->C_S) * I;
-    a->on = (stc_v4){p->DOF[0] ? 1.0 : 0.0, p->DOF[1] ? 1.0 : 0.0, p->DOF[2] ? 1.0 : 0.0, 0.0};
+    const double on[3] = {p->DOF[0] ? 1.0 : 0.0, p->DOF[1] ? 1.0 : 0.0, p->DOF[2] ? 1.0 : 0.0};
+    a->on = stc_v4_load3(on);
 }
 
 /* (q0, v0, q1, v1, q2, v2) from the lanes, as three 16-byte stores (which the 16-byte loads of a
@@ -80,7 +100,7 @@ STC_AVX2 stc_v4 stc_axes_acc(const stc_axes *a, const stc_v4 b[2], stc_v4 q, stc
     if (__builtin_expect(!__builtin_ia32_movmskpd256((stc_v4)out), 1)) return lin;  /* no lane out */
     const stc_v4 zero = {0.0, 0.0, 0.0, 0.0}, H = stc_v4_ones(hi), L = stc_v4_ones(lo);
     const stc_v4 vp = stc_v4_ones(v > zero) * v, vn = stc_v4_ones(v < zero) * v;
-    return lin + (a->ksI * (H * (a->psp - q) + L * (a->nsp - q)) - a->csI * (H * vp + L * vn));
+    return lin + STC_AXIS_STOP_TERMS(a, q, H, L, vp, vn);
 }
 
 /* One RK4 step of the three axes of one mesh point, x (x, xd, y, yd, z, zd) in place, from the
@@ -95,7 +115,7 @@ STC_AVX2 int stc_axes_rk4(const stc_axes *a, const stc_kin *k0, const stc_kin *k
         b[s][0] = a->mI * stc_v4_load3(k[s]->cent) - a->kI;
         b[s][1] = a->mI * stc_v4_load3(k[s]->ga) - a->bI * stc_v4_load3(k[s]->d) + a->zI;
     }
-    const stc_v4 q = {x[0], x[2], x[4], 0.0}, v = {x[1], x[3], x[5], 0.0}, on = a->on;
+    const stc_v4 q = stc_v4_lanes3(&x[0], &x[2], &x[4]), v = stc_v4_lanes3(&x[1], &x[3], &x[5]), on = a->on;
     stc_v4 qn, vn, a1;
 #define STC_AXES_ACC(blk, q, v) stc_axes_acc(a, blk, q, v)
     STC_RK4_STAGES(stc_v4, STC_AXES_ACC, q, v, on, dt, b[0], b[1], b[2], qn, vn, a1);
@@ -126,7 +146,7 @@ STC_AVX2 stc_v4 stc_v4_cross(stc_v4 a, stc_v4 b)
 /* The columns of R: R v = C[0] v0 + C[1] v1 + C[2] v2, lane i summed as stc_matvec's row i. */
 STC_AVX2 void stc_v4_columns(const double R[3][3], stc_v4 C[3])
 {
-    for (int k = 0; k < 3; ++k) C[k] = (stc_v4){R[0][k], R[1][k], R[2][k], 0.0};
+    for (int k = 0; k < 3; ++k) C[k] = stc_v4_lanes3(&R[0][k], &R[1][k], &R[2][k]);
 }
 
 STC_AVX2 stc_v4 stc_v4_matvec(const stc_v4 C[3], const double v[3])
@@ -193,13 +213,13 @@ STC_AVX2 void stc_v4_kin_interp2(const StC_ParameterType *restrict p, const StC_
         stc_exp_factors(wf * wf * v2, &s, &cc);
         s = s * wf;  /* sv and cv of kin_interp_point */
         cc = cc * wf * wf;
-        lam = (stc_v4){v[0], v[1], v[2], 0.0};
+        lam = stc_v4_load3(v);
     } else {
         double l[3];
         stc_rotation_logmap((const double(*)[3])relm, l);
         const double lm[3] = {0.0 + w[1] * l[0], 0.0 + w[1] * l[1], 0.0 + w[1] * l[2]};
         stc_exp_factors(lm[0] * lm[0] + lm[1] * lm[1] + lm[2] * lm[2], &s, &cc);
-        lam = (stc_v4){lm[0], lm[1], lm[2], 0.0};
+        lam = stc_v4_load3(lm);
     }
     out0 = stc_v4_exp_rotate(lam, s, cc, z0);
     out1 = two ? stc_v4_exp_rotate(lam, s, cc, z1) : zero;

@@ -11,28 +11,6 @@
 
 #if STC_X86_DISPATCH
 
-/* (*a, *b, *c, 0), each number loaded alone and the third put beside a zero by a blend: a vector
- * built this way needs no register move that zero-fills (vmovq xmm, xmm, which valgrind 3.19 does
- * not decode, and the assembler picks for some registers) and no wide load of numbers just stored. */
-STC_AVX2 stc_v4 lanes3(const double *a, const double *b, const double *c)
-{
-    const __m128d lo = _mm_loadh_pd(_mm_load_sd(a), b);
-    const __m128d hi = _mm_blend_pd(_mm_setzero_pd(), _mm_loaddup_pd(c), 1);
-    return (stc_v4)_mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1);
-}
-
-STC_AVX2 stc_v4 load3(const double v[3])
-{
-    return lanes3(&v[0], &v[1], &v[2]);
-}
-
-/* The first three lanes into out[0..3). */
-STC_AVX2 void store3(stc_v4 a, double out[3])
-{
-    _mm_storeu_pd(out, _mm256_castpd256_pd128((__m256d)a));
-    _mm_store_sd(out + 2, _mm256_extractf128_pd((__m256d)a, 1));
-}
-
 /* Every lane of v set to lane k of a. */
 #define LANE(a, k) ((stc_v4)_mm256_permute4x64_pd((__m256d)(a), (k) * 0x55))
 /* The sign flipped where the mask is set. */
@@ -46,27 +24,27 @@ STC_AVX2 int passive_output(const StC_ParameterType *restrict p, const StC_Input
 {
     /* P's motion in the local frame: R v from R's columns (stc_local_frame) */
     const double (*R)[3] = u->P.Orientation;
-    const stc_v4 C[3] = {lanes3(&R[0][0], &R[1][0], &R[2][0]), lanes3(&R[0][1], &R[1][1], &R[2][1]),
-                         lanes3(&R[0][2], &R[1][2], &R[2][2])};
+    const stc_v4 C[3] = {stc_v4_lanes3(&R[0][0], &R[1][0], &R[2][0]), stc_v4_lanes3(&R[0][1], &R[1][1], &R[2][1]),
+                         stc_v4_lanes3(&R[0][2], &R[1][2], &R[2][2])};
     const stc_v4 zero = {0.0, 0.0, 0.0, 0.0};
     const stc_v4 aG = stc_v4_matvec(C, p->Gravity), rdd = stc_v4_matvec(C, u->P.TranslationAcc);
     const stc_v4 w = stc_v4_matvec(C, u->P.RotationVel), al = stc_v4_matvec(C, u->P.RotationAcc);
     const stc_v4 rddT = p->NumNodes == 2 ? stc_v4_matvec(C, u->T.TranslationAcc) : zero;  /* P's DCM */
-    store3(aG, m->a_G);
-    store3(rdd, m->rddot_P);
-    store3(rddT, m->rddot_T);
-    store3(w, m->omega_P);
-    store3(al, m->alpha_P);
+    stc_v4_store3(aG, m->a_G);
+    stc_v4_store3(rdd, m->rddot_P);
+    stc_v4_store3(rddT, m->rddot_T);
+    stc_v4_store3(w, m->omega_P);
+    stc_v4_store3(al, m->alpha_P);
     /* the misc terms of a passive deck: the deck's K and C, the stops alone (kept in registers) */
     double fs[3];
     for (int j = 0; j < 3; ++j) fs[j] = p->DOF[j] ? stc_stop_force(p, j, x[2 * j], x[2 * j + 1]) : 0.0;
     memcpy(m->F_stop, fs, sizeof fs);
     stc_passive_gains(p, m);
 
-    const stc_v4 q = lanes3(&x[0], &x[2], &x[4]), v = lanes3(&x[1], &x[3], &x[5]), Fs = load3(fs);
-    const stc_v4 Mv = load3(p->M), Kv = load3(p->K), Cv = load3(p->C), Bv = load3(p->B);
+    const stc_v4 q = stc_v4_lanes3(&x[0], &x[2], &x[4]), v = stc_v4_lanes3(&x[1], &x[3], &x[5]), Fs = stc_v4_load3(fs);
+    const stc_v4 Mv = stc_v4_load3(p->M), Kv = stc_v4_load3(p->K), Cv = stc_v4_load3(p->C), Bv = stc_v4_load3(p->B);
     const double none = 0.0, nzero = -0.0;
-    const stc_v4 Z = lanes3(&none, &none, &p->Z_PreLd), Zn = lanes3(&nzero, &nzero, &p->Z_PreLd);
+    const stc_v4 Z = stc_v4_lanes3(&none, &none, &p->Z_PreLd), Zn = stc_v4_lanes3(&nzero, &nzero, &p->Z_PreLd);
     const stc_m4 inerter = Bv > zero;
     stc_v4 qdd = zero;
     if (p->NumNodes == 2) {  /* Eqs. 7, 12, 17 (stc_tmd_coef_axis), read only for the inerter */
@@ -74,7 +52,7 @@ STC_AVX2 int passive_output(const StC_ParameterType *restrict p, const StC_Input
         const stc_v4 A = Mv * (a * a + b * b) - Kv, D = -Cv;
         const stc_v4 B = -Mv * rdd - Bv * (rdd - rddT) + Mv * aG + Zn;  /* x + (-0) is x */
         const stc_m4 on = {p->DOF[0] ? -1 : 0, p->DOF[1] ? -1 : 0, p->DOF[2] ? -1 : 0, 0};
-        qdd = KEEP(on, (A * q + D * v + B + Fs) * load3(p->InvMeff));
+        qdd = KEEP(on, (A * q + D * v + B + Fs) * stc_v4_load3(p->InvMeff));
     }
 
     /* Constraint reactions (Eqs. 8, 13, 18, the erratum of Eq. 13), first letter the mass, second
@@ -98,21 +76,21 @@ STC_AVX2 int passive_output(const StC_ParameterType *restrict p, const StC_Input
     const stc_v4 rel = KEEP(inerter, qdd + rdd - rddT), FT = KEEP(inerter, Bv * rel);  /* Eq. 24 */
 
     /* the loads in global coordinates: R^T v from R's rows (stc_matTvec), T's with P's DCM */
-    const stc_v4 W[3] = {load3(R[0]), load3(R[1]), load3(R[2])};
+    const stc_v4 W[3] = {stc_v4_load3(R[0]), stc_v4_load3(R[1]), stc_v4_load3(R[2])};
 #define GLOBAL(a) (W[0] * LANE(a, 0) + W[1] * LANE(a, 1) + W[2] * LANE(a, 2))
     const stc_v4 FG = GLOBAL(F), MG = GLOBAL(Mo), FTG = GLOBAL(FT);
 #undef GLOBAL
-    store3(FG, y->ForceP);
-    store3(MG, y->MomentP);
-    store3(FTG, y->ForceT);
+    stc_v4_store3(FG, y->ForceP);
+    stc_v4_store3(MG, y->MomentP);
+    stc_v4_store3(FTG, y->ForceT);
     memset(y->MomentT, 0, sizeof y->MomentT);
-    store3(F, y->ForcePLocal);
-    store3(Mo, y->MomentPLocal);
-    store3(FT, y->ForceTLocal);
-    store3(FT, y->InerterForce);
-    store3(rel, y->InerterRelAcc);
-    store3(q, y->MeasDisp);  /* the states, tested on entry */
-    store3(v, y->MeasVel);
+    stc_v4_store3(F, y->ForcePLocal);
+    stc_v4_store3(Mo, y->MomentPLocal);
+    stc_v4_store3(FT, y->ForceTLocal);
+    stc_v4_store3(FT, y->InerterForce);
+    stc_v4_store3(rel, y->InerterRelAcc);
+    stc_v4_store3(q, y->MeasDisp);  /* the states, tested on entry */
+    stc_v4_store3(v, y->MeasVel);
     /* every output tested through the global loads (output_point), in registers */
     const stc_m4 ok = (0.0 * FG + 0.0 * MG + 0.0 * FTG) == zero;
     return (__builtin_ia32_movmskpd256((stc_v4)ok) & 7) == 7 ? STC_OK : STC_SEVERE;

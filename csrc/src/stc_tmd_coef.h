@@ -28,6 +28,8 @@ typedef struct {
     double mI, kI, cI, bI, zI, psp, nsp, ksI, csI, on;
 } stc_axis;
 
+/* The one definition of an axis' constants: the scalar step, the AVX2 lanes (stc_axes_of) and the
+ * batch's arrays (stc_batch.c) are all built from it. */
 static inline void stc_axis_of(const StC_ParameterType *p, int j, stc_axis *a)
 {
     const double I = p->InvMeff[j];
@@ -74,13 +76,20 @@ static inline void stc_kin_level(const StC_ParameterType *restrict p, const StC_
     stc_kin_cent(w, k);
 }
 
-/* Stop spring and damper over Meff (stc_stop_force) with 0/1 factors instead of branches, so a
- * loop over devices vectorises; off the stops every term is zero. */
+/* Stop spring and damper over Meff (stc_stop_force divided by Meff, docs/stc-notes.md) with 0/1
+ * factors instead of branches: hi and lo are 1 beyond the positive and the negative stop, vp and vn
+ * the velocity's positive and negative parts.  One expression for an axis (stc_axis_stop) and for
+ * the three axes on AVX2 lanes (stc_axes_acc, stc_fast_avx2.h: a has the same fields there);
+ * off the stops every term is zero. */
+#define STC_AXIS_STOP_TERMS(a, q, hi, lo, vp, vn) \
+    ((a)->ksI * ((hi) * ((a)->psp - (q)) + (lo) * ((a)->nsp - (q))) - (a)->csI * ((hi) * (vp) + (lo) * (vn)))
+
+/* The stop terms of one axis; no branch, so a loop over devices vectorises. */
 static inline double stc_axis_stop(const stc_axis *a, double q, double v)
 {
     const double hi = q > a->psp ? 1.0 : 0.0, lo = q < a->nsp ? 1.0 : 0.0;
     const double vp = v > 0.0 ? v : 0.0, vn = v < 0.0 ? v : 0.0;
-    return a->ksI * (hi * (a->psp - q) + lo * (a->nsp - q)) - a->csI * (hi * vp + lo * vn);
+    return STC_AXIS_STOP_TERMS(a, q, hi, lo, vp, vn);
 }
 
 /* An axis' block at one time from its scalars {cent, ga, d} (Eqs. 7, 12, 17): qdd = blk[0] q +
