@@ -49,7 +49,7 @@ def test_a_call_cycle_fails(tmp_path):
 
 def test_an_include_cycle_and_a_foreign_declaration_fail(tmp_path):
     """b.c includes a.h, which declares b's function, and a.c calls it: the header of one file
-    serving two (a cycle a <-> b, and rule 2), as stc_integrate.h once served stc_fast_step.c."""
+    serving two (a cycle a <-> b, and rule 2)."""
     write(tmp_path, {
         "stc_a.h": "int stc_a_f(void);\nint stc_b_g(void);\n",
         "stc_a.c": '#include "stc_a.h"\nint stc_a_f(void) { return stc_b_g(); }\n',

@@ -147,7 +147,7 @@ static int run_block(const batch *b, int d0, int n, char *msg)
                 soa_state(&s, e, &x);
                 if (b->x_out) b->x_out[at] = x;
                 if (b->y_out && (st = stc_dispatch_outputs(t, &b->p[d0 + e], now, &x, m, &b->y_out[at],
-                                                  "StC_CalcOutput", msg)))
+                                                           "StC_CalcOutput", msg)))
                     return st;
             }
             ++rec;

@@ -102,7 +102,7 @@ STC_SIMD_CLONES static int all_finite_call(const StC_ParameterType *p, const StC
 
 /* (A clone of static linkage: the resolver of an external one would be exported.) */
 int stc_check_all_finite(const StC_ParameterType *p, const StC_InputType *u, int n_levels,
-                        const StC_ContinuousStateType *x)
+                         const StC_ContinuousStateType *x)
 {
     return all_finite_call(p, u, n_levels, x);
 }
@@ -125,9 +125,11 @@ int stc_check_fields(const StC_ParameterType *p, const StC_InputType *u, int n_l
 {
     int status = stc_check_time(t, who, msg);
     if (status == STC_OK) status = stc_check_params(p, who, msg);
-    for (int k = 0; k < n_levels && status == STC_OK; ++k)
-        status = u_times ? stc_check_inputs(p, &u[k * p->NumMeshPts], who, "input level", k + 1, u_times[k], msg)
-                         : stc_check_inputs(p, &u[k * p->NumMeshPts], who, NULL, -1, t, msg);
+    for (int k = 0; k < n_levels && status == STC_OK; ++k) {
+        const StC_InputType *level = &u[k * p->NumMeshPts];
+        status = u_times ? stc_check_inputs(p, level, who, "input level", k + 1, u_times[k], msg)
+                         : stc_check_inputs(p, level, who, NULL, -1, t, msg);
+    }
     if (status == STC_OK) status = stc_check_states(p, x, who, NULL, -1, t, msg);
     return status;
 }
@@ -202,7 +204,7 @@ int stc_check_inputs(const StC_ParameterType *p, const StC_InputType *u, const c
         for (int nd = 0; nd < p->NumNodes; ++nd)
             for (int f = 0; f < COUNT(node_fields); ++f)
                 if (stc_check_reads_input(p, (size_t)((const char *)nodes[nd] - (const char *)&u[i]) +
-                                           node_fields[f].offset) &&
+                                          node_fields[f].offset) &&
                     first_bad(nodes[nd], &node_fields[f], node_fields[f].rows) >= 0)
                     return bad_point(msg, who, label, index, t, i, node_names[nd], node_fields[f].name);
         if (stc_reads_commands(p))

@@ -3,8 +3,8 @@
  * history, the results), before anything is computed, so a NaN or an Inf is an error naming its
  * field whatever branch it would have taken (a comparison with NaN is just false).  The deck's
  * own rules are stc_validate.c's. */
-#ifndef STC_DIAGNOSE_H
-#define STC_DIAGNOSE_H
+#ifndef STC_CHECK_H
+#define STC_CHECK_H
 
 #include <stddef.h>
 

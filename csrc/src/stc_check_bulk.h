@@ -1,8 +1,8 @@
 /* The bulk NaN/Inf tests of the entry points (stc_check.c names the field when one fails),
  * inline, so that a function built for AVX2 (STC_SIMD_CLONES) runs them in its own build: the
  * registry's runs of doubles ORed into one accumulator (stc_nonfinite_acc). */
-#ifndef STC_BULK_CHECK_H
-#define STC_BULK_CHECK_H
+#ifndef STC_CHECK_BULK_H
+#define STC_CHECK_BULK_H
 
 #include <stddef.h>
 

@@ -1,5 +1,6 @@
 /* The public per-step entry points StC_CalcContStateDeriv and StC_CalcOutput: argument checks,
- * the loop over mesh points, and the choice of the DOF mode's equations (stc_modes.h). */
+ * the loop over mesh points, and the choice of the DOF mode's equations (stc_tmd.h, stc_omni.h,
+ * stc_tlcd.h, stc_forced.h). */
 #include "stc_check.h"
 #include "stc_dispatch.h"
 #include "stc_fields.h"
@@ -9,7 +10,7 @@
 #include "stc_tmd.h"
 
 int stc_dispatch_deriv(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
-                    StC_MiscVarType *m, double dxdt[6])
+                       StC_MiscVarType *m, double dxdt[6])
 {
     switch (p->StC_DOF_MODE) {
     case STC_DOF_MODE_NONE:
@@ -29,8 +30,8 @@ int stc_dispatch_deriv(const StC_ParameterType *p, const StC_InputType *u, const
 }
 
 /* Loads of mesh point i (0-based) at time t. */
-static int output_point(double t, int i, const StC_ParameterType *p, const StC_InputType *u,
-                        const double x[6], StC_MiscVarType *m, StC_OutputType *y)
+static int mode_output(double t, int i, const StC_ParameterType *p, const StC_InputType *u,
+                       const double x[6], StC_MiscVarType *m, StC_OutputType *y)
 {
     switch (p->StC_DOF_MODE) {
     case STC_DOF_MODE_NONE:  /* every load and the inerter zero; the measured motion the states */
@@ -89,11 +90,11 @@ int StC_CalcContStateDeriv(double t, const StC_InputType *u, const StC_Parameter
 
 /* The loads of every mesh point, the arguments checked (StC_CalcOutput, StC_Simulate's records). */
 int stc_dispatch_outputs(double t, const StC_ParameterType *p, const StC_InputType *u,
-                const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
-                const char *who, char *msg)
+                         const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y,
+                         const char *who, char *msg)
 {
     for (int i = 0; i < p->NumMeshPts; ++i)
-        if (output_point(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK)  /* each tests every output */
+        if (mode_output(t, i, p, &u[i], x[i].StC_x, &m[i], &y[i]) != STC_OK)  /* each tests every output */
             return overflow(who, t, i, msg);
     stc_clear(msg);
     return STC_OK;

@@ -16,7 +16,7 @@ static void kin_of(const StC_ParameterType *p, const StC_InputType *const lev[3]
 }
 
 void stc_fast_step_kin(const StC_ParameterType *p, const StC_InputType *const lev[3], const double *times,
-                int n, double tau, stc_kin *kin)
+                       int n, double tau, stc_kin *kin)
 {
     kin_of(p, lev, times, n, tau, stc_interp_level_index(times, n, tau), kin);
 }

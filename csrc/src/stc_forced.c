@@ -26,7 +26,7 @@ static double interp_stp(const double *tbl, int n, int col, double t)
 }
 
 int stc_forced_deriv(const StC_ParameterType *p, const StC_InputType *u, StC_MiscVarType *m,
-                    double dxdt[6])
+                     double dxdt[6])
 {
     stc_local_frame_fresh(p, u, m);
     memset(dxdt, 0, 6 * sizeof(double));  /* no states to advance */
@@ -35,7 +35,7 @@ int stc_forced_deriv(const StC_ParameterType *p, const StC_InputType *u, StC_Mis
 }
 
 int stc_forced_prescribed_output(double t, int i, const StC_ParameterType *p, const StC_InputType *u,
-                          StC_MiscVarType *m, StC_OutputType *y)
+                                 StC_MiscVarType *m, StC_OutputType *y)
 {
     double dxdt[6];
     stc_forced_deriv(p, u, m, dxdt);  /* StC_CalcOutput calls StC_CalcContStateDeriv first */
@@ -63,7 +63,7 @@ int stc_forced_prescribed_output(double t, int i, const StC_ParameterType *p, co
 }
 
 int stc_forced_external_output(const StC_ParameterType *p, const StC_InputType *u, StC_MiscVarType *m,
-                        StC_OutputType *y)
+                               StC_OutputType *y)
 {
     double dxdt[6];
     stc_forced_deriv(p, u, m, dxdt);  /* StC_CalcOutput calls StC_CalcContStateDeriv first */

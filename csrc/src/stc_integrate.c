@@ -203,8 +203,8 @@ int StC_UpdateStates(double t, int n, double dt, const StC_InputType *u, const d
 }
 
 int stc_integrate_step(double t, int n, double dt, const StC_InputType *const lev[3], const double *u_times,
-             int interp_order, int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
-             StC_OtherStateType *other, StC_MiscVarType *m, stc_fast_step_cache *cache, char *msg)
+                       int interp_order, int method, const StC_ParameterType *p, StC_ContinuousStateType *x,
+                       StC_OtherStateType *other, StC_MiscVarType *m, stc_fast_step_cache *cache, char *msg)
 {
     const int np = p->NumMeshPts;
     int s = check_step(other, n, msg);

@@ -3,8 +3,8 @@
  * the local frame (v_L = R v_G), node T's acceleration in P's frame, the commands and the states:
  * the "local" variables below.  stc_jacobian.c turns those into the public columns (rows of R,
  * the orientation's small rotation) and the global load rows (R^T). */
-#ifndef STC_JACOBIAN_H
-#define STC_JACOBIAN_H
+#ifndef STC_JAC_LOCAL_H
+#define STC_JAC_LOCAL_H
 
 #include "stc_vec3.h"
 

@@ -1,8 +1,8 @@
 /* What every DOF mode shares: P's motion in the local frame, the control gains, the stop and
  * spring-table forces, and the loads taken back to the global frame.  Inline, because each sits
  * in the hot path of every mode (one definition each, included by the mode files). */
-#ifndef STC_FORCES_H
-#define STC_FORCES_H
+#ifndef STC_MODE_SHARED_H
+#define STC_MODE_SHARED_H
 
 #include "stc_vec3.h"
 

@@ -1,6 +1,6 @@
-/* DOF modes 2 and 3, omni-directional XY and XYZ, per mesh point (stc_omni.c).  Each derivative fills m and dxdt; each output
- * fills m and y (the derivative's terms first, as OpenFAST's StC_CalcOutput does), and returns
- * STC_SEVERE when one of its outputs is not finite. */
+/* DOF modes 2 and 3, omni-directional XY and XYZ, per mesh point (stc_omni.c).  The derivative
+ * fills m and dxdt; the output fills m and y (the derivative's terms first, as OpenFAST's
+ * StC_CalcOutput does) and returns STC_SEVERE when an output is not finite. */
 #ifndef STC_OMNI_H
 #define STC_OMNI_H
 

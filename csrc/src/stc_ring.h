@@ -1,7 +1,7 @@
 /* The input levels of a run's steps, sliding along a ring of samples (stc_ring.c), for StC_Simulate
  * and StC_SimulateBatch. */
-#ifndef STC_SERIES_H
-#define STC_SERIES_H
+#ifndef STC_RING_H
+#define STC_RING_H
 
 #include "stc_internal.h"
 

@@ -18,7 +18,7 @@ static int phase_case(double dP, double vP, double q, double qd)
 }
 
 void stc_semi_ground_hook(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
-                     const double *restrict x, const double *restrict qd, StC_MiscVarType *restrict m)
+                          const double *restrict x, const double *restrict qd, StC_MiscVarType *restrict m)
 {
     double dP[3], vP[3];  /* StC_CalcContStateDeriv: rdisp_P, rdot_P (for StC_GroundHookDamp) */
     stc_matvec(u->P.Orientation, u->P.TranslationDisp, dP);

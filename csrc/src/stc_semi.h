@@ -7,6 +7,6 @@
 /* m->C_ctrl, m->C_Brake and m->F_fr from the states x, the mass velocities qd (zero on axes
  * without a state equation, as OpenFAST's dxdt) and P's displacement and velocity. */
 void stc_semi_ground_hook(const StC_ParameterType *p, const StC_InputType *u, const double *x,
-                     const double *qd, StC_MiscVarType *m);
+                          const double *qd, StC_MiscVarType *m);
 
 #endif

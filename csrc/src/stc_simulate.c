@@ -30,7 +30,8 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
                         "misc are required");
     static const char who[] = "StC_Simulate";
     int status = stc_check_ready(p, who, msg);
-    if (status == STC_OK) status = stc_check_run(who, u, method, &interp_order, samples_per_step, every, NULL, msg);
+    if (status == STC_OK)
+        status = stc_check_run(who, u, method, &interp_order, samples_per_step, every, NULL, msg);
     if (status != STC_OK) return status;
     const int np = p->NumMeshPts;
 

@@ -1,6 +1,6 @@
-/* DOF mode 5, tuned liquid column dampers, per mesh point (stc_tlcd.c).  Each derivative fills m and dxdt; each output
- * fills m and y (the derivative's terms first, as OpenFAST's StC_CalcOutput does), and returns
- * STC_SEVERE when one of its outputs is not finite. */
+/* DOF mode 5, tuned liquid column dampers, per mesh point (stc_tlcd.c).  The derivative fills m
+ * and dxdt; the output fills m and y (the derivative's terms first, as OpenFAST's StC_CalcOutput
+ * does) and returns STC_SEVERE when an output is not finite. */
 #ifndef STC_TLCD_H
 #define STC_TLCD_H
 

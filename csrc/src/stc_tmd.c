@@ -69,9 +69,9 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
  * STC_SEVERE when one is not finite.  The test is on the results in registers (0 * v is 0 for
  * every finite v, NaN otherwise): the outputs are stored one by one, and a wide load of them
  * right after would wait for the stores (a failed store-to-load forwarding). */
-static inline int output_point(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
-                               const double *restrict x, const StC_MiscVarType *restrict m,
-                               const double *restrict qdd, StC_OutputType *restrict y)
+static inline int loads_of_point(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                                 const double *restrict x, const StC_MiscVarType *restrict m,
+                                 const double *restrict qdd, StC_OutputType *restrict y)
 {
     for (int j = 0; j < 3; ++j) {
         y->MeasDisp[j] = x[2 * j];
@@ -159,7 +159,7 @@ static inline void passive_terms(const StC_ParameterType *restrict p, const StC_
     }
 }
 
-/* The loads, every one tested (output_point); a passive deck has its own terms. */
+/* The loads, every one tested (loads_of_point); a passive deck has its own terms. */
 static inline int tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                              StC_MiscVarType *m, StC_OutputType *y)
 {
@@ -169,7 +169,7 @@ static inline int tmd_output(const StC_ParameterType *p, const StC_InputType *u,
     } else {
         point_terms(p, u, x, m, qdd, 1);  /* its result is tested with the loads */
     }
-    return output_point(p, u, x, m, qdd, y);
+    return loads_of_point(p, u, x, m, qdd, y);
 }
 
 /* Built for any x86-64 and for AVX2 (three-operand instructions: no register copies), the loader

@@ -1,7 +1,7 @@
 /* DOF mode 1, the TMD(I) of the paper, per mesh point (stc_tmd.c), for the dispatch and the
- * Jacobian.  Each derivative fills m and dxdt; each output
- * fills m and y (the derivative's terms first, as OpenFAST's StC_CalcOutput does), and returns
- * STC_SEVERE when one of its outputs is not finite.  The loads are tested in registers. */
+ * Jacobian.  The derivative fills m and dxdt; the output fills m and y (the derivative's terms
+ * first, as OpenFAST's StC_CalcOutput does) and returns STC_SEVERE when a load is not finite
+ * (tested in registers). */
 #ifndef STC_TMD_H
 #define STC_TMD_H
 

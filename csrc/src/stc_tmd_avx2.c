@@ -1,4 +1,4 @@
-/* The loads of a passive mode-1 deck (Eqs. 23-24: stc_tmd.c's passive_terms and output_point)
+/* The loads of a passive mode-1 deck (Eqs. 23-24: stc_tmd.c's passive_terms and loads_of_point)
  * with the three axes as the lanes of one AVX2 vector, for StC_CalcOutput and StC_Simulate's
  * records where the processor has AVX2 (stc_tmd.c chooses).  Every lane does the scalar formula's
  * operations in its order (a - b as a + (-b), a sign flipped exactly), so both give the same
@@ -56,7 +56,7 @@ STC_AVX2 int passive_output(const StC_ParameterType *restrict p, const StC_Input
     }
 
     /* Constraint reactions (Eqs. 8, 13, 18, the erratum of Eq. 13), first letter the mass, second
-     * the component: U = (FYx, FXy, FXz), V = (FZx, FZy, FYz), lane by lane output_point's
+     * the component: U = (FYx, FXy, FXz), V = (FZx, FZy, FYz), lane by lane loads_of_point's
      *   FXy = M0 (-aG1 + rdd1 + (al2 + w0 w1) xq + 2 w2 xd),  FXz = M0 (-aG2 + rdd2 - (al1 - w0 w2) xq - 2 w1 xd)
      *   FYx = M1 (-aG0 + rdd0 - (al2 - w0 w1) yq - 2 w2 yd),  FYz = M1 (-aG2 + rdd2 + (al0 + w1 w2) yq + 2 w0 yd)
      *   FZx = M2 (-aG0 + rdd0 + (al1 + w0 w2) zq + 2 w1 zd),  FZy = M2 (-aG1 + rdd1 - (al0 - w1 w2) zq - 2 w0 zd) */
@@ -68,7 +68,7 @@ STC_AVX2 int passive_output(const StC_ParameterType *restrict p, const StC_Input
     const stc_v4 V = PERM(Mv, 2, 2, 1) *
                      ((base + FLIP(sV, (PERM(al, 1, 0, 0) + FLIP(sV, PERM(wp, 2, 1, 1))) * PERM(q, 2, 2, 1))) +
                       FLIP(sV, (2.0 * PERM(w, 1, 0, 0)) * PERM(v, 2, 2, 1)));
-    /* Eq. 23: force (K q + (C + 0) v - F_stop - 0 - react + 0 of output_point) and moment
+    /* Eq. 23: force (K q + (C + 0) v - F_stop - 0 - react + 0 of loads_of_point) and moment
      * (-FYz yq + FZy zq, FXz xq - FZx zq, -FXy xq + FYx yq) */
     const stc_v4 F = Kv * q + Cv * v - Fs - (U + V) - Z;  /* x - (+0) is x */
     const stc_v4 Mo = __builtin_shuffle(U, V, (stc_m4){5, 2, 0, 3}) * stc_v4_zxy(q) -
@@ -91,23 +91,23 @@ STC_AVX2 int passive_output(const StC_ParameterType *restrict p, const StC_Input
     stc_v4_store3(rel, y->InerterRelAcc);
     stc_v4_store3(q, y->MeasDisp);  /* the states, tested on entry */
     stc_v4_store3(v, y->MeasVel);
-    /* every output tested through the global loads (output_point), in registers */
+    /* every output tested through the global loads (loads_of_point), in registers */
     const stc_m4 ok = (0.0 * FG + 0.0 * MG + 0.0 * FTG) == zero;
     return (__builtin_ia32_movmskpd256((stc_v4)ok) & 7) == 7 ? STC_OK : STC_SEVERE;
 }
 
 __attribute__((target("avx2"))) int stc_tmd_avx2_output(const StC_ParameterType *p,
-                                                                 const StC_InputType *u, const double x[6],
-                                                                 StC_MiscVarType *m, StC_OutputType *y)
+                                                        const StC_InputType *u, const double x[6],
+                                                        StC_MiscVarType *m, StC_OutputType *y)
 {
     STC_TRACE_AVX2(STC_TRACE_OUTPUT);
     return passive_output(p, u, x, m, y);
 }
 
 __attribute__((target("avx2"))) int stc_tmd_avx2_calc_output(const StC_ParameterType *p,
-                                                                      const StC_InputType *u,
-                                                                      const StC_ContinuousStateType *x,
-                                                                      StC_MiscVarType *m, StC_OutputType *y)
+                                                             const StC_InputType *u,
+                                                             const StC_ContinuousStateType *x,
+                                                             StC_MiscVarType *m, StC_OutputType *y)
 {
     STC_TRACE_AVX2(STC_TRACE_CALC_OUTPUT);
     if (!stc_passive_point_finite(p, u, x)) return STC_NOT_FINITE;

@@ -7,8 +7,8 @@
 
 /* stc_tmd_output and stc_tmd_calc_output of a passive deck (stc_tmd_passive). */
 int stc_tmd_avx2_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
-                                StC_MiscVarType *m, StC_OutputType *y);
+                        StC_MiscVarType *m, StC_OutputType *y);
 int stc_tmd_avx2_calc_output(const StC_ParameterType *p, const StC_InputType *u,
-                                     const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y);
+                             const StC_ContinuousStateType *x, StC_MiscVarType *m, StC_OutputType *y);
 
 #endif

@@ -176,7 +176,7 @@ static int bench_deck(const StC_InputFile *in, const StC_InputType *ring, int n_
     s.alpha_p = alpha_p;
     s.orient_p = orient_p;
     s.orient_t = orient_t;
-    /* the moving orientations and rotation rates, and (as the issue's figure) the accelerations
+    /* the moving orientations and rotation rates, and (the README's simulate figure) the accelerations
      * only: orientations the identity, so no orientation is interpolated */
     StC_InputSeriesType s_acc;
     memset(&s_acc, 0, sizeof s_acc);
@@ -222,7 +222,7 @@ int main(int argc, char **argv)
     figures tmd, tmdi;
     double sink = 0.0;
     tmd3(&in);
-    figures tmd_fixed, tmdi_fixed;  /* the case: P never rotates */
+    figures tmd_fixed, tmdi_fixed;  /* the common case of a tower top: P never rotates */
     if (bench_deck(&in, fixed, n_steps, rounds, 0, &tmd_fixed, &sink)) return 1;
     if (bench_deck(&in, ring, n_steps, rounds, n_sim, &tmd, &sink)) return 1;
     tower_tmdi(&in);
