@@ -10,6 +10,8 @@ CSRC := $(wildcard csrc/src/*.c)
 CHDR := $(wildcard csrc/include/*.h csrc/src/*.h)
 INC := -Icsrc/include -Icsrc/src
 LIB := $(BUILD)/libstc_tmdi.so
+# The C test program: its files in tests/c (test_core.c has main).
+TEST_CORE := tests/c/test_core.c tests/c/test_core_modes.c
 
 .PHONY: all lib python regen check-regen test test-c test-asan test-valgrind fortran coupled bench clean setup fuzz
 .PHONY: openfast openfast-vendor openfast-servodyn orig-configure test-openfast-openloop test-openfast iea15
@@ -38,16 +40,16 @@ check-regen:
 
 # The C test program, plain and under AddressSanitizer + UBSan.
 test-c: lib
-	$(CC) $(CFLAGS) $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core && $(BUILD)/test_core
+	$(CC) $(CFLAGS) $(INC) $(TEST_CORE) $(CSRC) -lm -o $(BUILD)/test_core && $(BUILD)/test_core
 
 test-asan: | $(BUILD)
 	$(CC) -O1 -g -std=c11 -pthread -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all \
-	    $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_asan && $(BUILD)/test_core_asan
+	    $(INC) $(TEST_CORE) $(CSRC) -lm -o $(BUILD)/test_core_asan && $(BUILD)/test_core_asan
 
 # The C test program under valgrind's memcheck: uninitialised reads and leaks (ASan sees neither
 # every uninitialised read nor a program built without it).
 test-valgrind: | $(BUILD)
-	$(CC) -O1 -g -std=c11 -pthread $(INC) tests/c/test_core.c $(CSRC) -lm -o $(BUILD)/test_core_vg && \
+	$(CC) -O1 -g -std=c11 -pthread $(INC) $(TEST_CORE) $(CSRC) -lm -o $(BUILD)/test_core_vg && \
 	    valgrind -q --error-exitcode=1 --leak-check=full \
 	    $(BUILD)/test_core_vg
 

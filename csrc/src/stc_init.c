@@ -7,17 +7,11 @@
 #include "stc_vec3.h"
 #include "stc_validate.h"
 
-int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_ParameterType *p,
-             StC_ContinuousStateType *x, StC_OtherStateType *other, StC_InitOutputType *initout,
-             char *msg)
+/* The init input's numbers: gravity and the reference positions and orientations finite, the
+ * prescribed series of mode 6 (stc_validate_prescribed). */
+static int check_init_input(const StC_InitInputType *init, int dof_mode, char *msg)
 {
-    stc_clear(msg);
-    if (!inp || !init || !p)
-        return stc_fail(msg, STC_FATAL, "StC_Init: input file, init input and parameters are required");
     const int n = init->NumMeshPts;
-    char field[STC_MSG_LEN];
-    int status = StC_ValidateInputFile(inp, n, field, msg);
-    if (status >= STC_SEVERE) return status;
     for (int j = 0; j < 3; ++j)
         if (!isfinite(init->Gravity[j]))
             return stc_fail(msg, STC_SEVERE, "Gravity: component %d is not finite", j + 1);
@@ -29,21 +23,17 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
                 if (!isfinite(init->InitRefOrient[i][j][k]))
                     return stc_fail(msg, STC_SEVERE, "InitRefOrient: mesh point %d is not finite", i + 1);
         }
-    const int dm = inp->StC_DOF_MODE;
-    if (dm == STC_DOF_MODE_PRESCRIBED) {
-        int s = stc_validate_prescribed(init->PrescribedForces, init->NumPrescribed, n, msg);
-        if (s != STC_OK) return s;
-    }
+    if (dof_mode == STC_DOF_MODE_PRESCRIBED)
+        return stc_validate_prescribed(init->PrescribedForces, init->NumPrescribed, n, msg);
+    return STC_OK;
+}
 
-    memset(p, 0, sizeof *p);
-    p->NumMeshPts = n;
-    /* StC_SetParameters: the fields the deck gives as they are (modes, TLCD parameters, channels,
-     * the prescribed forces' coordinate system, the spring table, checked below) */
-#define SAME(name) \
-    _Static_assert(sizeof p->name == sizeof inp->name, #name " differs in size"); \
-    memcpy(&p->name, &inp->name, sizeof p->name);
-    STC_PARAMETERTYPE_FROM_INPUTFILE(SAME)
-#undef SAME
+/* StC_SetParameters per axis: the axes with a state equation, masses, inertances, spring, damper,
+ * stops, semi-active gains, gravity and the initial states; the number of nodes (2 with an
+ * inerter). */
+static void set_axes(const StC_InputFile *inp, const StC_InitInputType *init, StC_ParameterType *p)
+{
+    const int dm = inp->StC_DOF_MODE;
     const int indept = dm == STC_DOF_MODE_INDEPT;
     const int omni = dm == STC_DOF_MODE_OMNI || dm == STC_DOF_MODE_OMNI_XYZ;
     /* Axes with a state equation (OpenFAST StC_CalcContStateDeriv): mode 1 the deck's; omni XY
@@ -84,48 +74,85 @@ int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_Parame
     const double toffset[3] = STC_DECK_AT_XYZ(inp, T);
     memcpy(p->T_offset, toffset, sizeof p->T_offset);
     p->NumNodes = tmdi ? 2 : 1;
+}
 
+/* The Z pre-load (after set_axes: it reads the z mass and gravity), the spring table of modes 1, 2
+ * and 3 and the prescribed forces of mode 6 (both the caller's arrays, kept by pointer). */
+static void set_loads(const StC_InputFile *inp, const StC_InitInputType *init, StC_ParameterType *p)
+{
+    const int dm = inp->StC_DOF_MODE;
     int preload_mode = 0;
     double preload = 0.0;
-    stc_validate_preload(inp->StC_Z_PreLdC, &preload_mode, &preload);  /* validated above */
+    stc_validate_preload(inp->StC_Z_PreLdC, &preload_mode, &preload);  /* validated by StC_Init */
     if (preload_mode == STC_PRELD_GRAVITY)
         p->Z_PreLd = p->DOF[2] ? -p->Gravity[2] * p->M[2] : 0.0;  /* docs/stc-notes.md: -g_z m */
     else
         p->Z_PreLd = preload_mode == STC_PRELD_VALUE && p->DOF[2] ? preload : 0.0;
 
-    p->Use_F_TBL = inp->Use_F_TBL && (indept || omni);  /* the table of modes 1, 2 and 3 only */
+    const int table_mode = dm == STC_DOF_MODE_INDEPT || dm == STC_DOF_MODE_OMNI || dm == STC_DOF_MODE_OMNI_XYZ;
+    p->Use_F_TBL = inp->Use_F_TBL && table_mode;
     p->NKInpSt = p->Use_F_TBL ? inp->NKInpSt : 0;
     p->F_TBL = p->Use_F_TBL ? inp->F_TBL : NULL;
 
-    /* StC_SetParameters: prescribed forces (the caller's rows, kept by pointer like F_TBL) */
-    if (dm == STC_DOF_MODE_PRESCRIBED) {
+    if (dm == STC_DOF_MODE_PRESCRIBED) {  /* StC_SetParameters: the series, one point after another */
         p->PrescribedForces = init->PrescribedForces;
-        for (int i = 0, start = 0; i < n; start += init->NumPrescribed[i], ++i) {
+        for (int i = 0, start = 0; i < p->NumMeshPts; start += init->NumPrescribed[i], ++i) {
             p->NumPrescribed[i] = init->NumPrescribed[i];
             p->PrescribedStart[i] = start;
         }
     }
+}
 
+/* The initial states, zeroed other states and the node positions: node P the reference origin
+ * plus R0^T times the deck's local position; node T P plus R0^T times the local offset, its
+ * orientation that of P (docs/DESIGN.md).  Any of x, other, initout may be NULL. */
+static void initial_states(const StC_InputFile *inp, const StC_InitInputType *init, const StC_ParameterType *p,
+                           StC_ContinuousStateType *x, StC_OtherStateType *other, StC_InitOutputType *initout)
+{
     const double pos[3] = STC_DECK_AT_XYZ(inp, P);
     if (initout) {
         memset(initout, 0, sizeof *initout);
         initout->NumNodes = p->NumNodes;
     }
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < p->NumMeshPts; ++i) {
         if (x) memcpy(x[i].StC_x, p->X0, sizeof p->X0);
         if (other) memset(&other[i], 0, sizeof other[i]);
-        if (initout) {
-            /* Node P: the reference origin plus R0^T times the deck's local position; node T:
-             * P plus R0^T times the local offset, orientation that of P (docs/DESIGN.md). */
-            double off[3], toff[3];
-            stc_matTvec(init->InitRefOrient[i], pos, off);
-            stc_matTvec(init->InitRefOrient[i], p->T_offset, toff);
-            for (int j = 0; j < 3; ++j) {
-                initout->RefPosP[i][j] = init->InitRefPos[i][j] + off[j];
-                initout->RefPosT[i][j] = p->NumNodes == 2 ? initout->RefPosP[i][j] + toff[j] : 0.0;
-            }
+        if (!initout) continue;
+        double off[3], toff[3];
+        stc_matTvec(init->InitRefOrient[i], pos, off);
+        stc_matTvec(init->InitRefOrient[i], p->T_offset, toff);
+        for (int j = 0; j < 3; ++j) {
+            initout->RefPosP[i][j] = init->InitRefPos[i][j] + off[j];
+            initout->RefPosT[i][j] = p->NumNodes == 2 ? initout->RefPosP[i][j] + toff[j] : 0.0;
         }
     }
+}
+
+int StC_Init(const StC_InputFile *inp, const StC_InitInputType *init, StC_ParameterType *p,
+             StC_ContinuousStateType *x, StC_OtherStateType *other, StC_InitOutputType *initout,
+             char *msg)
+{
+    stc_clear(msg);
+    if (!inp || !init || !p)
+        return stc_fail(msg, STC_FATAL, "StC_Init: input file, init input and parameters are required");
+    char field[STC_MSG_LEN];
+    const int status = StC_ValidateInputFile(inp, init->NumMeshPts, field, msg);  /* warnings kept */
+    if (status >= STC_SEVERE) return status;
+    const int s = check_init_input(init, inp->StC_DOF_MODE, msg);
+    if (s != STC_OK) return s;
+
+    memset(p, 0, sizeof *p);
+    p->NumMeshPts = init->NumMeshPts;
+    /* StC_SetParameters: the fields the deck gives as they are (modes, TLCD parameters, channels,
+     * the prescribed forces' coordinate system, the spring table, checked by the validation) */
+#define SAME(name) \
+    _Static_assert(sizeof p->name == sizeof inp->name, #name " differs in size"); \
+    memcpy(&p->name, &inp->name, sizeof p->name);
+    STC_PARAMETERTYPE_FROM_INPUTFILE(SAME)
+#undef SAME
+    set_axes(inp, init, p);
+    set_loads(inp, init, p);
+    initial_states(inp, init, p, x, other, initout);
     return status;
 }
 

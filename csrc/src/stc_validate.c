@@ -67,23 +67,9 @@ static int known_dof_mode(int m)
            m == STC_DOF_MODE_TLCD || m == STC_DOF_MODE_PRESCRIBED || m == STC_DOF_MODE_FORCE_DLL;
 }
 
-int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field, char *msg)
+/* The DOF, control and semi-active modes, and the coordinate system of modes 6 and 7. */
+static int check_modes(const StC_InputFile *in, char *field, char *msg)
 {
-    stc_clear(msg);
-    if (field) field[0] = '\0';
-    if (!in) return stc_fail(msg, STC_FATAL, "StC_ValidateInputFile: no input file data (NULL)");
-    if (num_mesh_pts < 1 || num_mesh_pts > STC_MAX_POINTS)
-        return bad(field, msg, "NumMeshPts", "%d mesh points; expected 1 to %d", num_mesh_pts,
-                   STC_MAX_POINTS);
-
-    /* every real field of the deck, from the registry (stc_fields.h) */
-#define CHECK_FINITE(name, rows, cols) \
-    for (int k = 0; k < (rows) * (cols); ++k) \
-        if (!isfinite(((const double *)&in->name)[k])) \
-            return bad(field, msg, #name, "value is not a finite number");
-    STC_INPUTFILE_REALS(CHECK_FINITE)
-#undef CHECK_FINITE
-
     if (!known_dof_mode(in->StC_DOF_MODE))
         return bad(field, msg, "StC_DOF_MODE",
                    "unknown DOF mode %d; expected 0 (none), 1 (independent X, Y, Z), 2 (omni XY), "
@@ -116,7 +102,13 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
         return bad(field, msg, "PrescribedForcesCoordSys",
                    "StC_DOF_MODE 7 (external force) needs global coordinates (1)");
 
-    int status = STC_OK;
+    return STC_OK;
+}
+
+/* The control channels of StC_CMODE 5, per mesh point (a warning for channel 0 or a shared one). */
+static int check_channels(const StC_InputFile *in, int num_mesh_pts, char *field, char *msg, int *status)
+{
+    const int cm = in->StC_CMODE;
     if (cm == STC_CMODE_ACTIVE_DLL) {
         for (int i = 0; i < num_mesh_pts; ++i) {
             int ch = in->StC_CChan[i];
@@ -124,21 +116,23 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
                 return bad(field, msg, "StC_CChan", "channel %d of mesh point %d; expected 0 to 10",
                            ch, i + 1);
             if (ch == 0)
-                warn(&status, field, msg, "StC_CChan",
+                warn(status, field, msg, "StC_CChan",
                      "channel 0 for mesh point %d: no control force is applied", i + 1);
             for (int j = 0; j < i; ++j)
                 if (ch > 0 && in->StC_CChan[j] == ch)
-                    warn(&status, field, msg, "StC_CChan",
+                    warn(status, field, msg, "StC_CChan",
                          "mesh points %d and %d share control channel %d", j + 1, i + 1, ch);
         }
     }
 
-    int mode = 0;
-    double preload = 0.0;
-    if (stc_validate_preload(in->StC_Z_PreLdC, &mode, &preload) != 0)
-        return bad(field, msg, "StC_Z_PreLd", "\"%.63s\"; expected \"gravity\", \"none\" or a number",
-                   in->StC_Z_PreLdC);
+    return STC_OK;
+}
 
+/* Mass, stiffness, inertance and stops per axis: mode 1's enabled axes, inertance elsewhere
+ * (ignored, with a warning), the omni modes' one mass and their stiffnesses. */
+static int check_axes(const StC_InputFile *in, char *field, char *msg, int *status)
+{
+    const int dm = in->StC_DOF_MODE;
     if (dm == STC_DOF_MODE_INDEPT) {
         const int dof[3] = STC_DECK_XYZ(in, DOF);
         const double mass[3] = STC_DECK_XYZ(in, M), k[3] = STC_DECK_XYZ(in, K), b[3] = STC_DECK_XYZ(in, b);
@@ -148,7 +142,7 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
         for (int j = 0; j < 3; ++j) {
             if (!dof[j]) {
                 if (b[j] != 0.0)
-                    warn(&status, field, msg, bname[j],
+                    warn(status, field, msg, bname[j],
                          "inertance %g kg on a disabled axis has no effect", b[j]);
                 continue;
             }
@@ -169,7 +163,7 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
         for (int j = 0; j < 3; ++j) {
             if (b[j] < 0.0) return bad(field, msg, bname[j], "inertance %g kg; expected >= 0", b[j]);
             if (b[j] != 0.0)
-                warn(&status, field, msg, bname[j],
+                warn(status, field, msg, bname[j],
                      "inertance is used only with StC_DOF_MODE=1; ignored in mode %d", dm);
         }
     }
@@ -183,6 +177,13 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
         if (dm == STC_DOF_MODE_OMNI_XYZ && !(in->StC_Z_K > 0.0))
             return bad(field, msg, "StC_Z_K", "stiffness %g N/m; expected > 0", in->StC_Z_K);
     }
+    return STC_OK;
+}
+
+/* Both TLCDs' geometry, loss and density (mode 5). */
+static int check_tlcd(const StC_InputFile *in, char *field, char *msg)
+{
+    const int dm = in->StC_DOF_MODE;
     if (dm == STC_DOF_MODE_TLCD) {
         /* OpenFAST's StC_ValidatePrimaryData has no TLCD rule yet ("FIXME: add some sanity checks");
          * its equations divide by rho A, by the area ratio and by rho A (L - B + r B), and use
@@ -211,6 +212,13 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
                 return bad(field, msg, nrho[k], "liquid density %g kg/m^3; expected > 0", rho[k]);
         }
     }
+    return STC_OK;
+}
+
+/* The spring force table of modes 1, 2 and 3: at least two rows, finite, displacements increasing. */
+static int check_table(const StC_InputFile *in, char *field, char *msg)
+{
+    const int dm = in->StC_DOF_MODE;
     if (in->Use_F_TBL && (dm == STC_DOF_MODE_INDEPT || dm == STC_DOF_MODE_OMNI || dm == STC_DOF_MODE_OMNI_XYZ)) {
         if (in->NKInpSt < 2)
             return bad(field, msg, "NKInpSt", "%d spring force stations; expected at least 2 with "
@@ -227,7 +235,40 @@ int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field
                                c + 1, r + 1, v, in->F_TBL[6 * (r - 1) + c]);
             }
     }
-    return status;
+    return STC_OK;
+}
+
+int StC_ValidateInputFile(const StC_InputFile *in, int num_mesh_pts, char *field, char *msg)
+{
+    stc_clear(msg);
+    if (field) field[0] = '\0';
+    if (!in) return stc_fail(msg, STC_FATAL, "StC_ValidateInputFile: no input file data (NULL)");
+    if (num_mesh_pts < 1 || num_mesh_pts > STC_MAX_POINTS)
+        return bad(field, msg, "NumMeshPts", "%d mesh points; expected 1 to %d", num_mesh_pts,
+                   STC_MAX_POINTS);
+
+    /* every real field of the deck, from the registry (stc_fields.h) */
+#define CHECK_FINITE(name, rows, cols) \
+    for (int k = 0; k < (rows) * (cols); ++k) \
+        if (!isfinite(((const double *)&in->name)[k])) \
+            return bad(field, msg, #name, "value is not a finite number");
+    STC_INPUTFILE_REALS(CHECK_FINITE)
+#undef CHECK_FINITE
+
+    int s = check_modes(in, field, msg);
+    int status = STC_OK;
+    if (s == STC_OK) s = check_channels(in, num_mesh_pts, field, msg, &status);
+    if (s != STC_OK) return s;
+    int mode = 0;
+    double preload = 0.0;
+    if (stc_validate_preload(in->StC_Z_PreLdC, &mode, &preload) != 0)
+        return bad(field, msg, "StC_Z_PreLd", "\"%.63s\"; expected \"gravity\", \"none\" or a number",
+                   in->StC_Z_PreLdC);
+
+    s = check_axes(in, field, msg, &status);
+    if (s == STC_OK) s = check_tlcd(in, field, msg);
+    if (s == STC_OK) s = check_table(in, field, msg);
+    return s != STC_OK ? s : status;
 }
 
 /* The prescribed force series of StC_DOF_MODE 6 (OpenFAST reads them in StC_Init from

@@ -9,21 +9,10 @@ module stc_of_deck
    use NWTC_Library
    use stc_tmdi_c_types
    use stc_tmdi_c, only: stcc_set_string
+   use stc_of_deck_lines
    implicit none
    private
-   public :: stc_deck_type, stc_of_parse_deck, stc_of_field_where
-
-   integer, parameter :: MAX_FIELDS = 128
-
-   type :: stc_deck_type
-      type(stcc_InputFile) :: inp                        ! the deck's values (F_TBL is set by the caller)
-      real(R8Ki), allocatable :: F_TBL(:,:)              ! (6, NKInpSt): rows X F_X Y F_Y Z F_Z
-      character(1024), allocatable :: PrescribedFile(:)  ! one per mesh point, relative paths resolved
-      character(20) :: layout = 'mainline'               ! mainline, inline or trailing
-      character(64) :: names(MAX_FIELDS) = ''            ! value lines read: field name ...
-      integer :: lines(MAX_FIELDS) = 0                   ! ... and its index in the FileInfo
-      integer :: n_fields = 0
-   end type
+   public :: stc_deck_type, stc_of_parse_deck, stc_of_field_where  ! the type and the lookup: stc_of_deck_lines
 
 contains
 
@@ -370,49 +359,5 @@ contains
       end function
 
    end subroutine stc_of_parse_deck
-
-   !> "file, line N" of the line where field `name` was read, or the file alone.
-   function stc_of_field_where(FileInfo, d, name) result(text)
-      type(FileInfoType), intent(in) :: FileInfo
-      type(stc_deck_type), intent(in) :: d
-      character(*), intent(in) :: name
-      character(1024) :: text
-      integer :: i
-      text = ''
-      if (FileInfo%NumFiles > 0) text = FileInfo%FileList(1)
-      do i = 1, d%n_fields
-         if (same_name(d%names(i), name)) then
-            text = where_line(FileInfo, d%lines(i))
-            return
-         end if
-      end do
-   end function
-
-   function where_line(FileInfo, i) result(text)
-      type(FileInfoType), intent(in) :: FileInfo
-      integer, intent(in) :: i
-      character(1024) :: text
-      text = 'StC deck'
-      if (i < 1 .or. i > FileInfo%NumLines) return
-      if (allocated(FileInfo%FileList) .and. allocated(FileInfo%FileIndx)) &
-         text = trim(FileInfo%FileList(FileInfo%FileIndx(i)))
-      if (allocated(FileInfo%FileLine)) text = trim(text)//', line '//trim(Num2LStr(FileInfo%FileLine(i)))
-   end function
-
-   logical function same_name(a, b)
-      character(*), intent(in) :: a, b
-      character(64) :: ua, ub
-      ua = a
-      ub = b
-      call Conv2UC(ua)
-      call Conv2UC(ub)
-      same_name = ua == ub
-   end function
-
-   !> An all-zero StC_InputFile (bind(C) types have no default initialisation).
-   function stcc_InputFile_zero() result(inp)
-      type(stcc_InputFile) :: inp
-      inp = transfer(spread(0_c_int, 1, storage_size(inp) / 32 + 1), inp)
-   end function
 
 end module stc_of_deck
