@@ -18,6 +18,25 @@ int StC_NumKept(int n_times, int samples_per_step, int every, int *n_keep, char 
     return stc_check_sampling("StC_NumKept", n_times, samples_per_step, every, n_keep, msg);
 }
 
+/* The arguments of a run (stc_check_run; *interp_order the order it uses), and every number it
+ * reads before its samples: the parameters and their tables, x0, the history it continues (each
+ * input sample is checked as the ring takes it). */
+static int check_run(const StC_ParameterType *p, const StC_InputSeriesType *u, const StC_ContinuousStateType *x0,
+                     int method, int *interp_order, int samples_per_step, int every,
+                     const StC_OtherStateType *other, char *msg)
+{
+    static const char who[] = "StC_Simulate";
+    int status = stc_check_ready(p, who, msg);
+    if (status == STC_OK)
+        status = stc_check_run(who, u, method, interp_order, samples_per_step, every, NULL, msg);
+    if (status == STC_OK) status = stc_check_params(p, who, msg);
+    if (status == STC_OK && p->StC_DOF_MODE == STC_DOF_MODE_PRESCRIBED)
+        status = stc_validate_prescribed(p->PrescribedForces, p->NumPrescribed, p->NumMeshPts, msg);
+    if (status == STC_OK && x0) status = stc_check_states(p, x0, who, "x0", -1, u->t0, msg);
+    if (status == STC_OK && method == STC_METHOD_ABM4) status = stc_check_history(p, other, who, msg);
+    return status;
+}
+
 int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
                  const StC_ContinuousStateType *x0, int method, int interp_order,
                  int samples_per_step, int every, double *t_out, StC_ContinuousStateType *x_out,
@@ -29,20 +48,9 @@ int StC_Simulate(const StC_ParameterType *p, const StC_InputSeriesType *u,
         return stc_fail(msg, STC_FATAL, "StC_Simulate: parameters, input series, other states and "
                         "misc are required");
     static const char who[] = "StC_Simulate";
-    int status = stc_check_ready(p, who, msg);
-    if (status == STC_OK)
-        status = stc_check_run(who, u, method, &interp_order, samples_per_step, every, NULL, msg);
+    const int status = check_run(p, u, x0, method, &interp_order, samples_per_step, every, other, msg);
     if (status != STC_OK) return status;
     const int np = p->NumMeshPts;
-
-    /* every number the run reads is finite (stc_check.h): the parameters and their tables,
-     * x0, the history it continues, and each input sample as it is taken (below) */
-    status = stc_check_params(p, who, msg);
-    if (status == STC_OK && p->StC_DOF_MODE == STC_DOF_MODE_PRESCRIBED)
-        status = stc_validate_prescribed(p->PrescribedForces, p->NumPrescribed, np, msg);
-    if (status == STC_OK && x0) status = stc_check_states(p, x0, who, "x0", -1, u->t0, msg);
-    if (status == STC_OK && method == STC_METHOD_ABM4) status = stc_check_history(p, other, who, msg);
-    if (status != STC_OK) return status;
 
     StC_ContinuousStateType x[STC_MAX_POINTS];
     for (int i = 0; i < np; ++i) {
