@@ -13,7 +13,7 @@ LIB := $(BUILD)/libstc_tmdi.so
 # The C test program: its files in tests/c (test_core.c has main).
 TEST_CORE := tests/c/test_core.c tests/c/test_core_modes.c
 
-.PHONY: all lib python regen check-regen test test-c test-asan test-valgrind fortran coupled bench clean setup fuzz
+.PHONY: all lib python regen check-regen check-layout test test-c test-asan test-valgrind fortran coupled bench clean setup fuzz
 .PHONY: openfast openfast-vendor openfast-servodyn orig-configure test-openfast-openloop test-openfast iea15
 
 all: lib python
@@ -37,6 +37,10 @@ regen:
 
 check-regen:
 	$(PYTHON) tools/regen.py --check
+
+# The C core's layout rules (docs/c-layout.md): no include or call cycle, each header its own file's.
+check-layout:
+	$(PYTHON) tools/check_c_layout.py
 
 # The C test program, plain and under AddressSanitizer + UBSan.
 test-c: lib
