@@ -125,7 +125,7 @@ $(OPENFAST_VENDOR)/CMakeLists.txt: $(OPENFAST_TARBALL)
 # Both ServoDyn libraries (OpenFAST's and ours) from the vendored tree, and the open-loop driver against each.
 # orig/ is OpenFAST with its own StrucCtrl and only the ServoDyn linearization fix (patch_openfast.sh --fix-only;
 # time-marching runs are unaffected by it), its sources in orig/src; a build directory configured from another
-# source tree (older versions of this target used the vendored tree itself) is reconfigured.
+# source tree (its CMakeCache names another CMAKE_HOME_DIRECTORY) is reconfigured.
 ORIG_SRC = $(abspath $(OPENFAST_WORK))/orig/src
 orig-configure: openfast-vendor
 	openfast/patch_openfast.sh --fix-only $(OPENFAST_VENDOR) $(ORIG_SRC)

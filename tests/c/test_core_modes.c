@@ -149,7 +149,8 @@ void test_core_nonfinite(void)
     static StC_ContinuousStateType x_out[11];
     static StC_OutputType y_out[11];
     /* non-finite numbers reach no computation (stc_check.c): a series sample, the prescribed
-     * series changed after StC_Init, an Inf orientation in mode 7 (once returned as loads) */
+     * series changed after StC_Init, an Inf orientation in mode 7 (whose loads are the commands:
+     * the orientation is still an input, checked like the others) */
     tmdi_deck(&in);
     init_input(&init, 1);
     CHECK(StC_Init(&in, &init, &p, x, other, &io, msg) == STC_OK, msg);
