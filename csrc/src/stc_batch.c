@@ -197,13 +197,14 @@ static int check_devices(batch *b, char *msg)
     b->soa = b->method == STC_METHOD_RK4;
     for (int d = 0; d < b->n_dev; ++d) {
         const StC_ParameterType *p = &b->p[d];
-        if (p->NumMeshPts != p0->NumMeshPts || p->NumMeshPts < 1 || p->NumMeshPts > STC_MAX_POINTS)
+        char why[STC_MSG_LEN];
+        int s = stc_check_ready(p, "StC_Simulate", why);
+        if (s == STC_OK) s = stc_check_params(p, "StC_Simulate", why);
+        if (s != STC_OK) return stc_fail(msg, s, "StC_SimulateBatch: device %d: %s", d + 1, why);
+        if (p->NumMeshPts != p0->NumMeshPts)
             return stc_fail(msg, STC_FATAL, "StC_SimulateBatch: device %d has %d mesh points, device 1 "
                             "%d: one input history serves devices of the same mesh", d + 1,
                             p->NumMeshPts, p0->NumMeshPts);
-        char why[STC_MSG_LEN];
-        const int s = stc_check_params(p, "StC_Simulate", why);
-        if (s != STC_OK) return stc_fail(msg, s, "StC_SimulateBatch: device %d: %s", d + 1, why);
         b->soa = b->soa && stc_tmd_passive(p) && p->NumMeshPts == 1 && p->NumNodes == p0->NumNodes &&
                  memcmp(p->Gravity, p0->Gravity, sizeof p->Gravity) == 0;
     }

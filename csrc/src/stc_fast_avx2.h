@@ -1,6 +1,6 @@
 /* The passive mode-1 step with the three axes of a mesh point as the lanes of one AVX2 vector
  * (the fourth lane 0), for functions built for AVX2 (target("avx2")) and chosen at run time where
- * the processor has it (stc_integrate.c).  Every operation is the scalar code's, lane by lane and
+ * the processor has it (stc_fast_step.c).  Every operation is the scalar code's, lane by lane and
  * in the same order (stc_tmd_coef.h, stc_interp.c), so both give the same numbers
  * (tests/test_kernel_paths.py); only the instruction count differs.
  *

@@ -6,10 +6,12 @@
  * a_P) = a_G - rddot_P and d = R (a_P - a_T) = rddot_P - rddot_T (T's acceleration with P's DCM,
  * docs/stc-notes.md errata).  Input-only terms are then computed once per input time, not once per
  * RK4 stage, and the axes are independent.  The RK4 kernel of the single-device step
- * (stc_integrate.c) and of the batch over devices (stc_batch.c); its stages (STC_RK4_STAGES) are
+ * (stc_fast_step.c) and of the batch over devices (stc_batch.c); its stages (STC_RK4_STAGES) are
  * also those of the AVX2 kernel (stc_fast_avx2.h), which runs the three axes as vector lanes.  The
- * general derivative (stc_tmd.c) evaluates the same equations with every force.  Inline: it is
- * the hot path. */
+ * general derivative (stc_tmd.c) evaluates the same equations with every force.  Each quantity
+ * here is the one definition those forms share; the copies kept for speed, and the tests that
+ * compare them with it, are docs/c-layout.md's "Files that change together".  Inline: it is the
+ * hot path. */
 #ifndef STC_TMD_COEF_H
 #define STC_TMD_COEF_H
 
