@@ -8,10 +8,11 @@
 #define _POSIX_C_SOURCE 200809L
 #include <pthread.h>
 
-#include "stc_diagnose.h"
+#include "stc_check.h"
 #include "stc_dispatch.h"
-#include "stc_integrate.h"
-#include "stc_series.h"
+#include "stc_fast_step.h"
+#include "stc_nonfinite.h"
+#include "stc_ring.h"
 
 enum { BLOCK = 64, MAX_THREADS = 32 };
 
@@ -32,9 +33,9 @@ typedef struct {
     char msg[STC_MSG_LEN];
 } worker;
 
-/* The block's constants and states, axis by axis over its devices: the blocks of stc_tmd_coef.h
- * divided by Meff (MI = M / Meff, ...), so A = MI cent - KI, D = -CI, B = MI (aG - rdd) - bI (rdd -
- * rddT) + Z (the Z pre-load, on z); the stops; on = 1 on an enabled axis, else 0. */
+/* The block's constants and states, axis by axis over its devices: each field of stc_axis
+ * (stc_tmd_coef.h: the deck's constants over Meff, MI = M / Meff, ...) as an array over devices, so
+ * A = MI cent - KI, D = -CI, B = MI ga - bI d + Z (Eqs. 7, 12, 17); the states q, v. */
 typedef struct {
     double MI[3][BLOCK], KI[3][BLOCK], CI[3][BLOCK], bI[3][BLOCK], Z[3][BLOCK];
     double PSP[3][BLOCK], NSP[3][BLOCK], KS[3][BLOCK], CS[3][BLOCK], on[3][BLOCK];
@@ -74,6 +75,7 @@ static void soa_rk4(soa *s, int n, double dt, const stc_kin *k0, const stc_kin *
     }
 }
 
+/* Each device's stc_axis_of into the block's arrays, and its initial states. */
 static void soa_load(soa *s, const batch *b, int d0, int n)
 {
     s->any[0] = s->any[1] = s->any[2] = 0;
@@ -81,18 +83,19 @@ static void soa_load(soa *s, const batch *b, int d0, int n)
         const StC_ParameterType *p = &b->p[d0 + e];
         const double *x = b->x0 ? b->x0[d0 + e].StC_x : p->X0;
         for (int j = 0; j < 3; ++j) {
-            const double I = p->InvMeff[j];
-            s->MI[j][e] = p->M[j] * I;
-            s->KI[j][e] = p->K[j] * I;
-            s->CI[j][e] = p->C[j] * I;
-            s->bI[j][e] = p->B[j] * I;
-            s->PSP[j][e] = p->P_SP[j];
-            s->NSP[j][e] = p->N_SP[j];
-            s->KS[j][e] = p->K_S[j] * I;
-            s->CS[j][e] = p->C_S[j] * I;
-            s->on[j][e] = p->DOF[j] ? 1.0 : 0.0;
+            stc_axis a;
+            stc_axis_of(p, j, &a);
+            s->MI[j][e] = a.mI;
+            s->KI[j][e] = a.kI;
+            s->CI[j][e] = a.cI;
+            s->bI[j][e] = a.bI;
+            s->Z[j][e] = a.zI;
+            s->PSP[j][e] = a.psp;
+            s->NSP[j][e] = a.nsp;
+            s->KS[j][e] = a.ksI;
+            s->CS[j][e] = a.csI;
+            s->on[j][e] = a.on;
             s->any[j] |= p->DOF[j] != 0;
-            s->Z[j][e] = j == 2 ? p->Z_PreLd * I : 0.0;
             s->q[j][e] = x[2 * j];
             s->v[j][e] = x[2 * j + 1];
         }
@@ -143,8 +146,8 @@ static int run_block(const batch *b, int d0, int n, char *msg)
                 StC_ContinuousStateType x;
                 soa_state(&s, e, &x);
                 if (b->x_out) b->x_out[at] = x;
-                if (b->y_out && (st = stc_outputs(t, &b->p[d0 + e], now, &x, m, &b->y_out[at],
-                                                  "StC_CalcOutput", msg)))
+                if (b->y_out && (st = stc_dispatch_outputs(t, &b->p[d0 + e], now, &x, m, &b->y_out[at],
+                                                           "StC_CalcOutput", msg)))
                     return st;
             }
             ++rec;
@@ -155,9 +158,9 @@ static int run_block(const batch *b, int d0, int n, char *msg)
             return st;
         stc_kin k0, km, k1;
         const int nl = b->interp_order + 1;
-        stc_kin_at(p, lev, lev_t, nl, t, &k0);
-        stc_kin_at(p, lev, lev_t, nl, t + 0.5 * dt, &km);
-        stc_kin_at(p, lev, lev_t, nl, t + dt, &k1);
+        stc_fast_step_kin(p, lev, lev_t, nl, t, &k0);
+        stc_fast_step_kin(p, lev, lev_t, nl, t + 0.5 * dt, &km);
+        stc_fast_step_kin(p, lev, lev_t, nl, t + dt, &k1);
         soa_rk4(&s, n, dt, &k0, &km, &k1);
     }
     if (b->x_last)
@@ -194,13 +197,14 @@ static int check_devices(batch *b, char *msg)
     b->soa = b->method == STC_METHOD_RK4;
     for (int d = 0; d < b->n_dev; ++d) {
         const StC_ParameterType *p = &b->p[d];
-        if (p->NumMeshPts != p0->NumMeshPts || p->NumMeshPts < 1 || p->NumMeshPts > STC_MAX_POINTS)
+        char why[STC_MSG_LEN];
+        int s = stc_check_ready(p, "StC_Simulate", why);
+        if (s == STC_OK) s = stc_check_params(p, "StC_Simulate", why);
+        if (s != STC_OK) return stc_fail(msg, s, "StC_SimulateBatch: device %d: %s", d + 1, why);
+        if (p->NumMeshPts != p0->NumMeshPts)
             return stc_fail(msg, STC_FATAL, "StC_SimulateBatch: device %d has %d mesh points, device 1 "
                             "%d: one input history serves devices of the same mesh", d + 1,
                             p->NumMeshPts, p0->NumMeshPts);
-        char why[STC_MSG_LEN];
-        const int s = stc_check_params(p, "StC_Simulate", why);
-        if (s != STC_OK) return stc_fail(msg, s, "StC_SimulateBatch: device %d: %s", d + 1, why);
         b->soa = b->soa && stc_tmd_passive(p) && p->NumMeshPts == 1 && p->NumNodes == p0->NumNodes &&
                  memcmp(p->Gravity, p0->Gravity, sizeof p->Gravity) == 0;
     }
@@ -218,9 +222,8 @@ int StC_SimulateBatch(int n_dev, const StC_ParameterType *p, const StC_InputSeri
     if (!p || !u) return stc_fail(msg, STC_FATAL, "%s: parameters and input series are required", who);
     if (n_dev < 1) return stc_fail(msg, STC_SEVERE, "%s: %d devices; expected at least 1", who, n_dev);
     batch b = {n_dev, method, interp_order, samples_per_step, every, 0, 0, 0, p, u, x0, x_out, x_last, y_out};
-    int s = stc_check_run(who, u, method, &b.interp_order, samples_per_step, every, msg);
+    int s = stc_check_run(who, u, method, &b.interp_order, samples_per_step, every, &b.n_keep, msg);
     if (s == STC_OK) s = check_devices(&b, msg);
-    if (s == STC_OK) s = StC_NumKept(u->n_times, samples_per_step, every, &b.n_keep, msg);
     if (s != STC_OK) return s;
     b.n_steps = (u->n_times - 1) / samples_per_step;
     if (t_out)

@@ -2,8 +2,9 @@
  * at P (Eq. 23) and T (Eq. 24), per mesh point, with the errata of docs/stc-notes.md (Eq. 13's Coriolis
  * sign; node T's acceleration taken into the local frame with P's direction cosine matrix).
  * With b = 0 these are OpenFAST's TMD equations of StrucCtrl.f90 term by term. */
-#include "stc_bulk_check.h"
-#include "stc_modes.h"
+#include "stc_check_bulk.h"
+#include "stc_tmd.h"
+#include "stc_tmd_avx2.h"
 #include "stc_semi.h"
 #include "stc_tmd_coef.h"
 
@@ -42,7 +43,7 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
          * force; its dxdt(1), dxdt(3), dxdt(5) are zero on locked axes, which get no friction. */
         double qd[3];
         for (int j = 0; j < 3; ++j) qd[j] = p->DOF[j] ? x[2 * j + 1] : 0.0;
-        stc_ground_hook(p, u, x, qd, m);
+        stc_semi_ground_hook(p, u, x, qd, m);
         for (int j = 0; j < 3; ++j) if (!p->DOF[j]) m->F_fr[j] = 0.0;
     }
     double Cd[3];
@@ -68,9 +69,9 @@ static inline int point_terms(const StC_ParameterType *restrict p, const StC_Inp
  * STC_SEVERE when one is not finite.  The test is on the results in registers (0 * v is 0 for
  * every finite v, NaN otherwise): the outputs are stored one by one, and a wide load of them
  * right after would wait for the stores (a failed store-to-load forwarding). */
-static inline int output_point(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
-                               const double *restrict x, const StC_MiscVarType *restrict m,
-                               const double *restrict qdd, StC_OutputType *restrict y)
+static inline int loads_of_point(const StC_ParameterType *restrict p, const StC_InputType *restrict u,
+                                 const double *restrict x, const StC_MiscVarType *restrict m,
+                                 const double *restrict qdd, StC_OutputType *restrict y)
 {
     for (int j = 0; j < 3; ++j) {
         y->MeasDisp[j] = x[2 * j];
@@ -158,7 +159,7 @@ static inline void passive_terms(const StC_ParameterType *restrict p, const StC_
     }
 }
 
-/* The loads, every one tested (output_point); a passive deck has its own terms. */
+/* The loads, every one tested (loads_of_point); a passive deck has its own terms. */
 static inline int tmd_output(const StC_ParameterType *p, const StC_InputType *u, const double x[6],
                              StC_MiscVarType *m, StC_OutputType *y)
 {
@@ -168,7 +169,7 @@ static inline int tmd_output(const StC_ParameterType *p, const StC_InputType *u,
     } else {
         point_terms(p, u, x, m, qdd, 1);  /* its result is tested with the loads */
     }
-    return output_point(p, u, x, m, qdd, y);
+    return loads_of_point(p, u, x, m, qdd, y);
 }
 
 /* Built for any x86-64 and for AVX2 (three-operand instructions: no register copies), the loader
@@ -193,7 +194,7 @@ int stc_tmd_output(const StC_ParameterType *p, const StC_InputType *u, const dou
                    StC_MiscVarType *m, StC_OutputType *y)
 {
 #if STC_X86_DISPATCH
-    if (lanes(p)) return stc_tmd_passive_output_avx2(p, u, x, m, y);
+    if (lanes(p)) return stc_tmd_avx2_output(p, u, x, m, y);
 #endif
     return tmd_output_built(p, u, x, m, y);
 }
@@ -214,7 +215,7 @@ int stc_tmd_calc_output(const StC_ParameterType *p, const StC_InputType *u, cons
                         StC_MiscVarType *m, StC_OutputType *y)
 {
 #if STC_X86_DISPATCH
-    if (lanes(p)) return stc_tmd_passive_calc_output_avx2(p, u, x, m, y);
+    if (lanes(p)) return stc_tmd_avx2_calc_output(p, u, x, m, y);
 #endif
     return tmd_calc_output(p, u, x, m, y);
 }

@@ -1,10 +1,10 @@
 /* What every DOF mode shares: P's motion in the local frame, the control gains, the stop and
  * spring-table forces, and the loads taken back to the global frame.  Inline, because each sits
  * in the hot path of every mode (one definition each, included by the mode files). */
-#ifndef STC_FORCES_H
-#define STC_FORCES_H
+#ifndef STC_MODE_SHARED_H
+#define STC_MODE_SHARED_H
 
-#include "stc_internal.h"
+#include "stc_vec3.h"
 
 /* Gravity, acceleration, rotational velocity and (with_alpha) rotational acceleration of P in the
  * local frame, v_L = R v_G, and node T's acceleration with P's direction cosine matrix
