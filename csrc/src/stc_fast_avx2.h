@@ -2,7 +2,7 @@
  * (the fourth lane 0), for functions built for AVX2 (target("avx2")) and chosen at run time where
  * the processor has it (stc_fast_step.c).  Every operation is the scalar code's, lane by lane and
  * in the same order (stc_tmd_coef.h, stc_interp.c), so both give the same numbers
- * (tests/test_kernel_paths.py); only the instruction count differs.
+ * (tests/core/test_kernel_paths.py); only the instruction count differs.
  *
  * Numbers are put into vectors element by element and stored in the same widths they are later
  * read in: a wide load of numbers just stored one by one waits for the stores to reach the cache

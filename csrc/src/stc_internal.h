@@ -20,7 +20,7 @@
  * processor (GCC and Clang on ELF systems; elsewhere, or with -DSTC_NO_SIMD_CLONES, one build).
  * For code that gives the same bits either way: integer or exact operations, or floating point
  * without contraction (C11 mode fuses no multiply-add, and the AVX2 build has no FMA); the mode-1
- * loads are such (tests/test_kernel_paths.py compares both builds). */
+ * loads are such (tests/core/test_kernel_paths.py compares both builds). */
 #if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(STC_NO_SIMD_CLONES)
 #define STC_SIMD_CLONES __attribute__((target_clones("default", "avx2")))
 #define STC_X86_DISPATCH 1  /* kernels built for AVX2 beside the plain ones, chosen at run time */

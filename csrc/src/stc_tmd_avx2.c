@@ -2,7 +2,7 @@
  * with the three axes as the lanes of one AVX2 vector, for StC_CalcOutput and StC_Simulate's
  * records where the processor has AVX2 (stc_tmd.c chooses).  Every lane does the scalar formula's
  * operations in its order (a - b as a + (-b), a sign flipped exactly), so both give the same
- * numbers but for the sign of a zero (tests/test_kernel_paths.py compares a build without this
+ * numbers but for the sign of a zero (tests/core/test_kernel_paths.py compares a build without this
  * file's code, -DSTC_NO_SIMD_CLONES).  Vectors are built element by element and stored in halves
  * (stc_fast_avx2.h: no wide load of numbers just stored one by one). */
 #include "stc_check_bulk.h"

@@ -71,7 +71,7 @@ def simulate_many(decks, t, u, x0=None, method="rk4", interp_order=1, every=1, s
     t_out = np.empty(n_keep)
     x_out = np.empty((n_dev, n_keep, n_pts, 6))
     x_last = np.empty((n_dev, n_pts, 6))
-    # not zeroed: the core writes every field of every kept record or fails (stc_outputs;
+    # not zeroed: the core writes every field of every kept record or fails (stc_dispatch_outputs;
     # test_every_returned_array_is_written_by_the_core)
     y_out = np.empty((n_dev, n_keep, n_pts), dtype=dtype("OutputType")) if outputs else None
     msg = ffi.new("char[]", core.MSG_LEN)

@@ -324,7 +324,7 @@ class Model:
     def _records(self, n_keep):
         """The arrays ``simulate`` fills: t (n_keep,), x (n_keep, n_points, 6), the output records
         (n_keep, n_points) and the last state (n_points, 6)."""
-        # not zeroed: the core writes every field of every kept record or fails (stc_outputs;
+        # not zeroed: the core writes every field of every kept record or fails (stc_dispatch_outputs;
         # test_every_returned_array_is_written_by_the_core)
         return (np.empty(n_keep), np.empty((n_keep, self.n_points, 6)),
                 np.empty((n_keep, self.n_points), dtype=dtype("OutputType")), np.empty((self.n_points, 6)))

@@ -5,7 +5,7 @@
  *   stc_axis_stop (over Meff, no branch)               = stc_stop_force (stc_mode_shared.h) / Meff;
  *   the fast path's qdd (stc_axis_block, stc_axis_acc) = the general derivative's (stc_tmd_deriv),
  *   both to rounding.
- * Built with the core's sources by tests/test_mode1_copies.py; prints "mode1 copies: N passed,
+ * Built with the core's sources by tests/core/test_core_mode1_copies.py; prints "mode1 copies: N passed,
  * M failed" and "avx2 0|1" (the lane comparisons run only where the processor has AVX2). */
 #include <stdio.h>
 #include <stdlib.h>

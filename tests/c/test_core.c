@@ -1,7 +1,7 @@
 /* C test program of the core's ABI: status codes, messages, no crash on bad input (this file:
  * arguments, validation, runs, the step counter; test_core_modes.c: the other DOF modes and
  * non-finite numbers).  Built plain, under -fsanitize=address,undefined and under valgrind by
- * tests/test_core_c.py (make test-c, test-asan, test-valgrind). */
+ * tests/core/test_core_c.py (make test-c, test-asan, test-valgrind). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 TOOL = ROOT / "tools" / "check_c_layout.py"
 
 pytestmark = pytest.mark.skipif(shutil.which("cc") is None or shutil.which("nm") is None,
