@@ -91,6 +91,7 @@ bench: lib
 	$(PYTHON) tests/bench/bench_simulate.py
 	$(PYTHON) tests/bench/bench_run.py
 	$(PYTHON) tests/bench/bench_sweep.py
+	$(PYTHON) tests/bench/bench_study.py
 	$(PYTHON) tests/bench/bench_threads.py
 	$(PYTHON) tests/bench/bench_batch.py
 	$(PYTHON) tests/bench/bench_openfast.py

@@ -9,6 +9,10 @@ SeaState, HydroDyn, SubDyn), DLC 1.2 and 6.1, no device / the TMD / five TMDIs o
   report  the summary table, --json rows (the keys of `stc-tmdi study --json`), CSV, Markdown, PNGs
   compare OpenFAST's summary beside the reduced-order `stc-tmdi study` (on the same model files, DLCs,
           devices and seed count) and the values the paper states, per metric
+  surrogate the reduced-order study beside OpenFAST, seed by seed: on OpenFAST's identified loads
+          and on Appendix B's (docs/surrogate-vs-openfast.md, and the accuracy `stc-tmdi study` prints)
+  identify the first FA/SS modes of each DLC from a free decay in OpenFAST (run unless done) and the
+          first-mode loads of the finished no-device runs, for `stc-tmdi study --loads openfast`
 
 Example (`make iea15` builds the executables and runs setup):
   stc-tmdi openfast-study run --work ~/iea15-campaign --workers 2 --rows docs/openfast-study.json
@@ -56,6 +60,18 @@ def add_arguments(p):
     q.add_argument("--csv", metavar="FILE", help="write the summary as CSV")
     q.add_argument("--plot", metavar="DIR", help="write the PSD and bar-chart PNGs into DIR")
     _summary_parser(sub, "compare", "OpenFAST beside the reduced-order study and the paper")
+    g = sub.add_parser("surrogate", help="the reduced-order study checked against the campaign")
+    g.add_argument("--rows", required=True, metavar="FILE", help="the campaign's rows (openfast-study run --rows)")
+    g.add_argument("--identified", metavar="FILE", help="identified data (default: the package's)")
+    g.add_argument("--markdown", metavar="FILE", help="write the table as Markdown")
+    g.add_argument("--figure", metavar="PNG", help="write the first-mode load spectra figure")
+    g.add_argument("--accuracy", metavar="FILE",
+                   help="write the accuracy summary (JSON; the package's: stc_tmdi/data/iea15_surrogate_accuracy.json)")
+    i = sub.add_parser("identify", help="modes and loads of the reduced-order study from the campaign")
+    _work(i)
+    i.add_argument("--dlc", default="1.2,6.1", help="DLCs, comma-separated (default 1.2,6.1)")
+    i.add_argument("--out", required=True, metavar="FILE",
+                   help="the .npz to write (the package's: stc_tmdi/data/iea15_openfast_identified.npz)")
 
 
 def _summary_parser(sub, name, help_text):
@@ -122,6 +138,65 @@ def _compare(args, summ):
     return 0
 
 
+def _surrogate(args):
+    from ..openfast_study import surrogate_check as sc
+    from ..openfast_study.campaign import atomic_json
+    from ..structure import identified as ident
+    rows = read_rows(args.rows)
+    identified = ident.load(args.identified)
+    sur = sc.run_surrogates(rows, identified=identified)
+    seeds = {d: identified.seeds(d) for d in identified.modes}
+    openfast = sc.openfast_summary(rows, seeds)
+    table = sc.table(openfast, sur)
+    acc = sc.accuracy(table, openfast, sur)
+    compared = [r for r in rows if r["seed"] in seeds.get(r["dlc"], ())]
+    text = sc.markdown(table, acc, sur["wall_s"], sum(r.get("wall_s", 0.0) for r in compared))
+    text += "\n" + _causes(args, identified, rows, openfast)
+    if args.markdown:
+        with open(args.markdown, "w") as fh:
+            fh.write(text)
+    if args.accuracy:
+        atomic_json(args.accuracy, {**acc, "source": "docs/surrogate-vs-openfast.md"})
+    sys.stdout.write(text)
+    return 0
+
+
+def _causes(args, identified, rows, openfast):
+    from ..openfast_study import surrogate_causes as causes
+    from ..structure import study
+    structure = study.iea15()
+    attribution, shares = [], []
+    for dlc in identified.modes:
+        if identified.seeds(dlc):
+            shares += causes.resonant_share(structure, identified, dlc)
+        ran = sorted({r["device"] for r in rows if r["dlc"] == dlc and r["seed"] in identified.seeds(dlc)})
+        if identified.seeds(dlc) and len(ran) > 1:
+            attribution += causes.attribution(structure, identified, dlc, ran)
+    figure = None
+    if args.figure:
+        causes.load_spectra_figure(structure, identified, args.figure)
+        figure = os.path.relpath(args.figure, os.path.dirname(os.path.abspath(args.markdown or args.figure)))
+    return causes.markdown(causes.modes_table(structure, identified), attribution, openfast, figure, shares)
+
+
+def _identify(args):
+    from ..openfast_study.dlcs import DLCS
+    from ..openfast_study.identify import identify_campaign
+    from ..structure import study
+    dlcs = [d.strip() for d in args.dlc.split(",") if d.strip()]
+    for d in dlcs:
+        if d not in DLCS:
+            raise StcError(f"--dlc {d}: the campaign has {', '.join(DLCS)}", field="dlc")
+    meta = identify_campaign(_need_work(args), args.out, structure=study.iea15(), dlcs=dlcs)
+    for dlc, modes in meta["modes"].items():
+        seeds = [r["seed"] for r in meta["runs"] if r["dlc"] == dlc]
+        print(f"DLC {dlc}: " + "; ".join(f"{a.upper()}1 {m['freq']:.4f} Hz, zeta {100 * m['zeta']:.2f} % "
+                                           f"({m['cycles']:.0f} cycles)" for a, m in modes.items())
+              + f"; loads of seeds {seeds or 'none yet'}")
+    print(f"wrote {args.out}")
+    return 0
+
+
 def run(args):
     from ..openfast_study import campaign, report
     if args.action == "setup":
@@ -130,6 +205,10 @@ def run(args):
         print(f"{work}: model built; executables pinned " +
               ", ".join(f"{k} {v['sha256'][:12]}" for k, v in versions.items()))
         return 0
+    if args.action == "identify":
+        return _identify(args)
+    if args.action == "surrogate":
+        return _surrogate(args)
     plan = _plan(args)
     if args.action == "run":
         work = _need_work(args)

@@ -4,8 +4,9 @@ on a local process pool, or on a Dask cluster with --scheduler; writes the per-d
 
 Device ratios are to the first mode (generalised mass M1, frequency f1): mu = m/M1, beta = b/M1,
 chi = height of T above the mudline / H, nu, xi (Eq. 28).  Example:
-  stc-tmdi sweep --elastodyn ED.dat --subdyn SD.dat --mu 1e-4 --beta 0.05,0.1,0.2 \\
+  stc-tmdi sweep --mu 1e-4 --beta 0.05,0.1,0.2 \\
       --nu 0.9,0.95,1.0 --xi 0.05,0.1,0.2 --seeds 2 -o sweep.csv --plot tradeoff.png
+(the shipped IEA 15 MW monopile, Appendix B loads; --elastodyn ED.dat --subdyn SD.dat for another)
 """
 import csv
 
@@ -15,8 +16,9 @@ HELP = "sweep devices (mu, beta, chi, nu, xi) over DLCs and seeds: local pool or
 
 
 def add_arguments(p):
-    p.add_argument("--elastodyn", required=True, metavar="FILE", help="ElastoDyn main file")
-    p.add_argument("--subdyn", metavar="FILE", help="SubDyn file of the monopile")
+    p.add_argument("--elastodyn", metavar="FILE",
+                   help="ElastoDyn main file (default: the IEA 15 MW monopile the package ships)")
+    p.add_argument("--subdyn", metavar="FILE", help="SubDyn file of the monopile (with --elastodyn)")
     g = p.add_argument_group("devices: a grid of comma-separated lists, or --devices-file")
     for key, default in (("mu", None), ("beta", "0"), ("chi", "0.8"), ("nu", None), ("xi", None)):
         g.add_argument(f"--{key}", default=default, help=f"{key} values" + (f" (default {default})" if default else ""))

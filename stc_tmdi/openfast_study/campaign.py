@@ -94,15 +94,9 @@ def wind_task(work, dlc, seed, *, analysis_time=turbsim.ANALYSIS_TIME):
     return wall
 
 
-def case_task(work, dlc, device, seed):
-    """Build and run one case unless its metrics.json exists; returns its result dict
-    (``results.metrics`` plus wall time) or {"failed": message}."""
-    folder = os.path.join(work, "cases", cs.case_name(dlc, device, seed))
-    done = os.path.join(folder, "metrics.json")
-    if os.path.isfile(done):
-        with open(done) as fh:
-            return json.load(fh)
-    folder = cs.build_case(work, dlc, device, seed)
+def _run_openfast(work, folder):
+    """Run ``openfast IEA15.fst`` in ``folder`` (its log in openfast.log): (returncode, wall time
+    in s, the log's tail)."""
     t0 = time.perf_counter()
     # gfortran buffers a redirected stdout: unbuffered, openfast.log shows the run's progress as it goes
     env = dict(os.environ, GFORTRAN_UNBUFFERED_PRECONNECTED="y")
@@ -112,20 +106,49 @@ def case_task(work, dlc, device, seed):
     wall = time.perf_counter() - t0
     with open(os.path.join(folder, "openfast.log"), errors="replace") as fh:
         tail = fh.read()[-LOG_TAIL:]
-    outb = os.path.join(folder, "IEA15.outb")
-    if rc != 0 or not os.path.isfile(outb):
-        fail = {"dlc": dlc, "device": device, "seed": seed, "returncode": rc, "failed": tail.strip()}
+    if rc == 0 and not os.path.isfile(os.path.join(folder, "IEA15.outb")):
+        rc = -1
+    return rc, wall, tail.strip()
+
+
+def case_task(work, dlc, device, seed):
+    """Build and run one case unless its metrics.json exists; returns its result dict
+    (``results.metrics`` plus wall time) or {"failed": message}."""
+    folder = os.path.join(work, "cases", cs.case_name(dlc, device, seed))
+    done = os.path.join(folder, "metrics.json")
+    if os.path.isfile(done):
+        with open(done) as fh:
+            return json.load(fh)
+    folder = cs.build_case(work, dlc, device, seed)
+    rc, wall, tail = _run_openfast(work, folder)
+    if rc != 0:
+        fail = {"dlc": dlc, "device": device, "seed": seed, "returncode": rc, "failed": tail}
         atomic_json(os.path.join(folder, "failed.json"), fail)
         return fail
-    row = results.metrics(outb, dlc=dlc, device=device, seed=seed)
+    row = results.metrics(os.path.join(folder, "IEA15.outb"), dlc=dlc, device=device, seed=seed)
     row["wall_s"] = wall
     atomic_json(done, row)
     return row
 
 
-def _eta(done, total, start, stream, label):
+def decay_task(work, dlc):
+    """Build and run DLC ``dlc``'s free-decay case unless it is done; returns the path of its
+    IEA15.outb (its mark is done.json, written last)."""
+    folder = os.path.join(work, "cases", cs.decay_name(dlc))
+    done = os.path.join(folder, "done.json")
+    if not os.path.isfile(done):
+        folder = cs.build_decay_case(work, dlc)
+        rc, wall, tail = _run_openfast(work, folder)
+        if rc != 0:
+            raise StcError(f"the free-decay case of DLC {dlc} in {folder} failed (rc {rc}): {tail[-400:]}")
+        atomic_json(done, {"dlc": dlc, "wall_s": wall})
+    return os.path.join(folder, "IEA15.outb")
+
+
+def _eta(done, ran, total, start, stream, label):
+    """The progress line: ``done`` of ``total`` finished, the ETA from the ``ran`` run so far."""
     elapsed = time.perf_counter() - start
-    left = (total - done) * elapsed / done if done else float("nan")
+    left = (total - done) * elapsed / ran if ran else float("nan")
     eta = "?" if left != left else f"{int(left // 3600)}h{int(left % 3600 // 60):02d}m"
     stream.write(f"\r{label} {done}/{total}, {elapsed / 60:.0f} min so far, ETA {eta}   ")
     if done == total:
@@ -145,6 +168,9 @@ def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None)
     winds = list(dict.fromkeys((d, s) for d, _, s in plan))
     ready, pending = [], {}
     out, start, n_done = {}, time.perf_counter(), 0
+    # the ETA's rate counts only the cases run now, not those a resumed campaign finds finished
+    before = {k for k in plan if os.path.isfile(os.path.join(work, "cases", cs.case_name(*k), "metrics.json"))}
+    n_ran = 0
 
     def fill():
         while len(pending) < slots and (ready or winds):
@@ -174,10 +200,11 @@ def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None)
                     res = _case_result(fut, key)
                     out[tuple(key)] = res
                     n_done += 1
+                    n_ran += tuple(key) not in before and "failed" not in res
                     if on_result:
                         on_result(res)
                 if progress:
-                    _eta(n_done, len(plan), start, sys.stderr, "cases")
+                    _eta(n_done, n_ran, len(plan), start, sys.stderr, "cases")
             fill()
     finally:
         pool.shutdown(wait=True)

@@ -17,6 +17,10 @@ The changes a case makes, on top of the model (``iea15_model.EDITS``):
                     PCMode 0 ServoDyn holds the pitch at PitNeut, not at ElastoDyn's BlPitch
                     (at 0 deg the idling rotor runs away and strikes the tower)
   TStC.dat          the device's deck of inputs/ (Table 2)
+
+A free-decay case (``build_decay_case``, for ``identify``) is the DLC's no-device case with steady
+wind at the DLC's hub-height speed and shear (WindType 1), still water (WaveMod 0) and the tower
+top released from DECAY_OFFSET fore-aft and side-side (TTDspFA, TTDspSS).
 """
 import json
 import os
@@ -32,6 +36,7 @@ ED_CHANNELS = ("TwrTpTDxi", "TwrTpTDyi", "YawBrTDxp", "YawBrTDyp", "YawBrTAxp", 
 SRVD_CHANNELS = ("GenPwr", "GenTq")
 STC_CHANNELS = ("TStC1_XQ", "TStC1_YQ", "TStC1_XQD", "TStC1_YQD", "TStC1_XFIn", "TStC1_YFIn",
                 "TStC1_Fxi", "TStC1_Fyi")
+DECAY_TMAX, DECAY_OFFSET = 300.0, 0.5       # s: at 0.3 % damping 300 s is 1.5 e-folds; m
 CHANGED = ("IEA15.fst", "InflowWind.dat", "SeaState.dat", "ElastoDyn.dat", "AeroDyn.dat", "ServoDyn.dat")
 
 
@@ -101,9 +106,53 @@ def build_case(work, dlc, device, seed, *, tmax=TMAX):
     return case
 
 
+def decay_name(dlc):
+    """Folder of DLC ``dlc``'s free-decay case under work/cases: decay/DLC1.2."""
+    return os.path.join("decay", f"DLC{dlc}")
+
+
+def build_decay_case(work, dlc, *, tmax=DECAY_TMAX, offset=DECAY_OFFSET):
+    """Write DLC ``dlc``'s free-decay case folder (see the module docstring) under work/cases and
+    return its path: ``tmax`` (s) long, released from ``offset`` (m) FA and SS."""
+    if dlc not in DLCS:
+        raise StcError(f"DLC {dlc!r}: the campaign has {', '.join(DLCS)}", field="dlc")
+    d = DLCS[dlc]
+    model = os.path.join(work, "model")
+    if not os.path.isfile(os.path.join(model, "IEA15.fst")):
+        raise StcError(f"{model}/IEA15.fst does not exist: run `stc-tmdi openfast-study setup` first")
+    case = os.path.join(work, "cases", decay_name(dlc))
+    _link_model(model, case, None)
+    edits = list(_input_edits(d, tmax, 0, None))
+    elastodyn = edits[CHANGED.index("ElastoDyn.dat")]
+
+    def steady_wind(lines, path):
+        dl.set_value(lines, "WindType", 1, path)
+        dl.set_value(lines, "PropagationDir", 0.0, path)
+        dl.set_value(lines, "HWindSpeed", d.wind_speed, path)
+        dl.set_value(lines, "PLexp", d.shear, path)
+
+    def still_water(lines, path):
+        dl.set_value(lines, "WaveMod", 0, path)
+
+    def released(lines, path):
+        elastodyn(lines, path)
+        dl.set_value(lines, "TTDspFA", float(offset), path)
+        dl.set_value(lines, "TTDspSS", float(offset), path)
+
+    for name, change in (("InflowWind.dat", steady_wind), ("SeaState.dat", still_water), ("ElastoDyn.dat", released)):
+        edits[CHANGED.index(name)] = change
+    for name, change in zip(CHANGED, edits):
+        _edit(model, case, name, change)
+    meta = {"dlc": dlc, "decay": True, "tmax": float(tmax), "offset": float(offset), "dt": DT,
+            "dt_out": DT_OUT, "wind_speed": d.wind_speed, "shear": d.shear, "parked": d.parked}
+    with open(os.path.join(case, "case.json"), "w") as fh:
+        json.dump(meta, fh, indent=1)
+    return case
+
+
 def _link_model(model, case, bts):
     """A fresh folder ``case`` with the model's files hard-linked in (but the CHANGED inputs, which
-    the case writes) and the wind field as wind.bts."""
+    the case writes) and the wind field ``bts`` (None: steady wind) as wind.bts."""
     shutil.rmtree(case, ignore_errors=True)
     os.makedirs(case)
     for root, _, files in os.walk(model):
@@ -113,7 +162,8 @@ def _link_model(model, case, bts):
             if rel == "." and f in CHANGED:
                 continue
             _link(os.path.join(root, f), os.path.join(case, rel, f))
-    _link(bts, os.path.join(case, "wind.bts"))
+    if bts is not None:
+        _link(bts, os.path.join(case, "wind.bts"))
 
 
 def _input_edits(d, tmax, wave_seed, deck):

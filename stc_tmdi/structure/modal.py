@@ -114,6 +114,17 @@ class ModalStructure:
                               self.direction, self.shapes, heights=self.heights, labels=self.labels,
                               profile=self.profile)
 
+    def with_mode(self, label, *, freq, zeta):
+        """A copy with mode ``label`` at frequency ``freq`` (Hz) and damping ratio ``zeta`` (its mass
+        and shapes kept): a mode identified on another model of the same structure."""
+        if label not in self.labels:
+            raise StcError(f"no mode {label!r}; modes: {', '.join(self.labels)}", field="modes")
+        j = self.labels.index(label)
+        f, z = self.freq.copy(), self.zeta.copy()
+        f[j], z[j] = freq, zeta
+        return ModalStructure(f, z, self.mass, self.direction, self.shapes, heights=self.heights,
+                              labels=self.labels, profile=self.profile)
+
     def with_point(self, name, height):
         """A copy with point ``name`` at ``height`` (m), its shapes interpolated in the profile."""
         if self.profile is None:

@@ -1,6 +1,7 @@
 """The paper's Section 4.3 study on the reduced-order model: devices x DLCs x seeds.
 
-Each run: ``loads.dlc_loads`` on the structure (its aerodynamic damping added), the device's
+Each run: ``loads.dlc_loads`` on the structure (its aerodynamic damping added), or the loads and
+first modes identified from the OpenFAST campaign (``identified``), the device's
 deck coupled by ``couple(method="linear")``, 700 s at 20 Hz of which the first 100 s are dropped
 (Section 4.3).  Per run: std and peak (largest absolute value) of the tower-top fore-aft (global x)
 and side-side (y) displacement and acceleration, the device's peak strokes (mass relative to P)
@@ -10,6 +11,7 @@ percentage reductions against no device, per seed, averaged.
 import numpy as np
 
 from .._blas import one_thread
+from .._paths import data_file
 from ..core.model import Model
 from ..errors import StcError
 from . import devices as dev
@@ -23,8 +25,16 @@ METRICS = ("std_fa", "std_ss", "peak_fa", "peak_ss", "std_acc_fa", "std_acc_ss",
 REDUCED = METRICS[:8]           # the tower-top responses: reported as reductions too
 
 
-def iea15(elastodyn, subdyn=None, **kw):
-    """The reduced-order IEA 15 MW: 2 FA and 2 SS modes from the ElastoDyn (and SubDyn) files."""
+IEA15_FILES = ("iea15/IEA-15-240-RWT-Monopile_ElastoDyn.dat", "iea15/IEA-15-240-RWT-Monopile_SubDyn.dat")
+
+
+def iea15(elastodyn=None, subdyn=None, **kw):
+    """The reduced-order IEA 15 MW: 2 FA and 2 SS modes from the ElastoDyn (and SubDyn) files;
+    without ``elastodyn``, the IEA 15 MW monopile files the package ships (ROSCO 2.10.6's model)."""
+    if elastodyn is None:
+        if subdyn is not None:
+            raise StcError("a SubDyn file needs its ElastoDyn file (elastodyn)", field="elastodyn")
+        elastodyn, subdyn = (data_file(name) for name in IEA15_FILES)
     return from_openfast(elastodyn, subdyn, n_modes=2, **kw)
 
 
@@ -80,19 +90,30 @@ def run_case(structure, device, dlc, seed, *, loads=None, transient=TRANSIENT, k
 
 
 @one_thread
-def run(structure, devices, dlcs=("1.2", "6.1"), seeds=range(6), *, series_seed=None, **kw):
+def run(structure, devices, dlcs=("1.2", "6.1"), seeds=range(6), *, identified=None, series_seed=None, **kw):
     """Every (device, DLC, seed) run, "none" included once per (DLC, seed): a list of rows (the
-    runs of ``series_seed`` keep their tower-top series under "series", for the PSD figure)."""
+    runs of ``series_seed`` keep their tower-top series under "series", for the PSD figure).
+
+    ``identified``: None for the synthetic loads of Appendix B (``loads.dlc_loads``, any seed), or
+    the ``identified.Identified`` data of the OpenFAST campaign: each DLC then runs on
+    ``identified.structure_for(structure, dlc)`` (FA1, SS1 as identified) under the first-mode
+    loads of the campaign's no-device runs of the same seeds."""
     if not devices:
         raise StcError("no devices", field="devices")
     names = {("none" if d is None else d.name) for d in devices}
     todo = ([None] if "none" not in names else []) + list(devices)
+    transient = kw.get("transient", TRANSIENT)
+    load_kw = {k: v for k, v in kw.items() if k != "transient"}
     rows = []
     for dl in dlcs:
+        s = structure if identified is None else identified.structure_for(structure, dl)
         for sd in seeds:
-            loads = case_loads(structure, dl, sd, **{k: v for k, v in kw.items() if k != "transient"})
-            rows += [run_case(structure, d, dl, sd, loads=loads, transient=kw.get("transient", TRANSIENT),
-                              keep_series=sd == series_seed) for d in todo]
+            if identified is None:
+                case = case_loads(s, dl, sd, **load_kw)
+            else:
+                case = identified.case_loads(s, dl, sd, duration=load_kw.get("duration", DURATION))
+            rows += [run_case(s, d, dl, sd, loads=case, transient=transient, keep_series=sd == series_seed)
+                     for d in todo]
     return rows
 
 

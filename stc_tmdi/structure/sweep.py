@@ -73,12 +73,12 @@ def _bar(done, total, start, stream):
     stream.flush()
 
 
-def sweep(devices, *, elastodyn, subdyn=None, dlcs=("1.2", "6.1"), seeds=range(2), duration=study.DURATION,
+def sweep(devices, *, elastodyn=None, subdyn=None, dlcs=("1.2", "6.1"), seeds=range(2), duration=study.DURATION,
           scheduler=None, workers=None, chunk=10, progress=True):
     """Run every device over every DLC and seed; returns the per-run rows (no device included).
 
     devices: list of dicts with keys mu, beta, chi, nu, xi (see ``grid``); elastodyn, subdyn:
-    the structure's files; scheduler: None for a local process pool of ``workers`` processes
+    the structure's files (None: the IEA 15 MW the package ships); scheduler: None for a local process pool of ``workers`` processes
     (default: the CPU count; 0 runs in this process), or a dask.distributed scheduler address
     ("tcp://host:8786") or Client; progress: a bar on stderr.
     """

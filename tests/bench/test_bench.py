@@ -18,7 +18,8 @@ PY_BENCHES = {"bench_simulate.py": ("rk4_s", "abm4_s", "numpy_loop_s", "speedup_
               "bench_threads.py": ("serial_s", "threaded_s", "speedup"),
               "bench_batch.py": ("batch_s", "separate_s", "alone_s", "batch_ns_per_device_step",
                                  "speedup_vs_separate"),
-              "bench_sweep.py": ("pool_s", "in_process_s", "one_by_one_s")}
+              "bench_sweep.py": ("pool_s", "in_process_s", "one_by_one_s"),
+              "bench_study.py": ("appendix_b_s", "openfast_loads_s", "openfast_run_s", "ratio_to_target")}
 
 
 def env(tmp_path, **extra):

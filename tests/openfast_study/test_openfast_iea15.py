@@ -1,7 +1,9 @@
 """The campaign's model in our OpenFAST (`make test-openfast`): 30 s of DLC 1.2 through the fully
 coupled IEA 15 MW monopile (ElastoDyn, AeroDyn, InflowWind with a TurbSim field, ServoDyn with ROSCO,
 SeaState, HydroDyn, SubDyn) with no device, the TMD and a TMDI; each run ends normally, with no
-format error, and the TMDI's channels are in the output, finite and moving."""
+format error, and the TMDI's channels are in the output, finite and moving.  And 30 s of DLC 6.1:
+the parked rotor stays feathered and idles (a pitch left at 0 deg ran it away into a tower strike
+at 27 s)."""
 import os
 import subprocess
 
@@ -23,7 +25,8 @@ TMAX = 30.0
 def work(tmp_path_factory, rosco_wheel):
     w = str(tmp_path_factory.mktemp("iea15"))
     campaign.setup(w, openfast=str(OPENFAST), turbsim_exe=str(TURBSIM), wheel=rosco_wheel)
-    campaign.wind_task(w, "1.2", 0, analysis_time=60.0)   # more than the 30 s run and the grid's passage
+    for dlc in ("1.2", "6.1"):
+        campaign.wind_task(w, dlc, 0, analysis_time=60.0)   # more than the 30 s run and the grid's passage
     return w
 
 
@@ -48,3 +51,18 @@ def test_dlc12_runs_30s_fully_coupled(work, device):
         assert np.ptp(data[:, col["TStC1_XQ"]]) > 1e-4    # the damper mass moves
         inerter = np.abs(data[:, col["TStC1_XFIn"]]).max()
         assert (inerter > 0) if device.startswith("tmdi") else (inerter == 0)
+
+
+def test_dlc61_parked_rotor_stays_feathered(work):
+    folder = cases.build_case(work, "6.1", "tmdi:0.4", 0, tmax=TMAX)
+    res = subprocess.run([os.path.join(work, "bin", "openfast"), "IEA15.fst"], cwd=folder,
+                         capture_output=True, text=True)
+    log = res.stdout + res.stderr
+    assert res.returncode == 0, log[-2000:]
+    names, _, data = read_out(os.path.join(folder, "IEA15.outb"))
+    col = {n: i for i, n in enumerate(names)}
+    assert data[-1, 0] == pytest.approx(TMAX) and np.all(np.isfinite(data))
+    assert np.allclose(data[:, col["BldPitch1"]], 90.0)
+    # feathered in 40 m/s the rotor idles: a runaway reached 7 rpm within 25 s
+    assert np.abs(data[:, col["RotSpeed"]]).max() < 2.0
+    assert np.abs(data[:, col["GenTq"]]).max() == 0.0

@@ -117,6 +117,16 @@ def test_examples_copy_out_and_run_from_an_empty_folder(venv, tmp_path):
     assert (tmp_path / "tower_run.sum").is_file()
 
 
+def test_study_runs_the_shipped_iea15_from_an_empty_folder(venv, tmp_path):
+    # no --elastodyn: the wheel's IEA 15 MW files; DLC 1.2 on the identified OpenFAST loads,
+    # DLC 6.1 on the Appendix B loads where the data has no OpenFAST run of it
+    out = installed(venv, "stc-tmdi", "study", "--dlc", "6.1", "--devices", "tmd", "--seeds", "1",
+                    "--duration", "200", "--loads", "appendix-b", cwd=tmp_path)
+    assert "structure: FE stick of the IEA 15 MW monopile shipped" in out and "6.1  tmd" in out
+    out = installed(venv, "stc-tmdi", "study", "--dlc", "1.2", "--devices", "tmd", cwd=tmp_path)
+    assert "first-mode loads identified from OpenFAST" in out and "accuracy against OpenFAST (" in out
+
+
 API_SNIPPET = """
 import json, os, numpy as np, stc_tmdi as st
 m, b, k, c = 322.2, 322.2e3, 399.04e3, 42.225e3
