@@ -49,15 +49,19 @@ def side_by_side(openfast, reduced):
     return out
 
 
+def format_metric(v, m):
+    """A metric's value as the tables show it: reductions in %, strokes in m, inerter forces in kN."""
+    if v is None:
+        return ""
+    if m.startswith("inerter"):
+        return f"{v / 1e3:.0f} kN"
+    if m.startswith("stroke"):
+        return f"{v:.3f} m"
+    return f"{v:.1f}"
+
+
 def markdown(rows):
-    def f(v, m):
-        if v is None:
-            return ""
-        if m.startswith("inerter"):
-            return f"{v / 1e3:.0f} kN"
-        if m.startswith("stroke"):
-            return f"{v:.3f} m"
-        return f"{v:.1f}"
+    f = format_metric
     lines = ["| DLC | device | metric | OpenFAST (n seeds, ±sd) | reduced-order | paper | reduced − OpenFAST | "
              "paper − OpenFAST |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:

@@ -142,7 +142,8 @@ def attribution(structure, identified, dlc, devices):
 def markdown(modes, attribution_rows, openfast_summary, figure=None, shares=()):
     lines = []
     if shares:
-        lines += [f"| DLC | axis | no-device variance within +-{100 * RESONANT_BAND:.0f} % of f1: OpenFAST | Appendix B |",
+        band = f"+-{100 * RESONANT_BAND:.0f} %"
+        lines += [f"| DLC | axis | no-device variance within {band} of f1: OpenFAST | Appendix B |",
                   "|---|---|---|---|"]
         lines += [f"| {r['dlc']} | {r['axis'].upper()} | {100 * r['openfast']:.0f} % | {100 * r['appendix_b']:.0f} % |"
                   for r in shares]

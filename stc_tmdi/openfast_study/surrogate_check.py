@@ -18,6 +18,7 @@ import numpy as np
 
 from ..structure import devices as dev, study
 from ..structure.study import REDUCED
+from .compare import format_metric
 
 METRICS = ["red_" + m for m in REDUCED] + ["stroke_fa", "stroke_ss", "inerter_force_fa", "inerter_force_ss"]
 HEADLINE = ("red_std_fa", "red_std_ss")     # the reductions the surrogate must hold within 5 points
@@ -119,16 +120,6 @@ def accuracy(rows, openfast, surrogates):
     return out
 
 
-def _value(v, m):
-    if v is None:
-        return ""
-    if m.startswith("inerter"):
-        return f"{v / 1e3:.0f} kN"
-    if m.startswith("stroke"):
-        return f"{v:.3f} m"
-    return f"{v:.1f}"
-
-
 def _diff(v, m):
     if v is None:
         return ""
@@ -144,8 +135,9 @@ def markdown(rows, acc, wall, openfast_wall):
              "surrogate, Appendix B | difference |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         m = r["metric"]
-        lines.append(f"| {r['dlc']} | {r['device']} | {m} | {_value(r['openfast'], m)} ({r['n_seeds']}) | "
-                     f"{_value(r[a], m)} | {_diff(r[a + '_diff'], m)} | {_value(r[b], m)} | {_diff(r[b + '_diff'], m)} |")
+        lines.append(f"| {r['dlc']} | {r['device']} | {m} | {format_metric(r['openfast'], m)} ({r['n_seeds']}) | "
+                     f"{format_metric(r[a], m)} | {_diff(r[a + '_diff'], m)} | "
+                     f"{format_metric(r[b], m)} | {_diff(r[b + '_diff'], m)} |")
     lines += ["", "| surrogate loads | DLC | devices | seeds | largest difference of the reductions (pt) | "
               f"same device ranking (std FA, std SS; pairs more than {TIE_POINTS:g} pt apart in OpenFAST) |",
               "|---|---|---|---|---|---|"]

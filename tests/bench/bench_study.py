@@ -45,7 +45,8 @@ def main():
           f"{len(seeds)} seeds) on {os.cpu_count()} CPUs")
     print(f"  Appendix B loads  {appendix_b:8.2f} s  ({1e3 * appendix_b / n:6.1f} ms/run)  "
           f"x{appendix_b / TARGET_S:.2f} of the {TARGET_S:g} s target")
-    print(f"  OpenFAST loads    {from_openfast:8.2f} s  ({n_of} runs, {1e3 * from_openfast / max(n_of, 1):6.1f} ms/run)")
+    per_run = 1e3 * from_openfast / max(n_of, 1)
+    print(f"  OpenFAST loads    {from_openfast:8.2f} s  ({n_of} runs, {per_run:6.1f} ms/run)")
     print(f"  one OpenFAST run  {per_run_openfast:8.0f} s (median of the campaign): a surrogate run is "
           f"x{per_run_openfast / (appendix_b / n):.0f} faster")
     record("study", {"n_runs": n, "appendix_b_s": appendix_b, "target_s": TARGET_S,
