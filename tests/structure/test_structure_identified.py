@@ -66,9 +66,10 @@ def test_the_no_device_runs_are_reproduced(structure, packaged):
             rows = study.run(structure, [None], [dlc], [seed], identified=packaged)
             for axis in ("fa", "ss"):
                 got, want = rows[0][f"std_{axis}"], of[(dlc, seed)][f"std_{axis}"]
-                # measured: 0.0 % FA, 2.0 % SS (DLC 1.2 seed 0); the SS record's content above
-                # the first mode (3P, second modes) is a few % of its variance
-                assert got == pytest.approx(want, rel=0.04), (dlc, seed, axis)
+                # measured 0.1 % or less (DLC 1.2 and 6.1, seed 0): the loads are identified and
+                # applied at OpenFAST's 0.025 s output step; 1 % leaves room for the second modes'
+                # share, which the identification attributes to the first
+                assert got == pytest.approx(want, rel=0.01), (dlc, seed, axis)
                 checked += 1
     assert checked >= 2
 
