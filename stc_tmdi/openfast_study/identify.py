@@ -11,7 +11,9 @@ Two measurements, each on the tower-top displacement of the coupled OpenFAST mod
   reproduce a run's tower-top displacement q = x_top / phi1(top); its spectrum, ``force_psd``,
   is what the surrogate's identified loads (``structure.loads.identified_loads``) synthesise.
 """
+import json
 import math
+import os
 
 import numpy as np
 from scipy.signal import butter, hilbert, sosfiltfilt, welch
@@ -177,10 +179,8 @@ def run_loads(outb, structure, modes):
 def identify_campaign(work, out, *, structure, dlcs=("1.2", "6.1"), max_seeds=10):
     """Identify the first modes of each DLC from its free-decay case (run now unless done) and the
     first-mode loads of every finished no-device run of the campaign in ``work``; write them to
-    ``out`` (.npz, read by ``structure.identified.load``) and return its metadata dict."""
-    import json
-    import os
-
+    ``out`` (.npz, read by ``structure.identified.load``; written whole or not at all) and return
+    its metadata dict."""
     from . import campaign
     from .cases import case_name
     meta = {"dt": DATA_DT, "structure": {label: {"freq": float(structure.freq[j]), "mass": float(structure.mass[j]),
@@ -201,13 +201,13 @@ def identify_campaign(work, out, *, structure, dlcs=("1.2", "6.1"), max_seeds=10
             meta["runs"].append({"dlc": dlc, "seed": seed})
     if not meta["runs"]:
         raise StcError(f"{work}: no finished no-device run to identify loads from", field="work")
-    np.savez_compressed(out, meta=np.array(json.dumps(meta)), **arrays)
+    tmp = out + ".part.npz"
+    np.savez_compressed(tmp, meta=np.array(json.dumps(meta)), **arrays)
+    os.replace(tmp, out)
     return meta
 
 
 def _versions(work):
-    import json
-    import os
     path = os.path.join(work, "bin", "versions.json")
     if not os.path.isfile(path):
         return {}

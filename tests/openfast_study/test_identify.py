@@ -81,3 +81,53 @@ def test_force_psd_integrates_to_the_variance():
     assert np.sum(s) * (f[1] - f[0]) == pytest.approx(np.var(force), rel=0.02)
     with pytest.raises(StcError, match="longer than"):
         identify.force_psd(t[:100], force[:100])
+
+
+def _write_out(path, t, columns):
+    from stc_tmdi.io.outfile import OutWriter
+    names = ["Time"] + list(columns)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with OutWriter(str(path), names, ["(s)"] + ["(m)"] * len(columns), fmt="outb") as w:
+        w.write(np.column_stack([t] + [columns[n] for n in names[1:]]))
+
+
+def test_identify_campaign_recovers_modes_and_loads(tmp_path):
+    """A stand-in campaign folder: free decays of known modes, and a no-device run whose tower top
+    is an oscillator's exact response to a known harmonic load; identify recovers both."""
+    from stc_tmdi.structure import identified, study
+    structure = study.iea15()
+    dt, tmax = 0.025, 700.0
+    modes = {"fa": (0.1857, 0.0775), "ss": (0.1754, 0.0028)}
+    t = np.arange(0.0, 300.0, dt)
+    decay = {}
+    for axis, channel in (("fa", "TwrTpTDxi"), ("ss", "TwrTpTDyi")):
+        decay[channel] = _free_vibration(*modes[axis], dt=dt, tmax=300.0, offset=0.0)[1]
+    work = tmp_path / "w"
+    _write_out(work / "cases" / "decay" / "DLC1.2" / "IEA15.outb", t, decay)
+    (work / "cases" / "decay" / "DLC1.2" / "done.json").write_text("{}")
+    # the no-device run: the steady response of each first mode to F0 cos(w t)
+    tt = np.arange(0.0, tmax + dt / 2, dt)
+    run, f0, f_load = {}, 2e5, 0.3
+    w = 2 * math.pi * f_load
+    for axis, channel, label in (("fa", "TwrTpTDxi", "FA1"), ("ss", "TwrTpTDyi", "SS1")):
+        j = structure.labels.index(label)
+        freq, zeta = modes[axis]
+        wn = 2 * math.pi * freq
+        h = 1.0 / (structure.mass[j] * (wn * wn - w * w + 2j * zeta * wn * w))
+        run[channel] = structure.shapes["top"][j] * np.real(f0 * h * np.exp(1j * w * tt))
+    folder = work / "cases" / "DLC1.2" / "none" / "seed0"
+    _write_out(folder / "IEA15.outb", tt, run)
+    (folder / "metrics.json").write_text("{}")
+    # done.json marks the decay as run: identify reads it instead of running OpenFAST
+    meta = identify.identify_campaign(str(work), str(tmp_path / "id.npz"), structure=structure, dlcs=("1.2",))
+    assert meta["runs"] == [{"dlc": "1.2", "seed": 0}]
+    data = identified.load(str(tmp_path / "id.npz"))
+    for axis, (freq, zeta) in modes.items():
+        assert data.modes["1.2"][axis]["freq"] == pytest.approx(freq, rel=1e-6)
+        assert data.modes["1.2"][axis]["zeta"] == pytest.approx(zeta, rel=1e-5)
+    s = data.structure_for(structure, "1.2")
+    tl, forces, _ = data.case_loads(s, "1.2", 0, duration=tmax)
+    for label in ("FA1", "SS1"):
+        got = forces[2:-2, s.labels.index(label)]
+        # float32 storage (6e-8) and the central differences' (w dt)^2 / 12 of the inertia term
+        assert np.max(np.abs(got - f0 * np.cos(w * tl[2:-2]))) < 2e-3 * f0, label
