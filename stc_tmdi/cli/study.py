@@ -50,7 +50,7 @@ def add_arguments(p):
     p.add_argument("--plot", metavar="DIR", help="write PSD and bar-chart PNGs into DIR")
 
 
-ACCURACY = "iea15_surrogate_accuracy.json"     # written by `stc-tmdi openfast-study compare --accuracy`
+ACCURACY = "iea15_surrogate_accuracy.json"     # written by `stc-tmdi openfast-study surrogate --accuracy`
 
 
 def _print(rows, structure, out):
@@ -129,8 +129,6 @@ def run(args):
     from ..structure import devices as dev, figures, identified as ident, study
     if args.seeds is not None and args.seeds < 1:
         raise StcError(f"--seeds must be >= 1, got {args.seeds}", field="seeds")
-    if args.subdyn and not args.elastodyn:
-        raise StcError("--subdyn needs --elastodyn (without both, the shipped IEA 15 MW is used)", field="subdyn")
     if args.loads == "openfast" and args.elastodyn:
         raise StcError("--loads openfast belongs to the shipped IEA 15 MW: leave out --elastodyn", field="loads")
     structure = study.iea15(args.elastodyn, args.subdyn)

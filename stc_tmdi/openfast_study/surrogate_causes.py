@@ -110,10 +110,6 @@ def load_spectra_figure(structure, identified, path):
     plt.close(fig)
 
 
-def _variant_structure(structure, identified, dlc, with_modes):
-    return identified.structure_for(structure, dlc) if with_modes else structure
-
-
 def attribution(structure, identified, dlc, devices):
     """Rows (variant, device, red_std_fa, red_std_ss) averaged over the identified seeds of ``dlc``:
     Appendix B as it is; its loads on OpenFAST's modes (their damping replacing the aerodynamic
@@ -123,7 +119,7 @@ def attribution(structure, identified, dlc, devices):
     out = []
     for variant in VARIANTS:
         with_modes, with_loads = "modes" in variant, "loads" in variant
-        s = _variant_structure(structure, identified, dlc, with_modes)
+        s = identified.structure_for(structure, dlc) if with_modes else structure
         rows = []
         for seed in seeds:
             if with_loads:

@@ -22,7 +22,6 @@ from .compare import format_metric
 
 METRICS = ["red_" + m for m in REDUCED] + ["stroke_fa", "stroke_ss", "inerter_force_fa", "inerter_force_ss"]
 HEADLINE = ("red_std_fa", "red_std_ss")     # the reductions the surrogate must hold within 5 points
-TARGET_POINTS = 5.0
 
 
 def run_surrogates(openfast_rows, *, identified, structure=None, devices=None, appendix_seeds=6):

@@ -8,9 +8,9 @@ that run's tower-top displacement.  On those loads and modes the reduced-order m
 OpenFAST saw, the same wind and waves of the same seeds; what a device does to it is then the
 surrogate's own prediction (``docs/surrogate-vs-openfast.md`` gives its accuracy).
 
-The package ships the data of the campaign in docs/ (``PACKAGED``).  It belongs to the structure
-it was identified on (the FE stick of the shipped IEA 15 MW files): ``check_structure`` refuses
-another.
+The package ships the data of the campaign in docs/openfast-study.json as
+stc_tmdi/data/``PACKAGED``.  It belongs to the structure it was identified on (the FE stick of
+the shipped IEA 15 MW files): ``check_structure`` refuses another.
 """
 import json
 from dataclasses import dataclass
