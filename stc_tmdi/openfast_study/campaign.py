@@ -9,7 +9,8 @@ The work folder (outside any checkout; ``--work``) holds
     cases/DLC<d>/<device>/seed<s>/                 cases.build_case, plus the run's openfast.log,
                                                    IEA15.outb and metrics.json (or failed.json)
 
-A wind field or case is finished only when its mark (``.done``, ``metrics.json``) exists; the
+A wind field or case is finished only when its mark (``.done``, ``metrics.json``) exists (and, for
+a case, its case.json is what ``cases.case_meta`` gives now: a case of an older builder is redone); the
 marks are written last and atomically (rename), so an interrupted run leaves none and is redone
 from scratch, never read half-written.  A failed case records OpenFAST's last message in
 ``failed.json`` and the others go on.
@@ -111,12 +112,24 @@ def _run_openfast(work, folder):
     return rc, wall, tail.strip()
 
 
+def _finished(folder, mark, meta):
+    """Whether ``folder`` holds a finished run of the case ``meta`` describes: its mark exists and
+    its case.json is ``meta`` (a case built by an older builder is not finished)."""
+    return os.path.isfile(os.path.join(folder, mark)) and cs.read_meta(folder) == meta
+
+
+def case_finished(work, dlc, device, seed):
+    """Whether case (dlc, device, seed) of the work folder has finished."""
+    folder = os.path.join(work, "cases", cs.case_name(dlc, device, seed))
+    return _finished(folder, "metrics.json", cs.case_meta(dlc, device, seed))
+
+
 def case_task(work, dlc, device, seed):
-    """Build and run one case unless its metrics.json exists; returns its result dict
+    """Build and run one case unless it has finished; returns its result dict
     (``results.metrics`` plus wall time) or {"failed": message}."""
     folder = os.path.join(work, "cases", cs.case_name(dlc, device, seed))
     done = os.path.join(folder, "metrics.json")
-    if os.path.isfile(done):
+    if case_finished(work, dlc, device, seed):
         with open(done) as fh:
             return json.load(fh)
     folder = cs.build_case(work, dlc, device, seed)
@@ -132,16 +145,15 @@ def case_task(work, dlc, device, seed):
 
 
 def decay_task(work, dlc):
-    """Build and run DLC ``dlc``'s free-decay case unless it is done; returns the path of its
+    """Build and run DLC ``dlc``'s free-decay case unless it has finished; returns the path of its
     IEA15.outb (its mark is done.json, written last)."""
     folder = os.path.join(work, "cases", cs.decay_name(dlc))
-    done = os.path.join(folder, "done.json")
-    if not os.path.isfile(done):
+    if not _finished(folder, "done.json", cs.decay_meta(dlc)):
         folder = cs.build_decay_case(work, dlc)
         rc, wall, tail = _run_openfast(work, folder)
         if rc != 0:
             raise StcError(f"the free-decay case of DLC {dlc} in {folder} failed (rc {rc}): {tail[-400:]}")
-        atomic_json(done, {"dlc": dlc, "wall_s": wall})
+        atomic_json(os.path.join(folder, "done.json"), {"dlc": dlc, "wall_s": wall})
     return os.path.join(folder, "IEA15.outb")
 
 
@@ -169,7 +181,7 @@ def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None)
     ready, pending = [], {}
     out, start, n_done = {}, time.perf_counter(), 0
     # the ETA's rate counts only the cases run now, not those a resumed campaign finds finished
-    before = {k for k in plan if os.path.isfile(os.path.join(work, "cases", cs.case_name(*k), "metrics.json"))}
+    before = {k for k in plan if case_finished(work, *k)}
     n_ran = 0
 
     def fill():
@@ -252,11 +264,11 @@ def _case_result(fut, key):
 
 
 def collect(work, plan):
-    """The results of the plan's cases that have finished (metrics.json), without running any."""
+    """The results of the plan's cases that have finished (``case_finished``), without running any."""
     rows = []
     for d, dev, s in plan:
         path = os.path.join(work, "cases", cs.case_name(d, dev, s), "metrics.json")
-        if os.path.isfile(path):
+        if case_finished(work, d, dev, s):
             with open(path) as fh:
                 rows.append(json.load(fh))
     return rows

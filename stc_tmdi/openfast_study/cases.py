@@ -11,12 +11,17 @@ The changes a case makes, on top of the model (``iea15_model.EDITS``):
   ElastoDyn.dat     OutList: the channels of ``results.py``; no blade-node outputs.  DLC 6.1:
                     BlPitch 90 deg, RotSpeed 0 (feathered, idling)
   AeroDyn.dat       no blade-node outputs (not needed, and they are most of the output file)
-  ServoDyn.dat      NumTStC 1 and TStCfiles TStC.dat with a device; OutList with the StC's
-                    channels.  DLC 6.1: PCMode 0, VSContrl 0, generator never on (idling, no
+  ServoDyn.dat      NumTStC 1 and TStCfiles TStC.dat; OutList with the StC's channels with a
+                    device.  DLC 6.1: PCMode 0, VSContrl 0, generator never on (idling, no
                     torque), so the controller is not called; PitNeut 90 deg, because with
                     PCMode 0 ServoDyn holds the pitch at PitNeut, not at ElastoDyn's BlPitch
                     (at 0 deg the idling rotor runs away and strikes the tower)
-  TStC.dat          the device's deck of inputs/ (Table 2)
+  TStC.dat          the device's deck of inputs/ (Table 2); without a device, the null StC
+                    (``dlcs.NULL_STC_DECK`` with StC_DOF_MODE 0: no load), so that the no-device
+                    run goes through OpenFAST's glue code as the device runs do (see dlcs.py)
+
+``case_meta`` is what a case folder's case.json records; a finished case whose case.json differs
+from it (an older builder) is built and run again.
 
 A free-decay case (``build_decay_case``, for ``identify``) is the DLC's no-device case with steady
 wind at the DLC's hub-height speed and shear (WindType 1), still water (WaveMod 0) and the tower
@@ -29,7 +34,7 @@ import shutil
 from .._paths import data_file
 from ..errors import StcError
 from . import deck_lines as dl
-from .dlcs import DEVICE_DECKS, DLCS, DT, DT_OUT, TMAX, seeds
+from .dlcs import DEVICE_DECKS, DLCS, DT, DT_OUT, NULL_STC_DECK, TMAX, seeds
 
 ED_CHANNELS = ("TwrTpTDxi", "TwrTpTDyi", "YawBrTDxp", "YawBrTDyp", "YawBrTAxp", "YawBrTAyp",
                "PtfmSurge", "PtfmSway", "PtfmPitch", "PtfmRoll", "RotSpeed", "BldPitch1", "NacYaw")
@@ -74,15 +79,28 @@ def _edit(model, case, name, change):
     dl.write(os.path.join(case, name), lines)
 
 
-def build_case(work, dlc, device, seed, *, tmax=TMAX):
-    """Write the case folder of (dlc, device, seed) under work/cases (replacing an earlier one) and
-    return its path.  The wind field work/wind/DLC<dlc>_seed<seed>.bts must exist.  ``tmax`` (s):
-    shorter runs for smoke tests."""
+def case_meta(dlc, device, seed, *, tmax=TMAX):
+    """The description of case (dlc, device, seed) that its case.json holds."""
     if dlc not in DLCS:
         raise StcError(f"DLC {dlc!r}: the campaign has {', '.join(DLCS)}", field="dlc")
     if device not in DEVICE_DECKS:
         raise StcError(f"device {device!r}: the campaign has {', '.join(DEVICE_DECKS)}", field="devices")
     d = DLCS[dlc]
+    wind_seed, wave_seed = seeds(dlc, seed)
+    meta = {"dlc": dlc, "device": device, "seed": seed, "wind_seed": wind_seed, "wave_seed": wave_seed,
+            "deck": DEVICE_DECKS[device], "tmax": float(tmax), "dt": DT, "dt_out": DT_OUT,
+            "wind_speed": d.wind_speed, "sigma_u": d.sigma_u, "shear": d.shear, "hs": d.hs, "tp": d.tp,
+            "gamma": d.gamma, "parked": d.parked}
+    if DEVICE_DECKS[device] is None:
+        meta["null_stc"] = NULL_STC_DECK
+    return meta
+
+
+def build_case(work, dlc, device, seed, *, tmax=TMAX):
+    """Write the case folder of (dlc, device, seed) under work/cases (replacing an earlier one) and
+    return its path.  The wind field work/wind/DLC<dlc>_seed<seed>.bts must exist.  ``tmax`` (s):
+    shorter runs for smoke tests."""
+    meta = case_meta(dlc, device, seed, tmax=tmax)
     model = os.path.join(work, "model")
     bts = wind_path(work, dlc, seed) + ".bts"
     for need in (os.path.join(model, "IEA15.fst"), bts):
@@ -91,19 +109,37 @@ def build_case(work, dlc, device, seed, *, tmax=TMAX):
                            "campaign's wind step first")
     case = os.path.join(work, "cases", case_name(dlc, device, seed))
     _link_model(model, case, bts)
-    wind_seed, wave_seed = seeds(dlc, seed)
     deck = DEVICE_DECKS[device]
-    for name, change in zip(CHANGED, _input_edits(d, tmax, wave_seed, deck)):
+    for name, change in zip(CHANGED, _input_edits(DLCS[dlc], tmax, meta["wave_seed"], deck)):
         _edit(model, case, name, change)
-    if deck:
-        shutil.copy(data_file(deck), os.path.join(case, "TStC.dat"))
-    meta = {"dlc": dlc, "device": device, "seed": seed, "wind_seed": wind_seed, "wave_seed": wave_seed,
-            "deck": deck, "tmax": float(tmax), "dt": DT, "dt_out": DT_OUT,
-            "wind_speed": d.wind_speed, "sigma_u": d.sigma_u, "shear": d.shear, "hs": d.hs, "tp": d.tp,
-            "gamma": d.gamma, "parked": d.parked}
+    _write_stc(case, deck)
+    _write_meta(case, meta)
+    return case
+
+
+def read_meta(case):
+    """The case.json of folder ``case``, or None if it has none or it does not parse."""
+    try:
+        with open(os.path.join(case, "case.json")) as fh:
+            return json.load(fh)
+    except (OSError, ValueError):
+        return None
+
+
+def _write_meta(case, meta):
     with open(os.path.join(case, "case.json"), "w") as fh:
         json.dump(meta, fh, indent=1)
-    return case
+
+
+def _write_stc(case, deck):
+    """TStC.dat: ``deck`` of inputs/, or without one the null StC (NULL_STC_DECK, StC_DOF_MODE 0)."""
+    path = os.path.join(case, "TStC.dat")
+    if deck:
+        shutil.copy(data_file(deck), path)
+        return
+    lines = dl.read(data_file(NULL_STC_DECK))
+    dl.set_value(lines, "StC_DOF_MODE", 0, path)
+    dl.write(path, lines)
 
 
 def decay_name(dlc):
@@ -143,11 +179,17 @@ def build_decay_case(work, dlc, *, tmax=DECAY_TMAX, offset=DECAY_OFFSET):
         edits[CHANGED.index(name)] = change
     for name, change in zip(CHANGED, edits):
         _edit(model, case, name, change)
-    meta = {"dlc": dlc, "decay": True, "tmax": float(tmax), "offset": float(offset), "dt": DT,
-            "dt_out": DT_OUT, "wind_speed": d.wind_speed, "shear": d.shear, "parked": d.parked}
-    with open(os.path.join(case, "case.json"), "w") as fh:
-        json.dump(meta, fh, indent=1)
+    _write_stc(case, None)
+    _write_meta(case, decay_meta(dlc, tmax=tmax, offset=offset))
     return case
+
+
+def decay_meta(dlc, *, tmax=DECAY_TMAX, offset=DECAY_OFFSET):
+    """The description of DLC ``dlc``'s free-decay case that its case.json holds."""
+    d = DLCS[dlc]
+    return {"dlc": dlc, "decay": True, "tmax": float(tmax), "offset": float(offset), "dt": DT,
+            "dt_out": DT_OUT, "wind_speed": d.wind_speed, "shear": d.shear, "parked": d.parked,
+            "null_stc": NULL_STC_DECK}
 
 
 def _link_model(model, case, bts):
@@ -208,9 +250,8 @@ def _input_edits(d, tmax, wave_seed, deck):
             dl.set_value(lines, "VSContrl", 0, path)
             dl.set_value(lines, "GenTiStr", True, path)
             dl.set_value(lines, "TimGenOn", 9999.9, path)
-        if deck:
-            dl.set_value(lines, "NumTStC", 1, path)
-            dl.set_value(lines, "TStCfiles", "TStC.dat", path)
+        dl.set_value(lines, "NumTStC", 1, path)
+        dl.set_value(lines, "TStCfiles", "TStC.dat", path)
         _outlist(lines, SRVD_CHANNELS + (STC_CHANNELS if deck else ()), path)
 
     return fst, inflow, sea, elastodyn, aerodyn, servodyn

@@ -50,6 +50,12 @@ DEVICE_DECKS = {
     "tmdi:0.4": "TMDI-Twr-Table2-beta40.dat",
 }
 MAIN_DEVICES = ("none", "tmd", "tmdi:0.1", "tmdi:0.4")   # the ones every seed runs
+# The no-device cases carry this deck with StC_DOF_MODE 0: a tower StC that applies no load.  At
+# OpenFAST 2895884 the mere presence of a tower StC removes part of AeroDyn's tower loads from
+# ElastoDyn (with TwrAero off, a null StC and none are bit-identical; with it on, they are not:
+# docs/openfast-study.md, "A tower StC changes OpenFAST's tower loads").  With it, every device is
+# compared with a baseline that went through the same glue code.
+NULL_STC_DECK = "TMD-Twr-Table2-mu1.dat"
 
 
 def seeds(dlc, seed):

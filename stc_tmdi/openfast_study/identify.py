@@ -192,9 +192,9 @@ def identify_campaign(work, out, *, structure, dlcs=("1.2", "6.1"), max_seeds=10
         modes = decay_modes(campaign.decay_task(work, dlc), f_guess=structure.freq[0])
         meta["modes"][dlc] = modes
         for seed in range(max_seeds):
-            folder = os.path.join(work, "cases", case_name(dlc, "none", seed))
-            if not os.path.isfile(os.path.join(folder, "metrics.json")):
+            if not campaign.case_finished(work, dlc, "none", seed):
                 continue
+            folder = os.path.join(work, "cases", case_name(dlc, "none", seed))
             _, loads = run_loads(os.path.join(folder, "IEA15.outb"), structure, modes)
             for axis, f in loads.items():
                 arrays[array_key(dlc, seed, axis)] = f.astype(np.float32)

@@ -1,13 +1,14 @@
 """The identification of the reduced-order model's first modes and loads from OpenFAST output,
 against closed forms: a damped free vibration, and a single-degree-of-freedom oscillator's exact
 steady response to a harmonic load."""
+import json
 import math
 
 import numpy as np
 import pytest
 
 from stc_tmdi.errors import StcError
-from stc_tmdi.openfast_study import identify
+from stc_tmdi.openfast_study import cases, identify
 
 
 def _free_vibration(freq, zeta, *, dt=0.025, tmax=300.0, amplitude=0.5, offset=1.2):
@@ -105,6 +106,7 @@ def test_identify_campaign_recovers_modes_and_loads(tmp_path):
     work = tmp_path / "w"
     _write_out(work / "cases" / "decay" / "DLC1.2" / "IEA15.outb", t, decay)
     (work / "cases" / "decay" / "DLC1.2" / "done.json").write_text("{}")
+    (work / "cases" / "decay" / "DLC1.2" / "case.json").write_text(json.dumps(cases.decay_meta("1.2")))
     # the no-device run: the steady response of each first mode to F0 cos(w t)
     tt = np.arange(0.0, tmax + dt / 2, dt)
     run, f0, f_load = {}, 2e5, 0.3
@@ -118,7 +120,8 @@ def test_identify_campaign_recovers_modes_and_loads(tmp_path):
     folder = work / "cases" / "DLC1.2" / "none" / "seed0"
     _write_out(folder / "IEA15.outb", tt, run)
     (folder / "metrics.json").write_text("{}")
-    # done.json marks the decay as run: identify reads it instead of running OpenFAST
+    (folder / "case.json").write_text(json.dumps(cases.case_meta("1.2", "none", 0)))
+    # done.json (with the case.json of today's builder) marks the decay as run: identify reads it instead of running OpenFAST
     meta = identify.identify_campaign(str(work), str(tmp_path / "id.npz"), structure=structure, dlcs=("1.2",))
     assert meta["runs"] == [{"dlc": "1.2", "seed": 0}]
     data = identified.load(str(tmp_path / "id.npz"))

@@ -5,13 +5,14 @@ format error, and the TMDI's channels are in the output, finite and moving.  And
 the parked rotor stays feathered and idles (a pitch left at 0 deg ran it away into a tower strike
 at 27 s)."""
 import os
+import shutil
 import subprocess
 
 import numpy as np
 import pytest
 
 from stc_tmdi.io.outfile import read_out
-from stc_tmdi.openfast_study import campaign, cases
+from stc_tmdi.openfast_study import campaign, cases, deck_lines
 
 from tests.support.openfast_helpers import WORK
 
@@ -66,3 +67,33 @@ def test_dlc61_parked_rotor_stays_feathered(work):
     # feathered in 40 m/s the rotor idles: a runaway reached 7 rpm within 25 s
     assert np.abs(data[:, col["RotSpeed"]]).max() < 2.0
     assert np.abs(data[:, col["GenTq"]]).max() == 0.0
+
+
+def _run_variant(work, name, *, tower_stc, tower_aero, tmax=10.0):
+    """The DLC 6.1 no-device case, tmax long, with or without the null tower StC and AeroDyn's
+    tower loads: its tower-top FA displacement."""
+    folder = cases.build_case(work, "6.1", "none", 0, tmax=tmax)
+    target = os.path.join(work, "variants", name)
+    shutil.rmtree(target, ignore_errors=True)
+    shutil.copytree(folder, target)
+    for file, label, value in (("ServoDyn.dat", "NumTStC", 1 if tower_stc else 0),
+                               ("AeroDyn.dat", "TwrAero", tower_aero)):
+        path = os.path.join(target, file)
+        lines = deck_lines.read(path)
+        deck_lines.set_value(lines, label, value, path)
+        deck_lines.write(path, lines)
+    res = subprocess.run([os.path.join(work, "bin", "openfast"), "IEA15.fst"], cwd=target,
+                         capture_output=True, text=True)
+    assert res.returncode == 0, (res.stdout + res.stderr)[-2000:]
+    names, _, data = read_out(os.path.join(target, "IEA15.outb"))
+    return data[:, names.index("TwrTpTDxi")]
+
+
+def test_a_tower_stc_changes_openfast_only_through_aerodyns_tower_loads(work):
+    # Why every no-device case carries a null tower StC (dlcs.NULL_STC_DECK): at OpenFAST 2895884 a
+    # tower StC that applies no load changes the response, and only when AeroDyn's tower loads are on.
+    # If the second assertion fails, OpenFAST no longer drops them: the null StC can go.
+    off = [_run_variant(work, f"aero-off-stc-{s}", tower_stc=s, tower_aero=False) for s in (False, True)]
+    assert np.array_equal(off[0], off[1])
+    on = [_run_variant(work, f"aero-on-stc-{s}", tower_stc=s, tower_aero=True) for s in (False, True)]
+    assert np.abs(on[0] - on[1]).max() > 1e-3          # 40 s of seed 0: up to 0.12 m

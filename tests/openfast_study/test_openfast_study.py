@@ -13,6 +13,7 @@ import sys
 import numpy as np
 import pytest
 
+from stc_tmdi._paths import data_file
 from stc_tmdi.io.deck import read_deck
 from stc_tmdi.io.outfile import OutWriter
 from stc_tmdi.openfast_study import campaign, cases, deck_lines, dlcs, iea15_model, results, turbsim
@@ -99,13 +100,38 @@ def test_case_decks_carry_the_dlc_and_the_device(work, dlc):
         assert json.load(fh)["wave_seed"] == sea["WaveSeed1"]
 
 
-def test_no_device_case_has_no_stc_and_no_stc_channels(work):
+def test_no_device_case_has_a_null_stc_and_no_stc_channels(work):
+    # a tower StC that applies no load: the baseline goes through OpenFAST's glue code as the
+    # device runs do (dlcs.NULL_STC_DECK says why)
     folder = cases.build_case(work, "1.2", "none", 0)
     vt = _read(folder)
-    assert vt["ServoDyn"]["NumTStC"] == 0
-    assert not os.path.exists(os.path.join(folder, "TStC.dat"))
+    assert (vt["ServoDyn"]["NumTStC"], [f.strip('"') for f in vt["ServoDyn"]["TStCfiles"]]) == (1, ["TStC.dat"])
+    deck = read_deck(os.path.join(folder, "TStC.dat"))
+    assert deck["StC_DOF_MODE"] == 0
+    with open(os.path.join(folder, "TStC.dat")) as a, open(data_file("TMD-Twr-Table2-mu1.dat")) as b:
+        changed = [(x, y) for x, y in zip(a, b) if x != y]
+    assert len(changed) == 1 and changed[0][0].split()[1] == "StC_DOF_MODE"    # nothing else differs
     text = open(os.path.join(folder, "ServoDyn.dat")).read()
     assert "TStC1_" not in text
+
+
+def test_decay_case_has_the_null_stc(work):
+    folder = cases.build_decay_case(work, "6.1")
+    assert read_deck(os.path.join(folder, "TStC.dat"))["StC_DOF_MODE"] == 0
+    assert _read(folder)["ServoDyn"]["NumTStC"] == 1
+
+
+def test_a_finished_case_of_an_older_builder_is_not_finished(work):
+    folder = cases.build_case(work, "6.1", "none", 0)
+    with open(os.path.join(folder, "metrics.json"), "w") as fh:
+        json.dump({"device": "none"}, fh)
+    assert campaign.case_finished(work, "6.1", "none", 0)
+    meta = cases.read_meta(folder)
+    del meta["null_stc"]          # what the builder wrote before the null StC
+    with open(os.path.join(folder, "case.json"), "w") as fh:
+        json.dump(meta, fh)
+    assert not campaign.case_finished(work, "6.1", "none", 0)
+    assert campaign.collect(work, [("6.1", "none", 0)]) == []
 
 
 def test_seeds_are_paired_across_devices_and_differ_across_seeds_and_dlcs():
