@@ -77,8 +77,8 @@ def test_the_no_device_runs_are_reproduced(structure, packaged):
 # Where the target is missed, by how much it was measured (docs/surrogate-vs-openfast.md, DLC 6.1
 # seed 0 against the null-StC baseline): the beta 5 % TMDI's fore-aft reduction, 41.6 % against
 # OpenFAST's 34.4 % (+7.3 points), and the beta 10 % TMDI's side-side one, 24.9 % against 19.7 %
-# (+5.1) -- not explained; a candidate is the biased acceleration OpenFAST's glue code hands the StC
-# (docs/openfast-study.md).  The bounds guard the measured gaps from growing; the target stays 5
+# (+5.1) -- not explained; not the biased acceleration OpenFAST's glue code hands the StC (with
+# AeroDyn's tower loads off, where it is gone, beta 5 % stays as far behind the TMD).  The bounds guard the measured gaps from growing; the target stays 5
 # points for everything else.
 MISSED = {("6.1", "tmdi:0.05", "fa"): 7.8, ("6.1", "tmdi:0.1", "ss"): 5.6}
 
