@@ -61,9 +61,12 @@ def from_ratios(*, mu, beta=0.0, chi=CHI_FRACTION, nu, xi, mass, f1, name=None):
 
 
 def terminal_height(structure, chi):
-    """Height (m, global z) of T at the fraction chi of the mudline-to-top height."""
-    base, top = structure.heights["base"], structure.heights["top"]
-    return base + chi * (top - base)
+    """Height (m, global z) of T at the fraction chi of the top's height above z = 0 (the sea level
+    offshore, the ground on land: OpenFAST's origin).  For the IEA 15 MW, chi = 0.8 puts T 28.88 m
+    below the 144.386 m top: the paper's inerter span h = 28.9 m and the campaign decks' StC_T_Z.
+    (Measured from the mudline instead, T sat 34.9 m below the top, and the surrogate's TMDIs were
+    up to 5 points more effective than OpenFAST's: docs/surrogate-vs-openfast.md.)"""
+    return chi * structure.heights["top"]
 
 
 def modal_phi(structure, chi, mode=0):

@@ -19,11 +19,12 @@ def iea15():
 
 
 def test_table2_devices(iea15):
-    """Table 2 transcribed: m = mu 3222 t, b = beta 3222 t; T at 0.8 H above the mudline."""
+    """Table 2 transcribed: m = mu 3222 t, b = beta 3222 t; T at the paper's inerter span, h = 28.9 m
+    below the top (Section 4.2: "20 % of the tower height"), as the campaign decks' StC_T_Z."""
     d = devices.table2("tmdi:0.1")
     assert (d.m, d.b, d.k, d.c) == pytest.approx((322.2, 322.2e3, 399.04e3, 42.33e3))
     f = devices.fields(d, iea15)
-    assert f["StC_T_Z"] == pytest.approx(-30.0 + 0.8 * (144.386 + 30.0) - 144.386)
+    assert f["StC_T_Z"] == pytest.approx(-28.9, abs=0.03)     # the paper prints 3 digits
     assert "StC_X_b" not in devices.fields(devices.table2("tmd"), iea15)
 
 
