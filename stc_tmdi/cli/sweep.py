@@ -3,7 +3,7 @@ on a local process pool, or on a Dask cluster with --scheduler; writes the per-d
 (means over seeds, reductions against no device) as CSV or Parquet and a trade-off plot.
 
 Device ratios are to the first mode (generalised mass M1, frequency f1): mu = m/M1, beta = b/M1,
-chi = height of T above the mudline / H, nu, xi (Eq. 28).  Example:
+chi = height of T above the sea / the top's, nu, xi (Eq. 28).  Example:
   stc-tmdi sweep --mu 1e-4 --beta 0.05,0.1,0.2 \\
       --nu 0.9,0.95,1.0 --xi 0.05,0.1,0.2 --seeds 2 -o sweep.csv --plot tradeoff.png
 (the shipped IEA 15 MW monopile, Appendix B loads; --elastodyn ED.dat --subdyn SD.dat for another)

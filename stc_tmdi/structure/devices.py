@@ -3,7 +3,7 @@
 Table 2 gives mass and inertance ratios to the turbine's total mass M = 3222 t (Eq. 28) and the
 optimal k, c of the two-DOF model; the devices are bi-directional (the same values fore-aft and
 side-side, as the first FA and SS modes are practically the same).  The inerter terminal T is at
-chi = 0.8 H above the mudline, H the mudline-to-tower-top height.  The paper's M is the total
+chi = 0.8 H, H the tower top's height above the sea: 28.9 m below the top, the paper's inerter span.  The paper's M is the total
 mass, not the first mode's generalised mass (about 1200 t here), so its devices act as if
 heavier and are detuned; ``retune`` keeps each device's m and b and retunes k and c with the
 modal mass, frequency and phi(chi) of the structure (``analysis.tuning``).
@@ -31,7 +31,7 @@ RETUNED = "+modal"              # suffix of a Table 2 device retuned to the moda
 @dataclass(frozen=True)
 class Device:
     """A bi-directional tower-top device: name, mu and beta (ratios to ``mass_ref``), m, b (kg),
-    k (N/m), c (N s/m), chi: height of T above the mudline as a fraction of H (None: a TMD)."""
+    k (N/m), c (N s/m), chi: height of T above the sea as a fraction of the top's (None: a TMD)."""
     name: str
     mu: float
     beta: float

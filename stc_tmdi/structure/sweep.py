@@ -1,7 +1,7 @@
 """Sweeps: many devices over DLCs and seeds on a local process pool or a Dask cluster.
 
 A device is given by the ratios of Eq. 28 to the structure's first mode (generalised mass M1,
-frequency f1): mu = m / M1, beta = b / M1, chi (height of T above the mudline / H), nu, xi.  Work
+frequency f1): mu = m / M1, beta = b / M1, chi (height of T above the sea / the top's), nu, xi.  Work
 is cut into tasks of one (DLC, seed) and a chunk of devices, so each task computes its loads
 once; each worker process builds the structure once (cached).  Every task returns rows of
 ``study.run_case``; ``rows_summary`` adds the reductions.
