@@ -38,8 +38,12 @@ def run_surrogates(openfast_rows, *, identified, structure=None, devices=None, a
     for dlc in dlcs:
         seeds = sorted({r["seed"] for r in openfast_rows if r["dlc"] == dlc and r["device"] == "none"}
                        & set(identified.seeds(dlc)))
-        if seeds:
-            rows += study.run(structure, todo, [dlc], seeds, identified=identified)
+        for seed in seeds:
+            # only the devices OpenFAST ran on this seed: each device's means are over its own
+            # OpenFAST seeds, as OpenFAST's are (the campaign runs some devices on fewer seeds)
+            ran = {r["device"] for r in openfast_rows if r["dlc"] == dlc and r["seed"] == seed}
+            mine = [d for d in todo if d is None or d.name in ran]
+            rows += study.run(structure, mine, [dlc], [seed], identified=identified)
     wall["openfast"] = time.perf_counter() - t0
     out["openfast"] = study.summarise(rows) if rows else []
     t0 = time.perf_counter()

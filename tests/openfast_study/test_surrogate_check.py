@@ -54,7 +54,9 @@ def _study(*argv):
 def test_study_runs_the_shipped_model_on_openfast_loads_and_says_so():
     text = _study("--dlc", "1.2", "--devices", "tmd,tmdi:0.1")
     assert "structure: FE stick of the IEA 15 MW monopile shipped" in text
-    assert "loads: DLC 1.2: first-mode loads identified from OpenFAST's no-device runs, seeds [0]" in text
+    from stc_tmdi.structure import identified
+    seeds = identified.load().seeds("1.2")
+    assert f"loads: DLC 1.2: first-mode loads identified from OpenFAST's no-device runs, seeds {seeds}" in text
     assert "accuracy against OpenFAST (docs/surrogate-vs-openfast.md" in text
     rows = json.loads(_study("--dlc", "1.2", "--devices", "tmd", "--json"))
     assert {r["device"] for r in rows} == {"none", "tmd"}
@@ -80,3 +82,16 @@ def test_study_falls_back_to_appendix_b_where_openfast_has_no_runs(monkeypatch):
 
 def test_study_refuses_seeds_openfast_has_not_run():
     assert main(["study", "--dlc", "1.2", "--seeds", "99"]) != 0
+
+
+def test_each_device_is_compared_on_the_seeds_openfast_ran_it_on():
+    # the campaign runs none / TMD on more seeds than most TMDIs: the surrogate's mean of a device
+    # must be over that device's OpenFAST seeds, not over every seed with a no-device run
+    from stc_tmdi.structure import identified
+    ident = identified.load()
+    rows = [{"dlc": "1.2", "device": d, "seed": s} for d, s in
+            (("none", 0), ("none", 1), ("tmd", 0), ("tmd", 1), ("tmdi:0.1", 0))]
+    assert {0, 1} <= set(ident.seeds("1.2"))
+    out = sc.run_surrogates(rows, identified=ident, appendix_seeds=1)
+    n = {r["device"]: r["n_seeds"] for r in out["openfast"]}
+    assert (n["none"], n["tmd"], n["tmdi:0.1"]) == (2, 2, 1)
