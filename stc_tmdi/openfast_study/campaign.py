@@ -129,7 +129,7 @@ def case_task(work, dlc, device, seed):
     (``results.metrics`` plus wall time) or {"failed": message}."""
     folder = os.path.join(work, "cases", cs.case_name(dlc, device, seed))
     done = os.path.join(folder, "metrics.json")
-    if case_finished(work, dlc, device, seed):
+    if _finished(folder, "metrics.json", cs.case_meta(dlc, device, seed)):
         with open(done) as fh:
             return json.load(fh)
     folder = cs.build_case(work, dlc, device, seed)

@@ -3,10 +3,11 @@
 Table 2 gives mass and inertance ratios to the turbine's total mass M = 3222 t (Eq. 28) and the
 optimal k, c of the two-DOF model; the devices are bi-directional (the same values fore-aft and
 side-side, as the first FA and SS modes are practically the same).  The inerter terminal T is at
-chi = 0.8 H, H the tower top's height above the sea: 28.9 m below the top, the paper's inerter span.  The paper's M is the total
-mass, not the first mode's generalised mass (about 1200 t here), so its devices act as if
-heavier and are detuned; ``retune`` keeps each device's m and b and retunes k and c with the
-modal mass, frequency and phi(chi) of the structure (``analysis.tuning``).
+chi = 0.8 H, H the tower top's height above the sea: 28.9 m below the top, the paper's inerter
+span.  The paper's M is the total mass, not the first mode's generalised mass (about 1200 t
+here), so its devices act as if heavier and are detuned; ``retune`` keeps each device's m and b
+and retunes k and c with the modal mass, frequency and phi(chi) of the structure
+(``analysis.tuning``).
 """
 from dataclasses import dataclass, replace
 
@@ -65,7 +66,7 @@ def terminal_height(structure, chi):
     offshore, the ground on land: OpenFAST's origin).  For the IEA 15 MW, chi = 0.8 puts T 28.88 m
     below the 144.386 m top: the paper's inerter span h = 28.9 m and the campaign decks' StC_T_Z.
     (Measured from the mudline instead, T sat 34.9 m below the top, and the surrogate's TMDIs were
-    up to 5 points more effective than OpenFAST's: docs/surrogate-vs-openfast.md.)"""
+    up to 7 points more effective than OpenFAST's: docs/surrogate-vs-openfast.md.)"""
     return chi * structure.heights["top"]
 
 
