@@ -76,9 +76,10 @@ def test_the_no_device_runs_are_reproduced(structure, packaged):
 
 # Where the target is missed, by how much it was measured (docs/surrogate-vs-openfast.md, DLC 6.1
 # seed 0 against the null-StC baseline, T 28.9 m below P as in the decks): the beta 40 % TMDI's
-# fore-aft reduction, 47.3 % against OpenFAST's 41.5 % (+5.8 points; the FA gap grows with the
-# inertance, 1.8 to 5.8 points from beta 10 to 40 %) -- not explained.  The bound guards the
-# measured gap from growing; the target stays 5 points for everything else.
+# fore-aft reduction, 47.3 % against OpenFAST's 41.5 % (+5.8 points).  The cause is OpenFAST's: its
+# glue code gives the StC a tower-top acceleration with an error that the inerter multiplies by b
+# (with AeroDyn's tower loads off, the error gone, OpenFAST's beta 40 % moves 5.2 points against the
+# TMD).  The bound guards the measured gap from growing; the target stays 5 points for everything else.
 MISSED = {("6.1", "tmdi:0.4", "fa"): 6.3}
 
 
