@@ -157,10 +157,12 @@ def decay_task(work, dlc):
     return os.path.join(folder, "IEA15.outb")
 
 
-def _eta(done, ran, total, start, stream, label):
-    """The progress line: ``done`` of ``total`` finished, the ETA from the ``ran`` run so far."""
+def _eta(done, walls, total, start, slots, stream, label):
+    """The progress line: ``done`` of ``total`` finished; the ETA from the wall times ``walls`` (s)
+    of the cases run so far, ``slots`` at a time.  (Elapsed time over cases finished would count the
+    first case's whole wall time against it alone while the other slots were busy too.)"""
     elapsed = time.perf_counter() - start
-    left = (total - done) * elapsed / ran if ran else float("nan")
+    left = (total - done) * (sum(walls) / len(walls)) / slots if walls else float("nan")
     eta = "?" if left != left else f"{int(left // 3600)}h{int(left % 3600 // 60):02d}m"
     stream.write(f"\r{label} {done}/{total}, {elapsed / 60:.0f} min so far, ETA {eta}   ")
     if done == total:
@@ -182,7 +184,7 @@ def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None)
     out, start, n_done = {}, time.perf_counter(), 0
     # the ETA's rate counts only the cases run now, not those a resumed campaign finds finished
     before = {k for k in plan if case_finished(work, *k)}
-    n_ran = 0
+    walls = []
 
     def fill():
         while len(pending) < slots and (ready or winds):
@@ -212,11 +214,12 @@ def run(work, plan, *, workers=2, scheduler=None, progress=True, on_result=None)
                     res = _case_result(fut, key)
                     out[tuple(key)] = res
                     n_done += 1
-                    n_ran += tuple(key) not in before and "failed" not in res
+                    if tuple(key) not in before and "failed" not in res:
+                        walls.append(res["wall_s"])
                     if on_result:
                         on_result(res)
                 if progress:
-                    _eta(n_done, n_ran, len(plan), start, sys.stderr, "cases")
+                    _eta(n_done, walls, len(plan), start, slots, sys.stderr, "cases")
             fill()
     finally:
         pool.shutdown(wait=True)

@@ -37,7 +37,7 @@ def side_by_side(openfast, reduced):
                 if not DEVICE_DECKS.get(r["device"]) or (m.startswith("inerter") and r["beta"] == 0):
                     continue
             of = r.get(m)
-            sd = r.get(m[4:] + "_sd") if m.startswith("red_") else r.get(m + "_sd")
+            sd = r.get(m + "_sd")         # for a reduction, the scatter of its paired per-seed values
             rom = None if s is None else s.get(m)
             pap = PAPER.get((r["dlc"], r["device"], m))
             out.append({"dlc": r["dlc"], "device": r["device"], "metric": m, "n_seeds": r["n_seeds"],
@@ -67,8 +67,7 @@ def markdown(rows):
     for r in rows:
         m = r["metric"]
         unit = "" if m.startswith(("stroke", "inerter")) else " pt"
-        sd = ("" if r["openfast_sd"] is None or m.startswith("red_") or r["n_seeds"] < 2
-              else f" ±{f(r['openfast_sd'], m)}")
+        sd = "" if r["openfast_sd"] is None or r["n_seeds"] < 2 else f" ±{f(r['openfast_sd'], m)}"
         diff = lambda v: "" if v is None else (f(v, m) if unit == "" else f"{v:+.1f}{unit}")   # noqa: E731
         paper = f(r["paper"], m) + (f" ({r['paper_note']})" if r["paper_note"] else "")
         lines.append(f"| {r['dlc']} | {r['device']} | {m} | {f(r['openfast'], m)} ({r['n_seeds']}){sd} | "

@@ -119,7 +119,8 @@ def run(structure, devices, dlcs=("1.2", "6.1"), seeds=range(6), *, identified=N
 
 def summarise(rows):
     """Rows per (device, dlc): METRICS averaged over seeds, their seed scatter ``<metric>_sd``,
-    the reductions ``red_<metric>`` (%, per seed against no device, averaged), and n_seeds."""
+    the reductions ``red_<metric>`` (%, per seed against no device, averaged) with their seed
+    scatter ``red_<metric>_sd`` (0 for one seed), and n_seeds."""
     base = {(r["dlc"], r["seed"]): r for r in rows if r["device"] == "none"}
     groups = {}
     for r in rows:
@@ -133,5 +134,6 @@ def summarise(rows):
         for m in REDUCED:
             red = [100.0 * (1.0 - r[m] / base[(dl, r["seed"])][m]) for r in rs if (dl, r["seed"]) in base]
             row["red_" + m] = float(np.mean(red)) if red else None
+            row["red_" + m + "_sd"] = (float(np.std(red, ddof=1)) if len(red) > 1 else 0.0) if red else None
         out.append(row)
     return out

@@ -69,19 +69,26 @@ def test_dlc61_parked_rotor_stays_feathered(work):
     assert np.abs(data[:, col["GenTq"]]).max() == 0.0
 
 
-def _run_variant(work, name, *, tower_stc, tower_aero, tmax=10.0):
-    """The DLC 6.1 no-device case, tmax long, with or without the null tower StC and AeroDyn's
-    tower loads: its tower-top FA displacement."""
+def _run_variant(work, name, *, stc, tower_aero, tmax=10.0):
+    """The DLC 6.1 no-device case, tmax long, with its null StC on the tower (as built), on the
+    nacelle or left out ("tower", "nacelle", "none"), AeroDyn's tower loads on or off: its tower-top
+    FA displacement."""
     folder = cases.build_case(work, "6.1", "none", 0, tmax=tmax)
     target = os.path.join(work, "variants", name)
     shutil.rmtree(target, ignore_errors=True)
     shutil.copytree(folder, target)
-    for file, label, value in (("ServoDyn.dat", "NumTStC", 1 if tower_stc else 0),
-                               ("AeroDyn.dat", "TwrAero", tower_aero)):
-        path = os.path.join(target, file)
-        lines = deck_lines.read(path)
-        deck_lines.set_value(lines, label, value, path)
-        deck_lines.write(path, lines)
+    servodyn = os.path.join(target, "ServoDyn.dat")
+    lines = deck_lines.read(servodyn)
+    stc_file = deck_lines.value(lines, "TStCfiles", servodyn)
+    deck_lines.set_value(lines, "NumTStC", 1 if stc == "tower" else 0, servodyn)
+    if stc == "nacelle":
+        deck_lines.set_value(lines, "NumNStC", 1, servodyn)
+        deck_lines.set_value(lines, "NStCfiles", stc_file, servodyn)
+    deck_lines.write(servodyn, lines)
+    aerodyn = os.path.join(target, "AeroDyn.dat")
+    lines = deck_lines.read(aerodyn)
+    deck_lines.set_value(lines, "TwrAero", tower_aero, aerodyn)
+    deck_lines.write(aerodyn, lines)
     res = subprocess.run([os.path.join(work, "bin", "openfast"), "IEA15.fst"], cwd=target,
                          capture_output=True, text=True)
     assert res.returncode == 0, (res.stdout + res.stderr)[-2000:]
@@ -93,7 +100,10 @@ def test_a_tower_stc_changes_openfast_only_through_aerodyns_tower_loads(work):
     # Why every no-device case carries a null tower StC (dlcs.NULL_STC_DECK): at OpenFAST 2895884 a
     # tower StC that applies no load changes the response, and only when AeroDyn's tower loads are on.
     # If the second assertion fails, OpenFAST no longer drops them: the null StC can go.
-    off = [_run_variant(work, f"aero-off-stc-{s}", tower_stc=s, tower_aero=False) for s in (False, True)]
+    off = [_run_variant(work, f"aero-off-stc-{s}", stc=s, tower_aero=False) for s in ("none", "tower")]
     assert np.array_equal(off[0], off[1])
-    on = [_run_variant(work, f"aero-on-stc-{s}", tower_stc=s, tower_aero=True) for s in (False, True)]
+    on = [_run_variant(work, f"aero-on-stc-{s}", stc=s, tower_aero=True) for s in ("none", "tower", "nacelle")]
     assert np.abs(on[0] - on[1]).max() > 1e-3          # 40 s of seed 0: up to 0.12 m
+    # the same null StC on the nacelle also puts ServoDyn into the tight-coupling solve, but its loads
+    # go to the nacelle, not to the tower mesh that AeroDyn's tower loads share: no effect, bit for bit
+    assert np.array_equal(on[0], on[2])

@@ -342,3 +342,15 @@ def test_runner_starts_a_case_as_soon_as_its_wind_field_is_there(tmp_path, rosco
     campaign.run(w, plan, workers=1, progress=False)
     order = [line.split()[0] for line in log.read_text().splitlines()]
     assert order == ["wind", "case", "wind", "case", "wind", "case"]
+
+
+def test_eta_counts_the_cases_running_side_by_side():
+    # two slots, two cases of 20 min done, ten left: five more rounds of 20 min, 1 h 40 min (elapsed
+    # time over cases finished would say 3 h 20 min after the first case of the first round)
+    import io
+    out = io.StringIO()
+    campaign._eta(2, [1200.0, 1200.0], 12, 0.0, 2, out, "cases")
+    assert "cases 2/12" in out.getvalue() and "ETA 1h40m" in out.getvalue()
+    out = io.StringIO()
+    campaign._eta(0, [], 12, 0.0, 2, out, "cases")
+    assert "ETA ?" in out.getvalue()

@@ -89,3 +89,20 @@ def test_tune_mode_shape_mass(capsys):
     assert 1.0e6 < res["mass"] < 1.4e6
     assert main(["tune", "--mu", "0.01", "--f1", "0.175", "--mass", "3222e3", "--mode-shape", ED, SD]) == 0
     assert "times the generalised mass" in capsys.readouterr().err
+
+
+def test_summary_reductions_are_paired_per_seed_with_their_scatter():
+    # two seeds: the device halves seed 0's response and takes a quarter off seed 1's; the summary's
+    # reduction is the mean of the paired ones, 37.5 %, and its scatter their sample std, 12.5 sqrt(2)
+    # (not the reduction of the mean responses, 1 - 0.35 / 0.6 = 41.7 %)
+    def row(device, seed, value):
+        return {"device": device, "dlc": "6.1", "seed": seed, "mu": 0.0, "beta": 0.0,
+                **{m: value for m in study.METRICS}}
+    rows = [row("none", 0, 0.8), row("tmd", 0, 0.4), row("none", 1, 0.4), row("tmd", 1, 0.3)]
+    got = {r["device"]: r for r in study.summarise(rows)}
+    for m in study.REDUCED:
+        assert got["tmd"]["red_" + m] == pytest.approx(37.5)
+        assert got["tmd"]["red_" + m + "_sd"] == pytest.approx(12.5 * np.sqrt(2))
+        assert got["none"]["red_" + m] == pytest.approx(0.0)
+    one = {r["device"]: r for r in study.summarise(rows[:2])}
+    assert one["tmd"]["red_std_fa"] == pytest.approx(50.0) and one["tmd"]["red_std_fa_sd"] == 0.0
