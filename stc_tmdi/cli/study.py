@@ -100,8 +100,9 @@ def _accuracy(loads, dlc):
                       for k, v in acc["metrics"].items())
     order = ", ".join(f"{m.replace('red_', '').replace('_', ' ')} {'same' if ok else 'NOT the same'}"
                       + ("" if n else " (all tie)") for m, (ok, n) in acc["same_ranking"].items())
-    return [f"  accuracy against OpenFAST ({table.get('source', '')}, {acc['devices']} devices, {acc['seeds']} "
-            f"seed(s)): reductions within {parts}; device ranking: {order}"]
+    return ([f"  accuracy against OpenFAST ({table.get('source', '')}, {acc['devices']} devices, {acc['seeds']} "
+             f"seed(s)): reductions within {parts}; device ranking: {order}"]
+            + [f"  where it misses: {why}" for why in acc.get("why", [])])
 
 
 def _plan(args, identified):
