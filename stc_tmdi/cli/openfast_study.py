@@ -55,6 +55,10 @@ def add_arguments(p):
     r.add_argument("--workers", type=int, default=2, metavar="N", help="local processes (default 2)")
     r.add_argument("--scheduler", metavar="ADDRESS", help="dask.distributed scheduler instead of local processes")
     r.add_argument("--rows", metavar="FILE", help="write every finished run's row to FILE (JSON) as it finishes")
+    r.add_argument("--trust-rows", action="store_true",
+                   help="take the cases whose row --rows FILE holds as finished (a campaign carried to a new "
+                        "work folder by its rows, e.g. docs/openfast-study.json); the rows must be of this "
+                        "campaign's builder and executables")
     r.add_argument("--no-progress", action="store_true", help="no progress line")
     q = _summary_parser(sub, "report", "summary of the finished runs")
     q.add_argument("--csv", metavar="FILE", help="write the summary as CSV")
@@ -72,6 +76,9 @@ def add_arguments(p):
     i.add_argument("--dlc", default="1.2,6.1", help="DLCs, comma-separated (default 1.2,6.1)")
     i.add_argument("--out", required=True, metavar="FILE",
                    help="the .npz to write (the package's: stc_tmdi/data/iea15_openfast_identified.npz)")
+    i.add_argument("--keep", metavar="FILE",
+                   help="an earlier identified .npz whose runs the work folder lacks are kept (its modes must "
+                        "be the ones identified now: the same model and OpenFAST)")
 
 
 def _summary_parser(sub, name, help_text):
@@ -97,6 +104,21 @@ def _plan(args):
     if args.seeds < 1 or args.seeds_others < 0:
         raise StcError("--seeds must be >= 1 and --seeds-others >= 0", field="seeds")
     return plan(dlcs, args.seeds, args.seeds_others, devices)
+
+
+def _untrusted(plan, known, path):
+    """(the cases of ``plan`` without a row in ``known``, how many had one).  A row counts only if
+    it is of a whole run (t_end the case's TMAX): a smoke run's row would stand for a campaign's."""
+    from ..openfast_study.dlcs import TMAX
+    if not path:
+        raise StcError("--trust-rows needs --rows FILE", field="trust_rows")
+    for key, row in known.items():
+        if key in plan and abs(float(row.get("t_end", -1.0)) - TMAX) > 1.0:
+            raise StcError(f"{path}: the row of DLC {key[0]} {key[1]} seed {key[2]} ends at "
+                           f"{row.get('t_end')} s, not the campaign's {TMAX:g} s: not a campaign row",
+                           field="trust_rows")
+    left = [k for k in plan if k not in known]
+    return left, len(plan) - len(left)
 
 
 def _need_work(args):
@@ -187,7 +209,7 @@ def _identify(args):
     for d in dlcs:
         if d not in DLCS:
             raise StcError(f"--dlc {d}: the campaign has {', '.join(DLCS)}", field="dlc")
-    meta = identify_campaign(_need_work(args), args.out, structure=study.iea15(), dlcs=dlcs)
+    meta = identify_campaign(_need_work(args), args.out, structure=study.iea15(), dlcs=dlcs, keep=args.keep)
     for dlc, modes in meta["modes"].items():
         seeds = [r["seed"] for r in meta["runs"] if r["dlc"] == dlc]
         print(f"DLC {dlc}: " + "; ".join(f"{a.upper()}1 {m['freq']:.4f} Hz, zeta {100 * m['zeta']:.2f} % "
@@ -215,6 +237,9 @@ def run(args):
         known = {}
         if args.rows and os.path.isfile(args.rows):
             known = {(r["dlc"], r["device"], r["seed"]): r for r in read_rows(args.rows)}
+        if args.trust_rows:
+            plan, taken = _untrusted(plan, known, args.rows)
+            print(f"{taken} of the plan's cases taken from the rows of {args.rows}; {len(plan)} to run")
 
         def keep(res):
             if args.rows and "failed" not in res:

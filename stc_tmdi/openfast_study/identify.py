@@ -176,11 +176,19 @@ def run_loads(outb, structure, modes):
     return t[::step] - t[0], loads
 
 
-def identify_campaign(work, out, *, structure, dlcs=("1.2", "6.1"), max_seeds=10):
+KEEP_RTOL = 1e-9    # earlier data is kept only if the decays agree this closely: the same model and solver
+
+
+def identify_campaign(work, out, *, structure, dlcs=("1.2", "6.1"), max_seeds=10, keep=None):
     """Identify the first modes of each DLC from its free-decay case (run now unless done) and the
     first-mode loads of every finished no-device run of the campaign in ``work``; write them to
     ``out`` (.npz, read by ``structure.identified.load``; written whole or not at all) and return
-    its metadata dict."""
+    its metadata dict.
+
+    keep: an earlier identified .npz (e.g. of the same campaign on another machine, whose work
+    folder is gone): its runs that ``work`` lacks are kept, once the modes identified now agree
+    with its modes to KEEP_RTOL (the same model and OpenFAST give the same free decay; anything
+    else is refused rather than mixing loads identified on different modes)."""
     from . import campaign
     from .cases import case_name
     meta = {"dt": DATA_DT, "structure": {label: {"freq": float(structure.freq[j]), "mass": float(structure.mass[j]),
@@ -199,12 +207,38 @@ def identify_campaign(work, out, *, structure, dlcs=("1.2", "6.1"), max_seeds=10
             for axis, f in loads.items():
                 arrays[array_key(dlc, seed, axis)] = f.astype(np.float32)
             meta["runs"].append({"dlc": dlc, "seed": seed})
+    if keep is not None:
+        _keep_earlier(keep, meta, arrays)
     if not meta["runs"]:
         raise StcError(f"{work}: no finished no-device run to identify loads from", field="work")
     tmp = out + ".part.npz"
     np.savez_compressed(tmp, meta=np.array(json.dumps(meta)), **arrays)
     os.replace(tmp, out)
     return meta
+
+
+def _keep_earlier(path, meta, arrays):
+    """Add to ``meta``/``arrays`` the runs of the identified data ``path`` that they lack (see
+    identify_campaign's ``keep``)."""
+    from ..structure.identified import load
+    earlier = load(path)
+    for dlc, modes in meta["modes"].items():
+        if dlc not in earlier.modes:
+            continue
+        for axis, now in modes.items():
+            for key in ("freq", "zeta"):
+                was = earlier.modes[dlc][axis][key]
+                if abs(now[key] - was) > KEEP_RTOL * abs(was):
+                    raise StcError(f"{path}: DLC {dlc} {axis.upper()}1 {key} {was:.12g} there, {now[key]:.12g} "
+                                   "identified now: not the same model and OpenFAST, its loads are not kept",
+                                   field="keep")
+    have = {(r["dlc"], r["seed"]) for r in meta["runs"]}
+    for (dlc, seed), loads in sorted(earlier.loads.items()):
+        if dlc in meta["modes"] and (dlc, seed) not in have:
+            for axis, f in loads.items():
+                arrays[array_key(dlc, seed, axis)] = f.astype(np.float32)
+            meta["runs"].append({"dlc": dlc, "seed": seed, "kept_from": os.path.basename(path)})
+    meta["runs"].sort(key=lambda r: (r["dlc"], r["seed"]))
 
 
 def _versions(work):

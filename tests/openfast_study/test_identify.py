@@ -134,3 +134,33 @@ def test_identify_campaign_recovers_modes_and_loads(tmp_path):
         got = forces[2:-2, s.labels.index(label)]
         # float32 storage (6e-8) and the central differences' (w dt)^2 / 12 of the inertia term
         assert np.max(np.abs(got - f0 * np.cos(w * tl[2:-2]))) < 2e-3 * f0, label
+
+
+def test_identify_keeps_an_earlier_files_runs_only_on_the_same_modes(tmp_path):
+    """A campaign carried to a new work folder: the runs the new folder lacks come from the earlier
+    file, but only when the free decay identified now is the earlier one's."""
+    import shutil
+    from stc_tmdi.errors import StcError
+    from stc_tmdi.structure import identified, study
+    test_identify_campaign_recovers_modes_and_loads(tmp_path)      # tmp_path/w and its id.npz
+    structure = study.iea15()
+    earlier = identified.load(str(tmp_path / "id.npz"))
+    new = tmp_path / "new"
+    shutil.copytree(tmp_path / "w", new)
+    moved = new / "cases" / "DLC1.2" / "none"
+    (moved / "seed0").rename(moved / "seed1")
+    (moved / "seed1" / "case.json").write_text(json.dumps(cases.case_meta("1.2", "none", 1)))
+    meta = identify.identify_campaign(str(new), str(tmp_path / "both.npz"), structure=structure, dlcs=("1.2",),
+                                      keep=str(tmp_path / "id.npz"))
+    assert [(r["dlc"], r["seed"]) for r in meta["runs"]] == [("1.2", 0), ("1.2", 1)]
+    both = identified.load(str(tmp_path / "both.npz"))
+    assert np.array_equal(both.loads[("1.2", 0)]["fa"], earlier.loads[("1.2", 0)]["fa"])   # kept as it was
+    # a decay of another damping: the earlier loads belong to other modes and are refused
+    decay = new / "cases" / "decay" / "DLC1.2" / "IEA15.outb"
+    t = np.arange(0.0, 300.0, 0.025)
+    _write_out(decay, t, {"TwrTpTDxi": _free_vibration(0.1857, 0.0700, dt=0.025, tmax=300.0, offset=0.0)[1],
+                          "TwrTpTDyi": _free_vibration(0.1754, 0.0028, dt=0.025, tmax=300.0, offset=0.0)[1]})
+    with pytest.raises(StcError, match="FA1 zeta .* not the same model and OpenFAST"):
+        identify.identify_campaign(str(new), str(tmp_path / "x.npz"), structure=structure, dlcs=("1.2",),
+                                   keep=str(tmp_path / "id.npz"))
+    assert not (tmp_path / "x.npz").exists()

@@ -314,6 +314,38 @@ def test_runner_resumes_and_reports_a_failed_case_without_stopping(tmp_path, ros
     assert ("tmd", "inerter_force_fa") not in comp and comp[("tmd", "stroke_ss")]["paper"] == 3.54
 
 
+def test_a_campaign_carried_to_a_new_work_folder_by_its_rows_runs_only_what_they_lack(tmp_path, rosco_wheel):
+    ts, of = _fakes(tmp_path)
+    rows_file = str(tmp_path / "rows.json")
+    cli = [sys.executable, "-m", "stc_tmdi.cli", "openfast-study", "run", "--dlc", "6.1", "--devices", "none,tmd",
+           "--seeds-others", "0", "--rows", rows_file, "--no-progress"]
+    first = str(tmp_path / "first")
+    campaign.setup(first, openfast=of, turbsim_exe=ts, wheel=rosco_wheel)
+    subprocess.run(cli + ["--work", first, "--seeds", "1"], check=True, capture_output=True, text=True)
+    # a new machine: a new work folder, the rows kept; seed 1 is what is left to run
+    second = str(tmp_path / "second")
+    campaign.setup(second, openfast=of, turbsim_exe=ts, wheel=rosco_wheel)
+    out = subprocess.run(cli + ["--work", second, "--seeds", "2", "--trust-rows"], check=True,
+                         capture_output=True, text=True).stdout
+    assert "2 of the plan's cases taken from the rows" in out and "2 to run" in out
+    ran = sorted(os.path.relpath(os.path.dirname(p), os.path.join(second, "cases"))
+                 for p in _files(second, "calls.log"))
+    assert ran == [cases.case_name("6.1", "none", 1), cases.case_name("6.1", "tmd", 1)]
+    kept = json.load(open(rows_file))["runs"]
+    assert sorted((r["device"], r["seed"]) for r in kept) == [("none", 0), ("none", 1), ("tmd", 0), ("tmd", 1)]
+    # a smoke run's row (30 s) does not stand for a campaign case
+    for r in kept:
+        r["t_end"] = 30.0
+    with open(rows_file, "w") as fh:
+        json.dump({"runs": kept}, fh)
+    bad = subprocess.run(cli + ["--work", second, "--seeds", "2", "--trust-rows"], capture_output=True, text=True)
+    assert bad.returncode != 0 and "ends at 30.0 s, not the campaign's 700 s" in bad.stderr
+
+
+def _files(root, name):
+    return [os.path.join(d, name) for d, _, files in os.walk(root) if name in files]
+
+
 def test_runner_on_a_dask_cluster_gives_the_local_rows(tmp_path, rosco_wheel):
     distributed = pytest.importorskip("distributed")
     ts, of = _fakes(tmp_path)
