@@ -198,7 +198,15 @@ def _causes(args, identified, rows, openfast):
     if args.figure:
         causes.load_spectra_figure(structure, identified, args.figure)
         figure = os.path.relpath(args.figure, os.path.dirname(os.path.abspath(args.markdown or args.figure)))
-    return causes.markdown(causes.modes_table(structure, identified), attribution, openfast, figure, shares)
+    text = causes.markdown(causes.modes_table(structure, identified), attribution, openfast, figure, shares)
+    if identified.seeds("6.1"):
+        # the paper's parked side-side numbers against ours: what a lighter damping would give
+        measured = identified.modes["6.1"]["ss"]["zeta"]
+        rows = causes.damping_what_if(structure, identified, "6.1", "ss", (measured, 0.03, 0.01),
+                                      ["tmd", "tmdi:0.1", "tmdi:0.4"])
+        text += ("\nThe parked side-side mode at other damping ratios (the surrogate on OpenFAST's loads; "
+                 "`surrogate_causes.damping_what_if`):\n\n" + causes.what_if_markdown(rows, measured))
+    return text
 
 
 def _identify(args):

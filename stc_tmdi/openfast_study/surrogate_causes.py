@@ -7,6 +7,9 @@
   OpenFAST's no-device runs (a figure with ``load_spectra_figure``).
 - ``attribution``: the std reductions of the surrogate with each of the two swapped for
   OpenFAST's alone (modes, loads) and both, on the same seeds: which one closes the gap.
+- ``damping_what_if``: the surrogate on OpenFAST's loads with one first mode's damping set to other
+  values: how much of a difference to the paper's numbers a different damping of that mode (a
+  feathered rotor's side-side aerodynamic damping, say) would explain.
 """
 import numpy as np
 
@@ -133,6 +136,44 @@ def attribution(structure, identified, dlc, devices):
                 out.append({"variant": variant, "dlc": dlc, "device": r["device"],
                             "red_std_fa": r["red_std_fa"], "red_std_ss": r["red_std_ss"]})
     return out
+
+
+WHAT_IF_METRICS = ("red_std", "red_std_acc", "red_peak_acc", "stroke")
+
+
+def damping_what_if(structure, identified, dlc, axis, zetas, devices):
+    """Rows {dlc, axis, zeta, device, red_std, red_std_acc, red_peak_acc, stroke} (reductions in %,
+    stroke in m; means over the identified seeds of ``dlc``): the surrogate on the loads identified
+    from OpenFAST, its first ``axis`` mode at the identified frequency and each damping ratio of
+    ``zetas`` (the no-device reference at the same damping).  The loads stay those identified with
+    the measured damping: the what-if keeps OpenFAST's wind and waves and changes the mode only."""
+    label = AXES[axis]
+    todo = dev.parse(["none"] + [d for d in devices if d != "none"])
+    base = identified.structure_for(structure, dlc)
+    freq = identified.modes[str(dlc)][axis]["freq"]
+    out = []
+    for zeta in zetas:
+        s = base.with_mode(label, freq=freq, zeta=float(zeta))
+        rows = []
+        for seed in identified.seeds(dlc):
+            case = identified.case_loads(s, dlc, seed, duration=study.DURATION)
+            rows += [study.run_case(s, d, dlc, seed, loads=case) for d in todo]
+        for r in study.summarise(rows):
+            if r["device"] != "none":
+                out.append({"dlc": str(dlc), "axis": axis, "zeta": float(zeta), "device": r["device"],
+                            **{m: r[f"{m}_{axis}"] for m in WHAT_IF_METRICS}})
+    return out
+
+
+def what_if_markdown(rows, measured_zeta):
+    """The ``damping_what_if`` rows as a table, the measured damping marked."""
+    lines = ["| DLC | axis | damping ratio | device | std reduction | std acc. reduction | peak acc. reduction | peak stroke |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        mark = " (OpenFAST's)" if abs(r["zeta"] - measured_zeta) < 1e-12 else ""
+        lines.append(f"| {r['dlc']} | {r['axis'].upper()} | {100 * r['zeta']:.2f} %{mark} | {r['device']} | "
+                     f"{r['red_std']:.1f} % | {r['red_std_acc']:.1f} % | {r['red_peak_acc']:.1f} % | {r['stroke']:.2f} m |")
+    return "\n".join(lines) + "\n"
 
 
 def markdown(modes, attribution_rows, openfast_summary, figure=None, shares=()):

@@ -1,0 +1,49 @@
+"""The causes of the surrogate's differences: the damping what-if on the shipped identified data."""
+import math
+
+import pytest
+
+from stc_tmdi.openfast_study import surrogate_causes as causes
+from stc_tmdi.structure import identified as ident, study
+from stc_tmdi.structure.devices import TABLE2
+
+
+@pytest.fixture(scope="module")
+def parked_ss():
+    structure, data = study.iea15(), ident.load()
+    measured = data.modes["6.1"]["ss"]["zeta"]
+    zetas = (measured, 0.03, 0.01)
+    rows = causes.damping_what_if(structure, data, "6.1", "ss", zetas, ["tmd", "tmdi:0.4"])
+    return {(r["zeta"], r["device"]): r for r in rows}, zetas, structure, data
+
+
+def test_what_if_at_the_measured_damping_is_the_surrogate_on_openfast_loads(parked_ss):
+    by, zetas, structure, data = parked_ss
+    from stc_tmdi.structure import devices as dev
+    rows = study.summarise(study.run(structure, dev.parse(["none", "tmd"], structure), ["6.1"],
+                                     data.seeds("6.1"), identified=data))
+    tmd = next(r for r in rows if r["device"] == "tmd")
+    assert by[(zetas[0], "tmd")]["red_std"] == pytest.approx(tmd["red_std_ss"], abs=1e-9)
+    assert by[(zetas[0], "tmd")]["stroke"] == pytest.approx(tmd["stroke_ss"], abs=1e-12)
+
+
+def test_a_tmd_does_more_and_strokes_more_on_a_less_damped_mode(parked_ss):
+    """Connor's estimate for a tuned TMD on a single mode under broadband load: it adds an
+    equivalent damping ratio of sqrt(mu / 2) / 2, so the std falls by 1 - sqrt(zeta / (zeta +
+    zeta_e)).  The loads are not white and the stick has more modes: 5 points allowed."""
+    by, zetas, *_ = parked_ss
+    mu = TABLE2["tmd"][0]
+    zeta_e = 0.5 * math.sqrt(mu / 2)
+    for zeta in zetas:
+        expected = 100 * (1 - math.sqrt(zeta / (zeta + zeta_e)))
+        assert by[(zeta, "tmd")]["red_std"] == pytest.approx(expected, abs=5.0), zeta
+    for device in ("tmd", "tmdi:0.4"):
+        red = [by[(z, device)]["red_std"] for z in zetas]
+        stroke = [by[(z, device)]["stroke"] for z in zetas]
+        assert red == sorted(red) and stroke == sorted(stroke), device
+
+
+def test_what_if_table_marks_the_measured_damping(parked_ss):
+    by, zetas, *_ = parked_ss
+    text = causes.what_if_markdown(list(by.values()), zetas[0])
+    assert text.count("(OpenFAST's)") == 2 and "| 6.1 | SS | 3.00 % | tmd |" in text
