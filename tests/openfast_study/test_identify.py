@@ -153,6 +153,7 @@ def test_identify_keeps_an_earlier_files_runs_only_on_the_same_modes(tmp_path):
     meta = identify.identify_campaign(str(new), str(tmp_path / "both.npz"), structure=structure, dlcs=("1.2",),
                                       keep=str(tmp_path / "id.npz"))
     assert [(r["dlc"], r["seed"]) for r in meta["runs"]] == [("1.2", 0), ("1.2", 1)]
+    assert meta["runs"][0]["executables"] == earlier.source["openfast"]      # what the kept run ran with
     both = identified.load(str(tmp_path / "both.npz"))
     assert np.array_equal(both.loads[("1.2", 0)]["fa"], earlier.loads[("1.2", 0)]["fa"])   # kept as it was
     # a decay of another damping: the earlier loads belong to other modes and are refused

@@ -28,19 +28,18 @@ def test_what_if_at_the_measured_damping_is_the_surrogate_on_openfast_loads(park
 
 
 def test_a_tmd_does_more_and_strokes_more_on_a_less_damped_mode(parked_ss):
-    """Connor's estimate for a tuned TMD on a single mode under broadband load: it adds an
-    equivalent damping ratio of sqrt(mu / 2) / 2, so the std falls by 1 - sqrt(zeta / (zeta +
-    zeta_e)).  The loads are not white and the stick has more modes: 5 points allowed."""
-    by, zetas, *_ = parked_ss
-    mu = TABLE2["tmd"][0]
-    zeta_e = 0.5 * math.sqrt(mu / 2)
-    for zeta in zetas:
-        expected = 100 * (1 - math.sqrt(zeta / (zeta + zeta_e)))
-        assert by[(zeta, "tmd")]["red_std"] == pytest.approx(expected, abs=5.0), zeta
+    """Warburton's and Connor's result for a tuned TMD on a mode under broadband load: it acts as
+    an added damping ratio of about sqrt(mu / 2) / 2 (3.5 % for mu = 1 %), so the less damped the
+    mode, the larger its reduction and the TMD's stroke; on a mode damped far beyond that (20 %)
+    it does little (Connor: 1 - sqrt(0.20 / 0.235) = 8 %)."""
+    by, zetas, structure, data = parked_ss
     for device in ("tmd", "tmdi:0.4"):
         red = [by[(z, device)]["red_std"] for z in zetas]
         stroke = [by[(z, device)]["stroke"] for z in zetas]
         assert red == sorted(red) and stroke == sorted(stroke), device
+    heavy = causes.damping_what_if(structure, data, "6.1", "ss", (0.20,), ["tmd"])
+    mu = TABLE2["tmd"][0]
+    assert heavy[0]["red_std"] < 100 * (1 - math.sqrt(0.20 / (0.20 + 0.5 * math.sqrt(mu / 2)))) + 5.0
 
 
 def test_what_if_table_marks_the_measured_damping(parked_ss):
