@@ -13,6 +13,7 @@
 """
 import numpy as np
 
+from ..errors import StcError
 from ..structure import devices as dev, study
 from ..structure.identified import AXES
 from . import identify
@@ -147,6 +148,11 @@ def damping_what_if(structure, identified, dlc, axis, zetas, devices):
     from OpenFAST, its first ``axis`` mode at the identified frequency and each damping ratio of
     ``zetas`` (the no-device reference at the same damping).  The loads stay those identified with
     the measured damping: the what-if keeps OpenFAST's wind and waves and changes the mode only."""
+    if axis not in AXES:
+        raise StcError(f"axis {axis!r}: one of {', '.join(AXES)}", field="axis")
+    bad = [z for z in zetas if not (np.isfinite(z) and 0.0 <= z < 1.0)]
+    if bad:
+        raise StcError(f"damping ratios {bad}: each must be finite, >= 0 and < 1", field="zeta")
     label = AXES[axis]
     todo = dev.parse(["none"] + [d for d in devices if d != "none"])
     base = identified.structure_for(structure, dlc)

@@ -23,10 +23,11 @@ from .compare import format_metric
 METRICS = ["red_" + m for m in REDUCED] + ["stroke_fa", "stroke_ss", "inerter_force_fa", "inerter_force_ss"]
 HEADLINE = ("red_std_fa", "red_std_ss")     # the reductions the surrogate must hold within 5 points
 TARGET_POINTS = 5.0
-# Why the surrogate misses where it does, as measured (docs/surrogate-vs-openfast.md): attached to a
-# DLC's accuracy when that metric misses the target or ranks the devices otherwise than OpenFAST.
+# Why a surrogate (KINDS) misses where it does, as measured (docs/surrogate-vs-openfast.md): attached
+# to its DLC's accuracy when that metric misses the target or ranks the devices otherwise than OpenFAST.
+# Appendix B's misses have their causes in the doc's tables; the one listed here is the OpenFAST-loads one.
 KNOWN_CAUSES = {
-    ("6.1", "red_std_fa"): "parked FA, large inertance: OpenFAST's glue code gives a tower StC a biased "
+    ("openfast", "6.1", "red_std_fa"): "parked FA, large inertance: OpenFAST's glue code gives a tower StC a biased "
                            "tower-top acceleration that the inerter multiplies by b; with AeroDyn's tower "
                            "loads off (no bias) OpenFAST's beta 40 % TMDI gains 5.2 pt on the TMD and ranks "
                            "beside it, as the surrogate does",
@@ -127,8 +128,8 @@ def accuracy(rows, openfast, surrogates):
                 if d:
                     metrics[m] = {"max_abs_diff": float(max(d))}
             same = {m: same_order(openfast, surrogates[kind], dlc, m) for m in HEADLINE}
-            notes = [KNOWN_CAUSES[(dlc, m)] for m in HEADLINE if (dlc, m) in KNOWN_CAUSES and m in metrics
-                     and (metrics[m]["max_abs_diff"] > TARGET_POINTS or not same[m][0])]
+            notes = [KNOWN_CAUSES[(kind, dlc, m)] for m in HEADLINE if (kind, dlc, m) in KNOWN_CAUSES
+                     and m in metrics and (metrics[m]["max_abs_diff"] > TARGET_POINTS or not same[m][0])]
             per[dlc] = {"devices": len({r["device"] for r in mine}), "seeds": int(mine[0]["n_seeds"]),
                         "metrics": metrics, "same_ranking": same, "why": notes}
         out[kind] = per

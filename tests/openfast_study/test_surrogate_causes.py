@@ -46,3 +46,10 @@ def test_what_if_table_marks_the_measured_damping(parked_ss):
     by, zetas, *_ = parked_ss
     text = causes.what_if_markdown(list(by.values()), zetas[0])
     assert text.count("(OpenFAST's)") == 2 and "| 6.1 | SS | 3.00 % | tmd |" in text
+
+
+@pytest.mark.parametrize("zeta", [float("nan"), -0.01, 1.0])
+def test_what_if_refuses_a_damping_ratio_no_mode_can_have(zeta):
+    from stc_tmdi.errors import StcError
+    with pytest.raises(StcError, match="finite, >= 0 and < 1"):
+        causes.damping_what_if(study.iea15(), ident.load(), "6.1", "ss", (0.01, zeta), ["tmd"])

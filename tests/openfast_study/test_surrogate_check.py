@@ -98,7 +98,8 @@ def test_each_device_is_compared_on_the_seeds_openfast_ran_it_on():
 
 
 def test_accuracy_names_the_measured_cause_only_where_the_target_is_missed(monkeypatch):
-    monkeypatch.setitem(sc.KNOWN_CAUSES, ("1.2", "red_std_ss"), "a measured cause")
+    monkeypatch.setitem(sc.KNOWN_CAUSES, ("appendix-b", "1.2", "red_std_ss"), "a measured cause")
+    monkeypatch.setitem(sc.KNOWN_CAUSES, ("openfast", "1.2", "red_std_ss"), "the other surrogate's cause")
     near = {"openfast": _summary({"tmd": (0.3, 74.0), "tmdi:0.1": (0.1, 74.2), "tmdi:0.4": (0.2, 77.5)}),
             "appendix-b": _summary({"tmd": (0.0, 33.0), "tmdi:0.1": (0.0, 37.0), "tmdi:0.4": (0.0, 45.0)})}
     acc = sc.accuracy(sc.table(OPENFAST, near), OPENFAST, near)
