@@ -232,15 +232,13 @@ def _keep_earlier(path, meta, arrays):
                     raise StcError(f"{path}: DLC {dlc} {axis.upper()}1 {key} {was:.12g} there, {now[key]:.12g} "
                                    "identified now: not the same model and OpenFAST, its loads are not kept",
                                    field="keep")
-    with np.load(path, allow_pickle=False) as z:
-        records = {(str(r["dlc"]), int(r["seed"])): r for r in json.loads(str(z["meta"]))["runs"]}
     have = {(r["dlc"], r["seed"]) for r in meta["runs"]}
     for (dlc, seed), loads in sorted(earlier.loads.items()):
         if dlc in meta["modes"] and (dlc, seed) not in have:
             for axis, f in loads.items():
                 arrays[array_key(dlc, seed, axis)] = f.astype(np.float32)
             # the run keeps the record of the executables it ran with (an earlier keep's, if any)
-            record = records[(dlc, seed)]
+            record = earlier.source["runs"][(dlc, seed)]
             meta["runs"].append({"dlc": dlc, "seed": seed,
                                  "executables": record.get("executables") or earlier.source["openfast"]})
     meta["runs"].sort(key=lambda r: (r["dlc"], r["seed"]))

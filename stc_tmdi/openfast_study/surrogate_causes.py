@@ -157,12 +157,13 @@ def damping_what_if(structure, identified, dlc, axis, zetas, devices):
     todo = dev.parse(["none"] + [d for d in devices if d != "none"])
     base = identified.structure_for(structure, dlc)
     freq = identified.modes[str(dlc)][axis]["freq"]
+    # the loads do not depend on the damping: built once per seed
+    loads = {seed: identified.case_loads(base, dlc, seed, duration=study.DURATION) for seed in identified.seeds(dlc)}
     out = []
     for zeta in zetas:
         s = base.with_mode(label, freq=freq, zeta=float(zeta))
         rows = []
-        for seed in identified.seeds(dlc):
-            case = identified.case_loads(s, dlc, seed, duration=study.DURATION)
+        for seed, case in loads.items():
             rows += [study.run_case(s, d, dlc, seed, loads=case) for d in todo]
         for r in study.summarise(rows):
             if r["device"] != "none":

@@ -27,10 +27,10 @@ TARGET_POINTS = 5.0
 # to its DLC's accuracy when that metric misses the target or ranks the devices otherwise than OpenFAST.
 # Appendix B's misses have their causes in the doc's tables; the one listed here is the OpenFAST-loads one.
 KNOWN_CAUSES = {
-    ("openfast", "6.1", "red_std_fa"): "parked FA, large inertance: OpenFAST's glue code gives a tower StC a biased "
-                           "tower-top acceleration that the inerter multiplies by b; with AeroDyn's tower "
-                           "loads off (no bias) OpenFAST's beta 40 % TMDI gains 5.2 pt on the TMD and ranks "
-                           "beside it, as the surrogate does",
+    ("openfast", "6.1", "red_std_fa"): "parked FA, large inertance: OpenFAST's glue code gives a tower StC a "
+                                       "biased tower-top acceleration that the inerter multiplies by b; with "
+                                       "AeroDyn's tower loads off (no bias) OpenFAST's beta 40 % TMDI gains "
+                                       "5.2 pt on the TMD and ranks beside it, as the surrogate does",
 }
 
 

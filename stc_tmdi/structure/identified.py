@@ -33,7 +33,9 @@ def array_key(dlc, seed, axis):
 class Identified:
     """modes: {dlc: {axis: {"freq" (Hz), "zeta", "cycles"}}}; loads: {(dlc, seed): {axis: F1 (N)}}
     sampled every ``dt`` (s) from t = 0; structure: {label: {"freq", "mass", "phi_top"}} of the
-    structure the loads belong to; source: the file and the OpenFAST executables' sha256."""
+    structure the loads belong to; source: the file, the OpenFAST executables' sha256 and the
+    runs' records ("runs": {(dlc, seed): record}, a record naming its own executables where it
+    was kept from an earlier file)."""
     modes: dict
     loads: dict
     dt: float
@@ -108,4 +110,5 @@ def load(path=None):
         if not all(np.all(np.isfinite(a)) for a in arrays.values()):
             raise StcError(f"{path}: non-finite loads in DLC {dlc} seed {seed}", field="loads")
     return Identified(modes=meta["modes"], loads=loads, dt=float(meta["dt"]), structure=meta["structure"],
-                      source={"file": str(path), "openfast": meta.get("openfast", {})})
+                      source={"file": str(path), "openfast": meta.get("openfast", {}),
+                              "runs": {(str(r["dlc"]), int(r["seed"])): r for r in meta["runs"]}})
