@@ -201,12 +201,12 @@ def _causes(args, identified, rows, openfast):
     text = causes.markdown(causes.modes_table(structure, identified), attribution, openfast, figure, shares)
     if identified.seeds("6.1"):
         # the paper's parked numbers against ours: what a lighter damping of either first mode would
-        # give, down to 0.13 % (the free decay of DLC 6.1 with AeroDyn off, docs/openfast-study.md)
+        # give, down to OpenFAST's own without aerodynamics
         text += "\nThe parked first modes at other damping ratios (the surrogate on OpenFAST's loads; " \
                 "`surrogate_causes.damping_what_if`):\n\n"
         for axis in ("ss", "fa"):
             measured = identified.modes["6.1"][axis]["zeta"]
-            rows = causes.damping_what_if(structure, identified, "6.1", axis, (measured, 0.03, 0.01, 0.0013),
+            rows = causes.damping_what_if(structure, identified, "6.1", axis, (measured,) + causes.WHAT_IF_ZETAS,
                                           ["tmd", "tmdi:0.1", "tmdi:0.4"])
             text += causes.what_if_markdown(rows, measured) + "\n"
     return text

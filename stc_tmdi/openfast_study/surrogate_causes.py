@@ -118,28 +118,43 @@ def attribution(structure, identified, dlc, devices):
     """Rows (variant, device, red_std_fa, red_std_ss) averaged over the identified seeds of ``dlc``:
     Appendix B as it is; its loads on OpenFAST's modes (their damping replacing the aerodynamic
     one, not added); OpenFAST's loads on the FE stick's modes; both."""
-    todo = dev.parse(["none"] + [d for d in devices if d != "none"])
-    seeds = identified.seeds(dlc)
+    todo = _with_reference(devices)
     out = []
     for variant in VARIANTS:
         with_modes, with_loads = "modes" in variant, "loads" in variant
         s = identified.structure_for(structure, dlc) if with_modes else structure
-        rows = []
-        for seed in seeds:
+        loads = {}
+        for seed in identified.seeds(dlc):
             if with_loads:
-                case = identified.case_loads(s, dlc, seed, duration=study.DURATION)
+                loads[seed] = identified.case_loads(s, dlc, seed, duration=study.DURATION)
             else:
                 t, f, extra = study.case_loads(structure, dlc, seed)
-                case = (t, f, np.zeros_like(extra) if with_modes else extra)
-            rows += [study.run_case(s, d, dlc, seed, loads=case) for d in todo]
-        for r in study.summarise(rows):
-            if r["device"] != "none":
-                out.append({"variant": variant, "dlc": dlc, "device": r["device"],
-                            "red_std_fa": r["red_std_fa"], "red_std_ss": r["red_std_ss"]})
+                loads[seed] = (t, f, np.zeros_like(extra) if with_modes else extra)
+        out += [{"variant": variant, "dlc": dlc, "device": r["device"],
+                 "red_std_fa": r["red_std_fa"], "red_std_ss": r["red_std_ss"]}
+                for r in _paired_summary(s, dlc, loads, todo)]
     return out
 
 
+def _with_reference(devices):
+    """The parsed devices with no device first: every reduction is paired against it."""
+    return dev.parse(["none"] + [d for d in devices if d != "none"])
+
+
+def _paired_summary(structure, dlc, loads_by_seed, devices):
+    """The surrogate's seed-mean summary rows of ``devices`` (no device excluded) on the given loads."""
+    rows = []
+    for seed, case in loads_by_seed.items():
+        rows += [study.run_case(structure, d, dlc, seed, loads=case) for d in devices]
+    return [r for r in study.summarise(rows) if r["device"] != "none"]
+
+
 WHAT_IF_METRICS = ("red_std", "red_std_acc", "red_peak_acc", "stroke")
+# Measured, not in the identified data: the damping ratio of both parked first modes in the free
+# decay of DLC 6.1 with AeroDyn off (CompAero 0, nothing else changed; docs/openfast-study.md,
+# "Ours against the paper"), the lower end of what the paper's "no aerodynamic damping" could mean.
+PARKED_DAMPING_WITHOUT_AERO = 0.0013
+WHAT_IF_ZETAS = (0.03, 0.01, PARKED_DAMPING_WITHOUT_AERO)
 
 
 def damping_what_if(structure, identified, dlc, axis, zetas, devices):
@@ -154,7 +169,7 @@ def damping_what_if(structure, identified, dlc, axis, zetas, devices):
     if bad:
         raise StcError(f"damping ratios {bad}: each must be finite, >= 0 and < 1", field="zeta")
     label = AXES[axis]
-    todo = dev.parse(["none"] + [d for d in devices if d != "none"])
+    todo = _with_reference(devices)
     base = identified.structure_for(structure, dlc)
     freq = identified.modes[str(dlc)][axis]["freq"]
     # the loads do not depend on the damping: built once per seed
@@ -162,13 +177,9 @@ def damping_what_if(structure, identified, dlc, axis, zetas, devices):
     out = []
     for zeta in zetas:
         s = base.with_mode(label, freq=freq, zeta=float(zeta))
-        rows = []
-        for seed, case in loads.items():
-            rows += [study.run_case(s, d, dlc, seed, loads=case) for d in todo]
-        for r in study.summarise(rows):
-            if r["device"] != "none":
-                out.append({"dlc": str(dlc), "axis": axis, "zeta": float(zeta), "device": r["device"],
-                            **{m: r[f"{m}_{axis}"] for m in WHAT_IF_METRICS}})
+        out += [{"dlc": str(dlc), "axis": axis, "zeta": float(zeta), "device": r["device"],
+                 **{m: r[f"{m}_{axis}"] for m in WHAT_IF_METRICS}}
+                for r in _paired_summary(s, dlc, loads, todo)]
     return out
 
 
