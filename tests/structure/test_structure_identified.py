@@ -75,8 +75,9 @@ def test_the_no_device_runs_are_reproduced(structure, packaged):
 
 
 # Where the target is missed, by how much it was measured (docs/surrogate-vs-openfast.md, DLC 6.1
-# seed 0 against the null-StC baseline, T 28.9 m below P as in the decks): the beta 40 % TMDI's
-# fore-aft reduction, 47.3 % against OpenFAST's 41.5 % (+5.8 points).  The cause is OpenFAST's: its
+# against the null-StC baseline, T 28.9 m below P as in the decks): the beta 40 % TMDI's fore-aft
+# reduction, +5.8 points on seeds 0 and 1 (47.3 against 41.5 %, 39.5 against 33.7 %), +1.2 on
+# seed 2, whose larger motion makes the same spurious force weigh less.  The cause is OpenFAST's: its
 # glue code gives the StC a tower-top acceleration with an error that the inerter multiplies by b
 # (with AeroDyn's tower loads off, the error gone, OpenFAST's beta 40 % moves 5.2 points against the
 # TMD).  The bound guards the measured gap from growing; the target stays 5 points for everything else.
