@@ -30,7 +30,8 @@ KNOWN_CAUSES = {
     ("openfast", "6.1", "red_std_fa"): "parked FA, large inertance: OpenFAST's glue code gives a tower StC a "
                                        "biased tower-top acceleration that the inerter multiplies by b; with "
                                        "AeroDyn's tower loads off (no bias) OpenFAST's beta 40 % TMDI gains "
-                                       "5.2 pt on the TMD and ranks beside it, as the surrogate does",
+                                       "5.2 pt (seed 0, 100-400 s) and 10.1 pt (seed 1) on the TMD and "
+                                       "ranks ahead of it, as the surrogate does",
 }
 
 
