@@ -135,8 +135,7 @@ def run(args):
     structure = study.iea15(args.elastodyn, args.subdyn)
     identified = None if args.elastodyn or args.loads == "appendix-b" else ident.load()
     plan = _plan(args, identified)
-    devices = dev.parse(["none"] + [d for d in args.devices.split(",") if d.strip().lower() != "none"],
-                        structure)
+    devices = dev.with_reference(args.devices.split(","), structure)
     rows = []
     for dlc, (loads, seeds) in plan.items():
         rows += study.run(structure, devices, [dlc], seeds, identified=identified if loads == "openfast" else None,

@@ -19,7 +19,7 @@ def surrogate(model, dlcs, devices, n_seeds, duration=700.0):
     """The reduced-order study's summary rows on the campaign model's ElastoDyn and SubDyn files."""
     from ..structure import devices as dev, study
     structure = study.iea15(os.path.join(model, "ElastoDyn.dat"), os.path.join(model, "SubDyn.dat"))
-    todo = dev.parse(["none"] + [d for d in devices if d != "none"], structure)
+    todo = dev.with_reference(devices, structure)
     return study.summarise(study.run(structure, todo, dlcs, range(n_seeds), duration=duration))
 
 

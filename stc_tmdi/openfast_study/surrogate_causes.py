@@ -118,7 +118,7 @@ def attribution(structure, identified, dlc, devices):
     """Rows (variant, device, red_std_fa, red_std_ss) averaged over the identified seeds of ``dlc``:
     Appendix B as it is; its loads on OpenFAST's modes (their damping replacing the aerodynamic
     one, not added); OpenFAST's loads on the FE stick's modes; both."""
-    todo = _with_reference(devices)
+    todo = dev.with_reference(devices)
     out = []
     for variant in VARIANTS:
         with_modes, with_loads = "modes" in variant, "loads" in variant
@@ -134,11 +134,6 @@ def attribution(structure, identified, dlc, devices):
                  "red_std_fa": r["red_std_fa"], "red_std_ss": r["red_std_ss"]}
                 for r in _paired_summary(s, dlc, loads, todo)]
     return out
-
-
-def _with_reference(devices):
-    """The parsed devices with no device first: every reduction is paired against it."""
-    return dev.parse(["none"] + [d for d in devices if d != "none"])
 
 
 def _paired_summary(structure, dlc, loads_by_seed, devices):
@@ -169,7 +164,7 @@ def damping_what_if(structure, identified, dlc, axis, zetas, devices):
     if bad:
         raise StcError(f"damping ratios {bad}: each must be finite, >= 0 and < 1", field="zeta")
     label = AXES[axis]
-    todo = _with_reference(devices)
+    todo = dev.with_reference(devices)
     base = identified.structure_for(structure, dlc)
     freq = identified.modes[str(dlc)][axis]["freq"]
     # the loads do not depend on the damping: built once per seed

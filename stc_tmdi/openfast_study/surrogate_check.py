@@ -40,9 +40,7 @@ def run_surrogates(openfast_rows, *, identified, structure=None, devices=None, a
     devices and (for "openfast") seeds of ``openfast_rows`` (the campaign's per-run rows)."""
     structure = structure or study.iea15()
     dlcs = sorted({r["dlc"] for r in openfast_rows})
-    names = sorted({r["device"] for r in openfast_rows} - {"none"})
-    names = [n for n in (devices or names) if n != "none"]
-    todo = dev.parse(["none"] + names, structure)
+    todo = dev.with_reference(devices or sorted({r["device"] for r in openfast_rows}), structure)
     out, wall = {}, {}
     rows = []
     t0 = time.perf_counter()

@@ -104,6 +104,12 @@ def parse(names, structure=None):
     return out
 
 
+def with_reference(names, structure=None):
+    """``parse`` of no device followed by ``names`` (any "none" among them dropped): the reference
+    every reduction of a study is paired against comes first, once."""
+    return parse(["none"] + [n for n in names if n.strip().lower() != "none"], structure)
+
+
 def fields(device, structure):
     """The deck fields of a device at the tower top (P at "top", local axes = global at rest):
     a dict for ``st.Model`` (no deck text to parse: a study builds thousands)."""
