@@ -80,7 +80,7 @@ def test_the_no_device_runs_are_reproduced(structure, packaged):
 # seed 2, whose larger motion makes the same spurious force weigh less.  The cause is OpenFAST's: its
 # glue code gives the StC a tower-top acceleration with an error that the inerter multiplies by b
 # (with AeroDyn's tower loads off, the error gone, OpenFAST's beta 40 % moves 5.2 points against the
-# TMD).  The bound guards the measured gap from growing; the target stays 5 points for everything else.
+# TMD on seed 0's 100-400 s, 10.1 points on seed 1's 100-700 s).  The bound guards the measured gap from growing; the target stays 5 points for everything else.
 MISSED = {("6.1", "tmdi:0.4", "fa"): 6.3}
 
 
